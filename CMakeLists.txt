@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(tiltrotor VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Model, simulate, analyse and control tilt-rotor drones")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(TILTROTOR_NATIVE "Tune for the build machine (-march=native); off for portable binaries" ON)
+option(TILTROTOR_BUILD_TESTS "Build the test suite" ON)
+option(TILTROTOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(tiltrotor_warnings INTERFACE)
+target_compile_options(tiltrotor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+if(TILTROTOR_NATIVE)
+  # GCC 12 reports spurious -Wmaybe-uninitialized inside its own avx512fintrin.h with -march=native.
+  target_compile_options(tiltrotor_warnings INTERFACE -march=native -Wno-maybe-uninitialized)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(TILTROTOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TILTROTOR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- install + package export: find_package(tiltrotor) gives tiltrotor::tiltrotor ----
+install(DIRECTORY include/tiltrotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tiltrotor EXPORT tiltrotorTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tiltrotor_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/tiltrotor)
+install(EXPORT tiltrotorTargets NAMESPACE tiltrotor::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor)
+configure_package_config_file(cmake/tiltrotorConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor)

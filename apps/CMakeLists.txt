@@ -1,0 +1,3 @@
+add_executable(tiltrotor_cli tiltrotor.cpp)
+set_target_properties(tiltrotor_cli PROPERTIES OUTPUT_NAME tiltrotor RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(tiltrotor_cli PRIVATE tiltrotor CLI11::CLI11 tiltrotor_warnings)

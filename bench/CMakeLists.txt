@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+file(GLOB TILTROTOR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(tiltrotor_bench ${TILTROTOR_BENCH_SOURCES})
+target_link_libraries(tiltrotor_bench PRIVATE tiltrotor tiltrotor_warnings benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(tiltrotor_bench PRIVATE TILTROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// Body aerodynamic drag (MODEL_SPEC §3.5; replaces thesis [74]–[86]): per body axis j, form drag
+/// F_f,j = −½ρ C_D,j A_j |u_j| u_j e_j on the normal component u_j = e_j·v_a, and skin friction
+/// F_s,j = −½ρ C_f(Re_j) S_wet,j |t_j| t_j on the tangential flow t_j = v_a − u_j e_j, with
+/// Re_j = ρ|t_j|L_ref/μ. All planes act at r_cp. ρ and μ come from the ISA at the vehicle's altitude.
+#include <cmath>
+
+#include "tiltrotor/model/component.hpp"
+
+namespace tiltrotor {
+
+/// Flat-plate skin-friction coefficient (MODEL_SPEC §3.5): laminar Blasius below Re = 5e5,
+/// Prandtl–Schlichting with the transition correction above (continuous at 5e5).
+template <typename T> T SkinFrictionCoefficient(const T& Re) {
+  using std::pow;
+  using std::sqrt;
+  if (Re < 5e5) return 1.328 / sqrt(Re);
+  return 0.074 / pow(Re, 0.2) - 1742.0 / Re;
+}
+
+template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
+ public:
+  explicit AeroDrag(const AeroParams& p) : ForceMomentComponent<T>("aero_drag"), p_(p) {}
+
+ private:
+  bool DoNeedsAirData() const override { return true; }
+  void DoCalcAndAdd(const ComponentInput<T>& in, Wrench<T>* w) const override {
+    using std::sqrt;
+    const Vector3<T>& va = in.v_WB_B;
+    const T half_rho = T(0.5) * in.air.density;
+    Vector3<T> F = Vector3<T>::Zero();
+    const T va2 = va.squaredNorm();
+    for (int j = 0; j < 3; ++j) {
+      using std::abs;
+      const T uj = va[j];
+      F[j] -= half_rho * (p_.cd[j] * p_.area[j]) * abs(uj) * uj;
+      if (p_.wetted_area[j] > 0) {
+        const T t2 = va2 - uj * uj;  // |t_j|²
+        if (ValueOf(t2) > 0) {
+          const T t_norm = sqrt(t2);
+          const T Re = in.air.density * t_norm * p_.reference_length / in.air.viscosity;
+          const T k = half_rho * SkinFrictionCoefficient(Re) * p_.wetted_area[j] * t_norm;
+          Vector3<T> t = va;
+          t[j] = T(0);
+          F -= k * t;
+        }
+      }
+    }
+    AddForceAtPoint<T>(p_.center_of_pressure_B.cast<T>(), F, w);
+  }
+  AeroParams p_;
+};
+
+}  // namespace tiltrotor

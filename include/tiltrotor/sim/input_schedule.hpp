@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// Command sources: what the actuators are told to do. An open-loop InputSchedule is one; closed-loop
+/// controllers implement the same interface.
+#include <array>
+#include <vector>
+
+#include "tiltrotor/math/types.hpp"
+
+namespace tiltrotor {
+
+/// Produces the actuator command u_cmd = [ω_l ω_r ω_b δ_l δ_r] (SI) at each input update.
+class CommandSource {
+ public:
+  virtual ~CommandSource() = default;
+  /// Called once per input period at time t with the current 12-state x; the command is held (ZOH)
+  /// until the next call.
+  virtual Vector5<double> Command(double t, const Vector12<double>& x) = 0;
+};
+
+/// One additive term of a channel's open-loop schedule. All values are SI (rad/s, rad, s).
+struct ScheduleTerm {
+  enum class Type { kConstant, kStep, kRamp, kTable, kSine };
+  Type type = Type::kConstant;
+  double value = 0;      ///< constant: the value; step: the increment applied for t >= t_start
+  double t_start = 0;    ///< step time; ramp start [s]
+  double t_end = 0;      ///< ramp end [s]
+  double from = 0, to = 0;           ///< ramp: value before t_start and after t_end (linear between)
+  std::vector<double> table_t, table_value;  ///< table: piecewise linear, held beyond the ends
+  double amplitude = 0, frequency = 0, phase = 0;  ///< sine: A sin(2π f t + phase) (f in Hz)
+
+  double Evaluate(double t) const;
+};
+
+/// Open-loop schedule: each channel is the sum of its terms.
+class InputSchedule final : public CommandSource {
+ public:
+  InputSchedule() = default;
+  explicit InputSchedule(std::array<std::vector<ScheduleTerm>, 5> channels) : channels_(std::move(channels)) {}
+  /// A constant command.
+  static InputSchedule Constant(const Vector5<double>& u);
+
+  Vector5<double> Evaluate(double t) const;
+  Vector5<double> Command(double t, const Vector12<double>& /*x*/) override { return Evaluate(t); }
+  const std::array<std::vector<ScheduleTerm>, 5>& channels() const { return channels_; }
+
+ private:
+  std::array<std::vector<ScheduleTerm>, 5> channels_;
+};
+
+}  // namespace tiltrotor

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// Continuous-time simulation of the model with ZOH inputs (MODEL_SPEC §8 "recommended plant
+/// integrator"): Boost.Odeint fixed-step RK4 or adaptive Dormand–Prince 5(4), restarted at every
+/// input update. The integrator carries a unit quaternion; outputs use the 12-state Euler interface.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tiltrotor/model/model.hpp"
+#include "tiltrotor/model/wind.hpp"
+#include "tiltrotor/sim/input_schedule.hpp"
+
+namespace tiltrotor {
+
+enum class IntegratorType { kRk4, kDopri5 };
+
+struct IntegratorOptions {
+  IntegratorType type = IntegratorType::kRk4;
+  double dt = 1e-3;      ///< RK4 step; DOPRI initial step [s]
+  double rtol = 1e-8;    ///< DOPRI relative tolerance
+  double atol = 1e-10;   ///< DOPRI absolute tolerance
+  double dt_min = 1e-12; ///< DOPRI: a step shorter than this ends the run (step-size underflow) [s]
+};
+
+/// Conditions that end a run early. Each limit is checked after every integrator step.
+struct TerminationOptions {
+  /// Ground height above the inertial origin [m] (up positive); impact when −z < ground. None: off.
+  std::optional<double> ground_altitude;
+  double max_speed = 500;       ///< |v_NB_B| limit [m/s]
+  double max_rate = 200;        ///< |w_NB_B| limit [rad/s]
+  double max_distance = 1e5;    ///< |p_NB_N| limit [m]
+};
+
+struct SimulationOptions {
+  double duration = 10;        ///< [s]
+  double input_rate = 500;     ///< command update (ZOH) rate [Hz]
+  double output_rate = 100;    ///< sample rate of the logged trajectory [Hz]
+  bool ideal_actuators = false;  ///< actual = commanded (saturated), with the jump rule at updates
+  IntegratorOptions integrator{};
+  TerminationOptions termination{};
+
+  /// Throws std::invalid_argument naming the field, value and constraint.
+  void Validate() const;
+};
+
+enum class SimStatus { kCompleted, kNanDetected, kGroundImpact, kStepSizeUnderflow, kStateLimitExceeded };
+/// "completed", "nan_detected", "ground_impact", "step_size_underflow", "state_limit_exceeded".
+const char* ToString(SimStatus s);
+
+/// One logged sample.
+struct Sample {
+  double t = 0;
+  Vector12<double> x;          ///< 12-state interface (ψ wrapped to (−π, π])
+  Vector4<double> q_NB;        ///< the integrator's attitude quaternion (as integrated, not renormalised)
+  Vector5<double> u_actual;    ///< actual actuator positions
+  Vector5<double> u_cmd;       ///< held command (as given, before saturation)
+  Eigen::Vector3d wind_N;      ///< wind at t [m/s]
+  std::vector<Wrench<double>> wrenches;  ///< per component, in SimulationResult::component_names order
+};
+
+struct SimulationResult {
+  SimStatus status = SimStatus::kCompleted;
+  std::string reason;          ///< human-readable: what ended the run, when, and the state then
+  double t_final = 0;
+  Vector12<double> final_state;
+  long steps = 0;              ///< accepted integrator steps
+  double wall_time_s = 0;
+  std::vector<std::string> component_names;
+  std::vector<Sample> samples;  ///< at the output rate, plus the final state
+};
+
+/// Initial conditions: the 12-state x0 and, optionally, the actual actuator positions at t = 0
+/// (default: the first command, so there is no step at t = 0).
+struct InitialConditions {
+  Vector12<double> x0 = Vector12<double>::Zero();
+  std::optional<Vector5<double>> actuators;
+};
+
+/// Run one simulation. `commands` is polled at the input rate; `wind` is evaluated at every stage.
+SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,
+                          const WindField& wind, const SimulationOptions& options);
+
+}  // namespace tiltrotor

@@ -1,0 +1,390 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace tiltrotor {
+namespace {
+
+constexpr std::size_t kMaxTextLength = 80;
+
+/// Append a one-line rendering of `n` as it was written (flow style for lists and mappings).
+void AppendCompact(const YAML::Node& n, std::string* out) {
+  switch (n.Type()) {
+    case YAML::NodeType::Undefined:
+      *out += "(undefined)";
+      return;
+    case YAML::NodeType::Null:
+      *out += "null";
+      return;
+    case YAML::NodeType::Scalar: {
+      const bool quoted = n.Tag() == "!";
+      if (quoted) *out += '"';
+      for (char c : n.Scalar()) *out += c == '\n' ? std::string("\\n") : std::string(1, c);
+      if (quoted) *out += '"';
+      return;
+    }
+    case YAML::NodeType::Sequence: {
+      *out += '[';
+      bool first = true;
+      for (const YAML::Node& item : n) {
+        if (!first) *out += ", ";
+        first = false;
+        AppendCompact(item, out);
+        if (out->size() > kMaxTextLength) break;
+      }
+      *out += ']';
+      return;
+    }
+    case YAML::NodeType::Map: {
+      *out += '{';
+      bool first = true;
+      for (const auto& kv : n) {
+        if (!first) *out += ", ";
+        first = false;
+        AppendCompact(kv.first, out);
+        *out += ": ";
+        AppendCompact(kv.second, out);
+        if (out->size() > kMaxTextLength) break;
+      }
+      *out += '}';
+      return;
+    }
+  }
+}
+
+bool IsQuoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
+
+std::string Lower(std::string_view s) {
+  std::string r(s);
+  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return r;
+}
+
+std::string QuotedList(std::span<const std::string_view> names) {
+  std::string r;
+  for (std::string_view n : names) r += (r.empty() ? "" : ", ") + std::string(n);
+  return r;
+}
+
+std::string SuggestionText(std::string_view word, std::span<const std::string_view> candidates) {
+  const auto s = Suggest(word, candidates);
+  return s ? fmt::format(" (did you mean '{}'?)", *s) : std::string();
+}
+
+}  // namespace
+
+YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note) {
+  YamlDocument doc{file.string(), std::move(note), {}};
+  const std::string suffix = doc.note.empty() ? "" : " (" + doc.note + ")";
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw ConfigError(doc.file, 0, 0, "", "the file does not exist" + suffix);
+  if (std::filesystem::is_directory(file, ec))
+    throw ConfigError(doc.file, 0, 0, "", "this is a directory, not a YAML file" + suffix);
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw ConfigError(doc.file, 0, 0, "", "the file cannot be read" + suffix);
+  try {
+    doc.root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(doc.file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
+                      "", "malformed YAML: " + e.msg + suffix);
+  }
+  return doc;
+}
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+std::optional<std::string_view> Suggest(std::string_view word, std::span<const std::string_view> candidates) {
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  std::optional<std::string_view> best;
+  std::size_t best_distance = limit + 1;
+  for (std::string_view c : candidates) {
+    const std::size_t dist = EditDistance(Lower(word), Lower(c));
+    if (dist < best_distance) {
+      best = c;
+      best_distance = dist;
+    }
+  }
+  if (best) return best;
+  for (std::string_view c : candidates)  // a missing unit suffix: `mass` for `mass_kg`
+    if (c.size() > word.size() + 1 && c.substr(0, word.size()) == word && c[word.size()] == '_') return c;
+  return std::nullopt;
+}
+
+// ---- YamlValue ----------------------------------------------------------------------------------------
+
+YamlValue::YamlValue(const YamlDocument& doc, YAML::Node node, std::string path, YAML::Mark key_mark)
+    : doc_(&doc), node_(std::move(node)), path_(std::move(path)), key_mark_(key_mark) {}
+
+YamlValue YamlValue::Root(const YamlDocument& doc) { return YamlValue(doc, doc.root, "", YAML::Mark::null_mark()); }
+
+std::string YamlValue::Text() const {
+  std::string out;
+  AppendCompact(node_, &out);
+  if (out.size() > kMaxTextLength) out = out.substr(0, kMaxTextLength - 3) + "...";
+  return out;
+}
+
+YAML::Mark YamlValue::ErrorMark() const {
+  // yaml-cpp marks an empty value at the next token, so an empty value is reported at its key.
+  if (node_.IsDefined() && !node_.IsNull() && node_.Mark().line >= 0) return node_.Mark();
+  if (key_mark_.line >= 0) return key_mark_;
+  return node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
+}
+
+ConfigError YamlValue::ErrorAbout(const std::string& key_path, std::string_view message) const {
+  const YAML::Mark mark = ErrorMark();
+  std::string text(message);
+  if (!doc_->note.empty()) text += " (" + doc_->note + ")";
+  return ConfigError(doc_->file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
+                     key_path, std::move(text));
+}
+
+std::string YamlValue::Where() const {
+  const YAML::Mark mark = ErrorMark();
+  return mark.line >= 0 ? fmt::format("{}:{}:{}", doc_->file, mark.line + 1, mark.column + 1) : doc_->file;
+}
+
+ConfigError YamlValue::Error(std::string_view message) const { return ErrorAbout(path_, message); }
+
+void YamlValue::FailType(std::string_view kind, std::string_view expected) const {
+  if (IsNull() && path_.empty()) throw Error(fmt::format("the document is empty: expected {}", expected));
+  if (IsNull()) throw Error(fmt::format("no value given: expected {}", expected));
+  std::string actual;
+  if (IsSequence()) actual = "a list";
+  else if (IsMap()) actual = "a mapping";
+  else if (IsQuoted(node_)) actual = "a quoted string";
+  else actual = fmt::format("not {}", kind);
+  throw Error(fmt::format("value {} is {}: expected {}", Text(), actual, expected));
+}
+
+double YamlValue::Number(const NumberSpec& spec) const {
+  if (!IsScalar() || IsQuoted(node_)) FailType("a number", spec.expected);
+  const std::string& s = node_.Scalar();
+  const std::string lower = Lower(s);
+  if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf")
+    throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
+  std::string_view digits = s;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  double v = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (ec == std::errc::result_out_of_range && end == digits.data() + digits.size())
+    throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
+    throw Error(fmt::format("value {} is not a number: expected {}", s, spec.expected));
+  if (!std::isfinite(v)) throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
+  const bool ok = spec.sign == Sign::kAny || (spec.sign == Sign::kPositive && v > 0) ||
+                  (spec.sign == Sign::kNonNegative && v >= 0);
+  if (!ok) throw Error(fmt::format("value {} is out of range: expected {}", s, spec.expected));
+  return v;
+}
+
+std::uint64_t YamlValue::Unsigned(std::string_view expected) const {
+  if (!IsScalar() || IsQuoted(node_)) FailType("an integer", expected);
+  const std::string& s = node_.Scalar();
+  std::string_view digits = s;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return v;
+  double d = 0;
+  const auto [dend, dec] = std::from_chars(digits.data(), digits.data() + digits.size(), d);
+  if (dec == std::errc() && dend == digits.data() + digits.size() && d < 0)
+    throw Error(fmt::format("value {} is out of range: expected {}", s, expected));
+  throw Error(fmt::format("value {} is not a non-negative integer: expected {}", s, expected));
+}
+
+bool YamlValue::Bool(std::string_view expected) const {
+  if (!IsScalar() || IsQuoted(node_)) FailType("a boolean", expected);
+  const std::string lower = Lower(node_.Scalar());
+  if (lower == "true") return true;
+  if (lower == "false") return false;
+  throw Error(fmt::format("value {} is not a boolean: expected {}", node_.Scalar(), expected));
+}
+
+std::string YamlValue::String(std::string_view expected) const {
+  if (!IsScalar()) FailType("a string", expected);
+  return node_.Scalar();
+}
+
+std::size_t YamlValue::Choice(std::span<const std::string_view> names, std::string_view what) const {
+  const std::string expected = fmt::format("one of {}", QuotedList(names));
+  const std::string s = String(fmt::format("a {}, {}", what, expected));
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (s == names[i]) return i;
+  throw Error(fmt::format("value {} is not a valid {}{}: expected {}", Text(), what, SuggestionText(s, names),
+                          expected));
+}
+
+std::vector<YamlValue> YamlValue::Items(std::string_view expected) const {
+  if (!IsSequence()) FailType("a list", expected);
+  std::vector<YamlValue> items;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    const YAML::Node item = node_[i];
+    items.emplace_back(*doc_, item, fmt::format("{}[{}]", path_, i), item.Mark());
+  }
+  return items;
+}
+
+std::vector<double> YamlValue::Numbers(const NumberSpec& spec, std::size_t min_size) const {
+  const std::vector<YamlValue> items = Items(spec.expected);
+  if (items.size() < min_size)
+    throw Error(fmt::format("value {} has {} element{}: expected {}", Text(), items.size(),
+                            items.size() == 1 ? "" : "s", spec.expected));
+  std::vector<double> v;
+  for (const YamlValue& item : items) v.push_back(item.Number(spec));
+  return v;
+}
+
+Eigen::Vector3d YamlValue::Vector3(const NumberSpec& spec) const {
+  const std::vector<YamlValue> items = Items(spec.expected);
+  if (items.size() != 3)
+    throw Error(fmt::format("value {} has {} element{}: expected {}", Text(), items.size(),
+                            items.size() == 1 ? "" : "s", spec.expected));
+  return {items[0].Number(spec), items[1].Number(spec), items[2].Number(spec)};
+}
+
+YamlMap YamlValue::Map(std::span<const std::string_view> keys) const { return YamlMap(*this, keys); }
+
+std::optional<YamlValue> YamlValue::Peek(std::string_view key) const {
+  if (!IsMap()) return std::nullopt;
+  for (const auto& kv : node_)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key)
+      return YamlValue(*doc_, kv.second, ChildPath(key), kv.first.Mark());
+  return std::nullopt;
+}
+
+std::string YamlValue::ChildPath(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+// ---- YamlMap ------------------------------------------------------------------------------------------
+
+YamlMap::YamlMap(const YamlValue& value, std::span<const std::string_view> keys) : self_(value), keys_(keys) {
+  if (!value.IsMap()) value.FailType("a mapping", fmt::format("a mapping with the keys {}", QuotedList(keys)));
+  const YamlDocument& doc = value.document();
+  for (const auto& kv : value.node()) {
+    const YamlValue key(doc, kv.first, value.ChildPath(kv.first.IsScalar() ? kv.first.Scalar() : "?"),
+                        kv.first.Mark());
+    if (!kv.first.IsScalar())
+      throw key.Error(fmt::format("key {} is not a plain name: expected one of {}", key.Text(), QuotedList(keys)));
+    const std::string& name = kv.first.Scalar();
+    if (std::find(keys.begin(), keys.end(), name) == keys.end())
+      throw key.Error(fmt::format("unknown key '{}'{}; valid keys here: {}", name, SuggestionText(name, keys),
+                                  QuotedList(keys)));
+    for (const Entry& e : entries_)
+      if (e.key == name)
+        throw key.Error(fmt::format("key '{}' is given twice (first at line {})", name,
+                                    e.value.node().Mark().line + 1));
+    entries_.push_back({name, YamlValue(doc, kv.second, key.path(), kv.first.Mark())});
+  }
+}
+
+void YamlMap::CheckKnown(std::string_view key) const {
+  if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
+    throw std::logic_error(fmt::format("config schema: key '{}' read but not declared at '{}'", key, self_.path()));
+}
+
+std::optional<YamlValue> YamlMap::Find(std::string_view key) const {
+  CheckKnown(key);
+  for (const Entry& e : entries_)
+    if (e.key == key) return e.value;
+  return std::nullopt;
+}
+
+YamlValue YamlMap::Require(std::string_view key, std::string_view expected) const {
+  if (auto v = Find(key)) return *v;
+  throw self_.ErrorAbout(self_.ChildPath(key),
+                         fmt::format("required key '{}' is missing (in the mapping that starts here): expected {}",
+                                     key, expected));
+}
+
+std::optional<std::pair<YamlValue, double>> YamlMap::FindOneOf(std::span<const UnitKey> spellings) const {
+  std::optional<std::pair<YamlValue, double>> found;
+  for (const UnitKey& s : spellings) {
+    const auto v = Find(s.key);
+    if (!v) continue;
+    if (found) {
+      // Report at the later of the two in the document.
+      const bool later = v->node().Mark().pos >= found->first.node().Mark().pos;
+      const YamlValue& second = later ? *v : found->first;
+      const YamlValue& first = later ? found->first : *v;
+      std::vector<std::string_view> names;
+      for (const UnitKey& u : spellings) names.push_back(u.key);
+      throw second.Error(fmt::format("value {} conflicts with '{}' = {} (line {}): give only one of {}",
+                                     second.Text(), first.path(), first.Text(), first.node().Mark().line + 1,
+                                     QuotedList(names)));
+    }
+    found.emplace(*v, s.to_si);
+  }
+  return found;
+}
+
+std::pair<YamlValue, double> YamlMap::RequireOneOf(std::span<const UnitKey> spellings,
+                                                   std::string_view expected) const {
+  if (auto v = FindOneOf(spellings)) return *v;
+  std::vector<std::string_view> names;
+  for (const UnitKey& u : spellings) names.push_back(u.key);
+  throw self_.ErrorAbout(self_.ChildPath(spellings.front().key),
+                         fmt::format("required key '{}' is missing (in the mapping that starts here; give one of "
+                                     "{}): expected {}",
+                                     spellings.front().key, QuotedList(names), expected));
+}
+
+// ---- FieldLocations -----------------------------------------------------------------------------------
+
+void FieldLocations::Add(const std::string& field, const YamlValue& value) { values_.insert_or_assign(field, value); }
+
+ConfigError FieldLocations::Translate(const ParameterError& e) const {
+  const std::string& field = e.field();
+  std::string message = e.what();
+  if (message.rfind(field + ": ", 0) == 0) message = message.substr(field.size() + 2);
+  if (auto it = values_.find(field); it != values_.end())
+    return it->second.Error(fmt::format("value {} is invalid: {}", it->second.Text(), message));
+  std::string base = field;
+  if (const auto open = field.rfind('['); open != std::string::npos && field.back() == ']') {
+    base = field.substr(0, open);
+    std::size_t index = 0;
+    const std::string digits = field.substr(open + 1, field.size() - open - 2);
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+    const auto it = values_.find(base);
+    if (it != values_.end() && ec == std::errc() && it->second.IsSequence() && index < it->second.node().size()) {
+      const YamlValue element = it->second.Items("a list")[index];
+      return element.Error(fmt::format("value {} is invalid: {}", element.Text(), message));
+    }
+  }
+  for (std::string parent = base;;) {
+    const auto dot = parent.rfind('.');
+    parent = dot == std::string::npos ? std::string() : parent.substr(0, dot);
+    if (auto it = values_.find(parent); it != values_.end())
+      return it->second.Error(fmt::format("{}: {}", field, message));
+    if (parent.empty()) break;
+  }
+  return ConfigError("", 0, 0, field, message);
+}
+
+}  // namespace tiltrotor

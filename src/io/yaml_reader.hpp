@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// A checked YAML reader for config files (private to src/io). Every read names the file, the
+/// 1-based line and column, the full dotted key path and the value as written when it fails, and
+/// throws ConfigError. Mappings are read against a fixed list of valid keys, so an unknown key is
+/// reported (with a did-you-mean suggestion and the valid keys) before anything else at its level.
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/math/types.hpp"
+#include "tiltrotor/model/params.hpp"
+
+namespace tiltrotor {
+
+/// Sign constraint on a number. It is checked on the value as written, so it holds in any unit.
+enum class Sign { kAny, kPositive, kNonNegative };
+
+/// What a number must be: its sign constraint and the phrase that ends an error message
+/// ("expected " + expected), e.g. {Sign::kPositive, "a mass > 0 kg"}.
+struct NumberSpec {
+  Sign sign = Sign::kAny;
+  std::string expected;
+};
+
+/// One spelling of a key, the factor that converts its unit to SI (`phi_deg`: π/180) and the unit's
+/// name for messages (empty when the key has only one spelling and the phrase names the unit).
+struct UnitKey {
+  std::string_view key;
+  double to_si = 1.0;
+  std::string_view unit;
+};
+
+/// Unit factors to SI.
+inline constexpr double kDegToRad = 0.017453292519943295;       ///< π/180
+inline constexpr double kRpmToRadPerSecond = 0.10471975511965977;  ///< 2π/60
+
+/// A parsed YAML file: its name as used in messages, a note appended to every message (e.g. which
+/// scenario referenced this vehicle file) and the root node.
+struct YamlDocument {
+  std::string file;
+  std::string note;
+  YAML::Node root;
+};
+
+/// Read and parse a file. Throws ConfigError if it does not exist, cannot be read or is not valid
+/// YAML (located at yaml-cpp's parser mark).
+YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note = {});
+
+/// Damerau (optimal string alignment) edit distance.
+std::size_t EditDistance(std::string_view a, std::string_view b);
+/// The candidate closest to `word` if it is close enough (edit distance ≤ max(2, |word|/3)) or if it
+/// is `word` plus a unit suffix (`mass` → `mass_kg`); otherwise none.
+std::optional<std::string_view> Suggest(std::string_view word, std::span<const std::string_view> candidates);
+
+class YamlMap;
+
+/// One located node of a document: the value at the dotted key path `path()`.
+/// Copies are cheap (YAML::Node is a handle); the document must outlive the value.
+class YamlValue {
+ public:
+  YamlValue(const YamlDocument& doc, YAML::Node node, std::string path, YAML::Mark key_mark);
+  /// The root of a document (empty path).
+  static YamlValue Root(const YamlDocument& doc);
+
+  const YamlDocument& document() const { return *doc_; }
+  const YAML::Node& node() const { return node_; }
+  /// Full dotted key path, e.g. `rotors.left.kT_N_s2` or `wind.gusts[0].t_start_s`.
+  const std::string& path() const { return path_; }
+  bool IsNull() const { return node_.IsNull(); }
+  bool IsScalar() const { return node_.IsScalar(); }
+  bool IsMap() const { return node_.IsMap(); }
+  bool IsSequence() const { return node_.IsSequence(); }
+  /// The value as written, compacted to one line for messages (`-1`, `"abc"`, `[1, 2]`, `{xx: 1}`).
+  std::string Text() const;
+
+  /// A ConfigError at this value (at its key if the value is empty): "FILE:L:C: key 'PATH': MESSAGE".
+  ConfigError Error(std::string_view message) const;
+  /// A ConfigError at this value that names another key (used for a missing key of this mapping).
+  ConfigError ErrorAbout(const std::string& key_path, std::string_view message) const;
+
+  /// A finite number that satisfies `spec`.
+  double Number(const NumberSpec& spec) const;
+  /// A non-negative integer.
+  std::uint64_t Unsigned(std::string_view expected) const;
+  /// `true` or `false`.
+  bool Bool(std::string_view expected) const;
+  /// Any non-empty scalar, as written.
+  std::string String(std::string_view expected) const;
+  /// The index of the scalar among `names`; an unknown name lists the valid ones.
+  std::size_t Choice(std::span<const std::string_view> names, std::string_view what) const;
+  /// The elements of a list (paths `path[i]`).
+  std::vector<YamlValue> Items(std::string_view expected) const;
+  /// A list of numbers, each satisfying `spec`, with at least `min_size` elements.
+  std::vector<double> Numbers(const NumberSpec& spec, std::size_t min_size) const;
+  /// A list of exactly three numbers, each satisfying `spec`.
+  Eigen::Vector3d Vector3(const NumberSpec& spec) const;
+  /// This value read as a mapping whose keys must all be in `keys` (see YamlMap).
+  YamlMap Map(std::span<const std::string_view> keys) const;
+  /// The value of `key` if this is a mapping that has it; no schema check (to read a `type:` first).
+  std::optional<YamlValue> Peek(std::string_view key) const;
+  /// "FILE:LINE:COL" of this value, for notes that point here.
+  std::string Where() const;
+  /// The path of a child key of this value.
+  std::string ChildPath(std::string_view key) const;
+  /// Throw the wrong-type error: "value V is a list: expected E" (or "is not KIND", "no value given").
+  [[noreturn]] void FailType(std::string_view kind, std::string_view expected) const;
+
+ private:
+  YAML::Mark ErrorMark() const;
+
+  const YamlDocument* doc_;
+  YAML::Node node_;
+  std::string path_;
+  YAML::Mark key_mark_;
+};
+
+/// A mapping checked against its valid keys: on construction every key must be valid (unknown key:
+/// did-you-mean and the list of valid keys) and given once. Reading a key that is not in the list is a
+/// programming error (std::logic_error).
+class YamlMap {
+ public:
+  YamlMap(const YamlValue& value, std::span<const std::string_view> keys);
+
+  const YamlValue& self() const { return self_; }
+  /// The valid keys of this mapping.
+  std::span<const std::string_view> keys() const { return keys_; }
+  /// The value of an optional key.
+  std::optional<YamlValue> Find(std::string_view key) const;
+  /// The value of a required key; if missing, an error at this mapping naming the key.
+  YamlValue Require(std::string_view key, std::string_view expected) const;
+  /// The one given spelling of a key (at most one may be given) and its factor to SI.
+  std::optional<std::pair<YamlValue, double>> FindOneOf(std::span<const UnitKey> spellings) const;
+  /// Like FindOneOf, but one spelling is required.
+  std::pair<YamlValue, double> RequireOneOf(std::span<const UnitKey> spellings, std::string_view expected) const;
+
+ private:
+  void CheckKnown(std::string_view key) const;
+  struct Entry {
+    std::string key;
+    YamlValue value;
+  };
+  YamlValue self_;
+  std::span<const std::string_view> keys_;
+  std::vector<Entry> entries_;
+};
+
+/// Where each parameter-struct field (as named by ParameterError::field(), e.g. `tilt.delta_min`)
+/// came from, so a Validate() failure becomes a ConfigError at the right YAML key.
+class FieldLocations {
+ public:
+  /// Record that `field` was read from `value` (a later record for the same field replaces it).
+  void Add(const std::string& field, const YamlValue& value);
+  /// The ConfigError for a ParameterError: at the recorded value of its field (a list element for
+  /// `field[i]`), else at the nearest recorded parent (`rotors.left`, then the root).
+  ConfigError Translate(const ParameterError& e) const;
+
+ private:
+  std::map<std::string, YamlValue, std::less<>> values_;
+};
+
+}  // namespace tiltrotor

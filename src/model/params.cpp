@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tiltrotor/model/params.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace tiltrotor {
+namespace {
+
+void RequireFinite(const std::string& field, double v) {
+  if (!std::isfinite(v)) throw ParameterError(field, fmt::format("value {} is not a finite number", v));
+}
+void RequirePositive(const std::string& field, double v) {
+  RequireFinite(field, v);
+  if (!(v > 0)) throw ParameterError(field, fmt::format("value {} must be > 0", v));
+}
+void RequireNonNegative(const std::string& field, double v) {
+  RequireFinite(field, v);
+  if (v < 0) throw ParameterError(field, fmt::format("value {} must be >= 0", v));
+}
+template <typename Derived> void RequireFinite(const std::string& field, const Eigen::MatrixBase<Derived>& m) {
+  for (Eigen::Index i = 0; i < m.size(); ++i) RequireFinite(fmt::format("{}[{}]", field, i), m.derived().data()[i]);
+}
+
+}  // namespace
+
+void VehicleParams::Validate() const {
+  RequirePositive("mass", mass);
+  RequireFinite("inertia", inertia);
+  if (!inertia.isApprox(inertia.transpose(), 1e-12))
+    throw ParameterError("inertia", "the inertia tensor must be symmetric");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
+  const Eigen::Vector3d I = es.eigenvalues();  // ascending principal moments
+  if (!(I[0] > 0))
+    throw ParameterError("inertia", fmt::format("the inertia tensor is not positive definite "
+                                                "(principal moments {:.6g}, {:.6g}, {:.6g} kg m^2)",
+                                                I[0], I[1], I[2]));
+  // Triangle inequality of principal moments: I_max <= I_a + I_b (a physical mass distribution).
+  if (I[2] > (I[0] + I[1]) * (1 + 1e-12))
+    throw ParameterError("inertia", fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 violate the "
+                                                "triangle inequality (largest must be <= sum of the others)",
+                                                I[0], I[1], I[2]));
+  for (int i = 0; i < 3; ++i) {
+    const RotorParams& r = rotors[i];
+    const std::string p = fmt::format("rotors.{}.", kRotorNames[i]);
+    RequireFinite(p + "position", r.position_B);
+    RequireNonNegative(p + "k_T", r.k_T);
+    RequireNonNegative(p + "k_Q", r.k_Q);
+    if (r.sigma != 1 && r.sigma != -1) throw ParameterError(p + "spin", fmt::format("value {} must be +1 or -1", r.sigma));
+    RequireNonNegative(p + "inertia", r.inertia);
+    RequireNonNegative(p + "omega_min", r.omega_min);
+    RequirePositive(p + "omega_max", r.omega_max);
+    if (r.omega_min >= r.omega_max)
+      throw ParameterError(p + "omega_min", fmt::format("value {} must be < omega_max = {}", r.omega_min, r.omega_max));
+    RequirePositive(p + "tau_up", r.tau_up);
+    RequirePositive(p + "tau_down", r.tau_down);
+    RequireNonNegative(p + "k_drag", r.k_drag);
+  }
+  RequireFinite("tilt.delta_min", tilt.delta_min);
+  RequireFinite("tilt.delta_max", tilt.delta_max);
+  if (tilt.delta_min >= tilt.delta_max)
+    throw ParameterError("tilt.delta_min", fmt::format("tilt limits reversed: min {} rad must be < max {} rad",
+                                                       tilt.delta_min, tilt.delta_max));
+  RequirePositive("tilt.tau", tilt.tau);
+  RequirePositive("tilt.rate_max", tilt.rate_max);
+  for (int j = 0; j < 3; ++j) {
+    RequireNonNegative(fmt::format("aero.area[{}]", j), aero.area[j]);
+    RequireNonNegative(fmt::format("aero.cd[{}]", j), aero.cd[j]);
+    RequireNonNegative(fmt::format("aero.wetted_area[{}]", j), aero.wetted_area[j]);
+  }
+  RequirePositive("aero.reference_length", aero.reference_length);
+  RequireFinite("aero.center_of_pressure", aero.center_of_pressure_B);
+}
+
+void EnvironmentParams::Validate() const {
+  RequireNonNegative("gravity", gravity);
+  RequireFinite("origin_altitude", origin_altitude);
+  if (origin_altitude < -1000 || origin_altitude > 20000)
+    throw ParameterError("origin_altitude",
+                         fmt::format("value {} m is outside the ISA model's range [-1000, 20000] m", origin_altitude));
+}
+
+}  // namespace tiltrotor

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tiltrotor/sim/input_schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tiltrotor {
+
+double ScheduleTerm::Evaluate(double t) const {
+  switch (type) {
+    case Type::kConstant:
+      return value;
+    case Type::kStep:
+      return t >= t_start ? value : 0.0;
+    case Type::kRamp:
+      if (t <= t_start) return from;
+      if (t >= t_end) return to;
+      return from + (to - from) * (t - t_start) / (t_end - t_start);
+    case Type::kTable: {
+      if (t <= table_t.front()) return table_value.front();
+      if (t >= table_t.back()) return table_value.back();
+      const auto it = std::upper_bound(table_t.begin(), table_t.end(), t);
+      const std::size_t k = static_cast<std::size_t>(it - table_t.begin());
+      const double a = (t - table_t[k - 1]) / (table_t[k] - table_t[k - 1]);
+      return table_value[k - 1] + a * (table_value[k] - table_value[k - 1]);
+    }
+    case Type::kSine:
+      return amplitude * std::sin(2 * std::numbers::pi * frequency * t + phase);
+  }
+  return 0.0;
+}
+
+InputSchedule InputSchedule::Constant(const Vector5<double>& u) {
+  std::array<std::vector<ScheduleTerm>, 5> ch;
+  for (int i = 0; i < 5; ++i) {
+    ScheduleTerm term;
+    term.value = u[i];
+    ch[i].push_back(std::move(term));
+  }
+  return InputSchedule(std::move(ch));
+}
+
+Vector5<double> InputSchedule::Evaluate(double t) const {
+  Vector5<double> u = Vector5<double>::Zero();
+  for (int i = 0; i < 5; ++i)
+    for (const ScheduleTerm& term : channels_[i]) u[i] += term.Evaluate(t);
+  return u;
+}
+
+}  // namespace tiltrotor

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tiltrotor/sim/simulator.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "tiltrotor/model/actuators.hpp"
+
+namespace tiltrotor {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+/// Integrator state: the 13-state rigid body followed by the 5 actual actuator positions.
+using SimState = Eigen::Matrix<double, 18, 1>;
+using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
+using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, odeint::vector_space_algebra>;
+
+/// ẋ of the integrator state with the (saturated) command held.
+struct Rhs {
+  const Model<double>& model;
+  const WindField& wind;
+  bool ideal;
+  Vector5<double> cmd;  // saturated, held
+
+  Vector5<double> ActuatorRate(const SimState& s) const {
+    return ideal ? Vector5<double>::Zero() : ActuatorRates<double>(model.vehicle(), s.tail<5>(), cmd);
+  }
+  void operator()(const SimState& s, SimState& ds, double t) const {
+    const Vector5<double> ud = ActuatorRate(s);
+    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), s.tail<5>(), ud, wind.At(t));
+    ds.tail<5>() = ud;
+  }
+};
+
+/// Why a state ends the run, or nullopt.
+std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, double t,
+                                                                  const TerminationOptions& term) {
+  if (!s.allFinite())
+    return std::pair{SimStatus::kNanDetected,
+                     fmt::format("non-finite state at t = {:.6g} s: [{:.6g}]", t, fmt::join(s.head<13>(), ", "))};
+  const double altitude = -s[2];
+  if (term.ground_altitude && altitude < *term.ground_altitude)
+    return std::pair{SimStatus::kGroundImpact,
+                     fmt::format("ground impact at t = {:.6g} s: altitude {:.4g} m below the ground at {:.4g} m, "
+                                 "speed {:.4g} m/s",
+                                 t, altitude, *term.ground_altitude, s.segment<3>(3).norm())};
+  const double speed = s.segment<3>(3).norm(), rate = s.segment<3>(10).norm(), dist = s.head<3>().norm();
+  if (speed > term.max_speed)
+    return std::pair{SimStatus::kStateLimitExceeded,
+                     fmt::format("speed {:.4g} m/s exceeds max_speed {:.4g} m/s at t = {:.6g} s", speed,
+                                 term.max_speed, t)};
+  if (rate > term.max_rate)
+    return std::pair{SimStatus::kStateLimitExceeded,
+                     fmt::format("body rate {:.4g} rad/s exceeds max_rate {:.4g} rad/s at t = {:.6g} s", rate,
+                                 term.max_rate, t)};
+  if (dist > term.max_distance)
+    return std::pair{SimStatus::kStateLimitExceeded,
+                     fmt::format("distance {:.4g} m from the origin exceeds max_distance {:.4g} m at t = {:.6g} s",
+                                 dist, term.max_distance, t)};
+  return std::nullopt;
+}
+
+class Runner {
+ public:
+  Runner(const Model<double>& model, CommandSource& commands, const WindField& wind, const SimulationOptions& opt)
+      : model_(model), commands_(commands), opt_(opt), rhs_{model, wind, opt.ideal_actuators, {}} {
+    for (const auto& c : model.components()) result_.component_names.push_back(c->name());
+    const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
+    for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
+    if (opt.duration - out_times_.back() > 1e-12) out_times_.push_back(opt.duration);
+  }
+
+  SimulationResult Run(const InitialConditions& init) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    SimState s = SimState::Zero();
+    s.head<13>() = QuaternionStateFromEulerState(init.x0);
+    double t = 0;
+    const long n_in = static_cast<long>(std::ceil(opt_.duration * opt_.input_rate - 1e-9));
+    bool stopped = false;
+    for (long k = 0; k < n_in && !stopped; ++k) {
+      const SimState s_before = s;
+      cmd_ = commands_.Command(t, EulerStateFromQuaternionState(s.head<13>()));
+      rhs_.cmd = SaturateCommand(model_.vehicle(), cmd_);
+      if (k == 0) s.tail<5>() = init.actuators ? SaturateCommand(model_.vehicle(), *init.actuators) : rhs_.cmd;
+      if (opt_.ideal_actuators) {
+        // Jump rule (MODEL_SPEC §2): rotor/airframe momentum exchange is internal, so H is conserved.
+        const Vector3<double> dh = model_.RotorMomentum(rhs_.cmd) - model_.RotorMomentum(s.tail<5>());
+        s.segment<3>(10) -= model_.inertia_inverse() * dh;
+        s.tail<5>() = rhs_.cmd;
+      }
+      if (Stop(s, t)) {  // e.g. a non-finite command: keep the last finite state in the log
+        if (s_before.allFinite()) Record(t, s_before);
+        stopped = true;
+        break;
+      }
+      RecordDue(t, s);  // a sample at an update instant shows the new command (and post-jump state)
+      const double t_end = std::min(static_cast<double>(k + 1) / opt_.input_rate, opt_.duration);
+      stopped = opt_.integrator.type == IntegratorType::kRk4 ? IntegrateRk4(s, t, t_end) : IntegrateDopri(s, t, t_end);
+    }
+    if (!stopped) {
+      result_.status = SimStatus::kCompleted;
+      result_.reason = fmt::format("completed: reached the duration t = {:.6g} s", t);
+    }
+    result_.t_final = t;
+    result_.final_state = EulerStateFromQuaternionState(s.head<13>());
+    if (result_.samples.empty() || result_.samples.back().t < t) {
+      if (s.allFinite()) Record(t, s);
+    }
+    result_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return std::move(result_);
+  }
+
+ private:
+  /// Returns true if the run must stop; s and t are then the terminal state and time.
+  bool AfterStep(const SimState& s, double t) {
+    ++result_.steps;
+    return Stop(s, t);
+  }
+  bool Stop(const SimState& s, double t) {
+    if (auto why = CheckTermination(s, t, opt_.termination)) {
+      result_.status = why->first;
+      result_.reason = why->second;
+      return true;
+    }
+    return false;
+  }
+
+  bool IntegrateRk4(SimState& s, double& t, double t_end) {
+    while (t < t_end - 1e-12) {
+      // Sub-interval up to the next output time or the end of the hold interval.
+      double b = t_end;
+      if (next_out_ < out_times_.size() && out_times_[next_out_] < b - 1e-12) b = out_times_[next_out_];
+      const long n = std::max(1L, static_cast<long>(std::ceil((b - t) / opt_.integrator.dt - 1e-9)));
+      const double h = (b - t) / static_cast<double>(n);
+      const double a = t;
+      for (long i = 0; i < n; ++i) {
+        rk4_.do_step(rhs_, s, t, h);
+        t = (i + 1 == n) ? b : a + static_cast<double>(i + 1) * h;
+        if (AfterStep(s, t)) return true;
+      }
+      if (b < t_end - 1e-12 || IsFinal(t_end)) RecordDue(t, s);
+    }
+    return false;
+  }
+
+  /// Samples at an interior update instant are taken after the update, by Run().
+  bool IsFinal(double t_end) const { return t_end >= opt_.duration - 1e-12; }
+
+  bool IntegrateDopri(SimState& s, double& t, double t_end) {
+    auto stepper = odeint::make_dense_output(opt_.integrator.atol, opt_.integrator.rtol, t_end - t, Dopri());
+    stepper.initialize(s, t, std::min(dopri_dt_, t_end - t));
+    try {
+      while (stepper.current_time() < t_end - 1e-12) {
+        const auto [t0, t1] = stepper.do_step(rhs_);
+        if (t1 - t0 < opt_.integrator.dt_min && t1 < t_end - 1e-12) {
+          result_.status = SimStatus::kStepSizeUnderflow;
+          result_.reason = fmt::format("step size {:.3g} s fell below dt_min {:.3g} s at t = {:.6g} s", t1 - t0,
+                                       opt_.integrator.dt_min, t0);
+          s = stepper.current_state();
+          t = t1;
+          return true;
+        }
+        dopri_dt_ = stepper.current_time_step();
+        SimState probe;
+        const double t_rec = IsFinal(t_end) ? t_end + 1e-12 : t_end - 1e-12;
+        while (next_out_ < out_times_.size() && out_times_[next_out_] <= std::min(t1 + 1e-12, t_rec)) {
+          stepper.calc_state(out_times_[next_out_], probe);
+          Record(out_times_[next_out_], probe);
+        }
+        const double tc = std::min(t1, t_end);
+        if (tc < t1) stepper.calc_state(tc, probe); else probe = stepper.current_state();
+        if (AfterStep(probe, tc)) {
+          s = probe;
+          t = tc;
+          return true;
+        }
+      }
+    } catch (const std::exception& e) {  // odeint gives up after repeated step-size reductions
+      result_.status = SimStatus::kStepSizeUnderflow;
+      result_.reason = fmt::format("integrator made no progress at t = {:.6g} s: {}", stepper.current_time(), e.what());
+      s = stepper.current_state();
+      t = stepper.current_time();
+      return true;
+    }
+    if (stepper.current_time() > t_end) stepper.calc_state(t_end, s); else s = stepper.current_state();
+    t = t_end;
+    return false;
+  }
+
+  void RecordDue(double t, const SimState& s) {
+    if (next_out_ < out_times_.size() && std::abs(out_times_[next_out_] - t) <= 1e-12) Record(t, s);
+  }
+
+  void Record(double t, const SimState& s) {
+    while (next_out_ < out_times_.size() && out_times_[next_out_] <= t + 1e-12) ++next_out_;
+    Sample smp;
+    smp.t = t;
+    smp.x = EulerStateFromQuaternionState(s.head<13>());
+    smp.q_NB = s.segment<4>(6);
+    smp.u_actual = s.tail<5>();
+    smp.u_cmd = cmd_;
+    smp.wind_N = rhs_.wind.At(t);
+    for (auto& [name, w] : model_.ComponentWrenches(smp.x, smp.u_actual, rhs_.ActuatorRate(s), smp.wind_N))
+      smp.wrenches.push_back(w);
+    result_.samples.push_back(std::move(smp));
+  }
+
+  const Model<double>& model_;
+  CommandSource& commands_;
+  const SimulationOptions& opt_;
+  Rhs rhs_;
+  Rk4 rk4_;
+  double dopri_dt_ = 1e-3;
+  Vector5<double> cmd_ = Vector5<double>::Zero();
+  std::vector<double> out_times_;
+  std::size_t next_out_ = 0;
+  SimulationResult result_;
+};
+
+}  // namespace
+
+const char* ToString(SimStatus s) {
+  switch (s) {
+    case SimStatus::kCompleted: return "completed";
+    case SimStatus::kNanDetected: return "nan_detected";
+    case SimStatus::kGroundImpact: return "ground_impact";
+    case SimStatus::kStepSizeUnderflow: return "step_size_underflow";
+    case SimStatus::kStateLimitExceeded: return "state_limit_exceeded";
+  }
+  return "unknown";
+}
+
+void SimulationOptions::Validate() const {
+  auto positive = [](const char* field, double v) {
+    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument(fmt::format("{}: value {} must be > 0", field, v));
+  };
+  positive("duration", duration);
+  positive("input_rate", input_rate);
+  positive("output_rate", output_rate);
+  positive("integrator.dt", integrator.dt);
+  positive("integrator.rtol", integrator.rtol);
+  positive("integrator.atol", integrator.atol);
+  positive("integrator.dt_min", integrator.dt_min);
+  positive("termination.max_speed", termination.max_speed);
+  positive("termination.max_rate", termination.max_rate);
+  positive("termination.max_distance", termination.max_distance);
+  if (termination.ground_altitude && !std::isfinite(*termination.ground_altitude))
+    throw std::invalid_argument("termination.ground_altitude: must be a finite number");
+}
+
+SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,
+                          const WindField& wind, const SimulationOptions& options) {
+  options.Validate();
+  if (!init.x0.allFinite()) throw std::invalid_argument("initial state: all 12 values must be finite");
+  if (std::abs(std::cos(init.x0[7])) < 1e-12)
+    throw std::invalid_argument("initial state: theta = ±90 deg is not representable in Z-Y-X Euler angles");
+  return Runner(model, commands, wind, options).Run(init);
+}
+
+}  // namespace tiltrotor

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE TILTROTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(tiltrotor_tests ${TILTROTOR_TEST_SOURCES})
+target_link_libraries(tiltrotor_tests PRIVATE tiltrotor tiltrotor_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(tiltrotor_tests PRIVATE
+  TILTROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TILTROTOR_CLI="$<TARGET_FILE:tiltrotor_cli>")
+gtest_discover_tests(tiltrotor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# find_package(tiltrotor) works for a downstream project against the installed package.
+add_test(NAME InstallConsumer.FindPackageBuildsAndRuns
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(InstallConsumer.FindPackageBuildsAndRuns PROPERTIES TIMEOUT 600)

@@ -1,0 +1,7 @@
+# A downstream project that uses an installed tiltrotor through find_package.
+cmake_minimum_required(VERSION 3.25)
+project(tiltrotor_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(tiltrotor 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE tiltrotor::tiltrotor)

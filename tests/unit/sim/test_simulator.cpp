@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Integrator convergence, actuator responses in simulation, termination statuses, ZOH and output grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "../test_support.hpp"
+#include "tiltrotor/analysis/trim.hpp"
+
+namespace tiltrotor {
+namespace {
+
+using test::SpecVehicle;
+
+/// A nonlinear manoeuvre: from hover trim, left rotor +2 %, left tilt +0.1 rad, body rates set.
+struct Manoeuvre {
+  Model<double> model{SpecVehicle(), {}};
+  InitialConditions init;
+  Vector5<double> u;
+  Manoeuvre() {
+    const HoverTrim trim = SolveHoverTrim(model);
+    u = trim.u;
+    u[0] *= 1.02;
+    u[3] += 0.1;
+    init.x0 = trim.x;
+    init.x0.tail<3>() << 0.3, -0.2, 0.5;
+  }
+  Vector12<double> Run(SimulationOptions o) const {
+    InputSchedule in = InputSchedule::Constant(u);
+    const SimulationResult r = Simulate(model, init, in, WindField(), o);
+    EXPECT_EQ(r.status, SimStatus::kCompleted) << r.reason;
+    return r.final_state;
+  }
+};
+
+SimulationOptions Rk4(double dt) {
+  SimulationOptions o = test::TightOptions(1.0, 10);
+  o.integrator.type = IntegratorType::kRk4;
+  o.integrator.dt = dt;
+  return o;
+}
+
+TEST(SimulatorRk4, FourthOrderConvergence) {
+  const Manoeuvre m;
+  const Vector12<double> ref = m.Run(test::TightOptions(1.0, 10));
+  const double e1 = (m.Run(Rk4(0.02)) - ref).norm(), e2 = (m.Run(Rk4(0.01)) - ref).norm();
+  const double order = std::log2(e1 / e2);
+  EXPECT_GT(order, 3.7) << e1 << " " << e2;
+  EXPECT_LT(order, 4.3) << e1 << " " << e2;
+}
+
+TEST(SimulatorDopri, ErrorFollowsTolerance) {
+  const Manoeuvre m;
+  const Vector12<double> ref = m.Run(test::TightOptions(1.0, 10));
+  double previous = std::numeric_limits<double>::infinity();
+  for (double tol : {1e-5, 1e-7, 1e-9}) {
+    SimulationOptions o = test::TightOptions(1.0, 10);
+    o.integrator.rtol = o.integrator.atol = tol;
+    const double err = (m.Run(o) - ref).lpNorm<Eigen::Infinity>();
+    // Global error of a local-error-controlled method: within a modest factor of tol × |x| (|x| ≲ 10).
+    EXPECT_LT(err, 100 * tol) << "tol " << tol;
+    EXPECT_LT(err, previous / 10) << "tol " << tol;  // 100× tighter tolerance → well over 10× smaller error
+    previous = err;
+  }
+}
+
+TEST(SimulatorDopri, ZohRateDoesNotChangeConstantInputRun) {
+  const Manoeuvre m;
+  SimulationOptions a = test::TightOptions(1.0, 10), b = a;
+  b.input_rate = 500;  // 500 restarts instead of 10
+  EXPECT_LE((m.Run(a) - m.Run(b)).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+/// Actuators only: all forces off so the airframe stays at rest.
+Model<double> ActuatorTestModel() {
+  VehicleParams v = SpecVehicle();
+  for (std::string_view n : ComponentNames()) ComponentSwitch(v.components, n) = false;
+  return Model<double>(v, {});
+}
+
+TEST(SimulatorActuators, MotorFirstOrderLagUpAndDown) {
+  const Model<double> m = ActuatorTestModel();
+  const VehicleParams& v = m.vehicle();
+  InitialConditions init;
+  init.actuators = (Vector5<double>() << 500, 500, 500, 0, 0).finished();
+  InputSchedule in = InputSchedule::Constant((Vector5<double>() << 600, 400, 500, 0, 0).finished());
+  SimulationOptions o = Rk4(1e-4);
+  o.ideal_actuators = false;
+  o.duration = 0.1;
+  o.output_rate = 1000;
+  const SimulationResult r = Simulate(m, init, in, WindField(), o);
+  ASSERT_EQ(r.status, SimStatus::kCompleted) << r.reason;
+  for (const Sample& s : r.samples) {
+    EXPECT_NEAR(s.u_actual[0], 600 - 100 * std::exp(-s.t / v.rotors[0].tau_up), 1e-7) << s.t;
+    EXPECT_NEAR(s.u_actual[1], 400 + 100 * std::exp(-s.t / v.rotors[1].tau_down), 1e-7) << s.t;
+    EXPECT_DOUBLE_EQ(s.u_actual[2], 500);
+  }
+}
+
+TEST(SimulatorActuators, ServoRateLimitThenLagAndRange) {
+  const Model<double> m = ActuatorTestModel();
+  const TiltServoParams& sv = m.vehicle().tilt;
+  InitialConditions init;
+  init.actuators = Vector5<double>::Zero();
+  InputSchedule in = InputSchedule::Constant((Vector5<double>() << 0, 0, 0, 1.0, 3.0).finished());
+  SimulationOptions o = Rk4(1e-4);
+  o.ideal_actuators = false;
+  o.duration = 1.5;
+  o.output_rate = 1000;
+  const SimulationResult r = Simulate(m, init, in, WindField(), o);
+  ASSERT_EQ(r.status, SimStatus::kCompleted) << r.reason;
+  // Rate-limited ramp while (1 − δ)/τ > δ̇_max, i.e. until δ = 1 − τ δ̇_max; then the exponential lag.
+  const double delta_switch = 1.0 - sv.tau * sv.rate_max, t_switch = delta_switch / sv.rate_max;
+  for (const Sample& s : r.samples) {
+    const double expected = s.t <= t_switch ? sv.rate_max * s.t
+                                            : 1.0 - (1.0 - delta_switch) * std::exp(-(s.t - t_switch) / sv.tau);
+    EXPECT_NEAR(s.u_actual[3], expected, 2e-4) << s.t;  // RK4 on a rate kink: O(dt) at the switch
+    EXPECT_LE(s.u_actual[4], sv.delta_max + 1e-12);      // a 3 rad command is clamped to the range
+  }
+  EXPECT_NEAR(r.samples.back().u_actual[4], sv.delta_max, 1e-4);
+  EXPECT_DOUBLE_EQ(r.samples.back().u_cmd[4], 3.0);  // the log keeps the command as given
+}
+
+TEST(SimulatorTermination, GroundImpactNanAndLimits) {
+  const Model<double> m(SpecVehicle(), {});
+  InitialConditions init;
+  init.x0[2] = -10;
+  InputSchedule off = InputSchedule::Constant(Vector5<double>::Zero());
+  SimulationOptions o = Rk4(1e-3);
+  o.duration = 3;
+  o.input_rate = 100;
+  o.termination.ground_altitude = 0.0;
+  SimulationResult r = Simulate(m, init, off, WindField(), o);
+  EXPECT_EQ(r.status, SimStatus::kGroundImpact);
+  EXPECT_NEAR(r.t_final, std::sqrt(2 * 10 / 9.80665), 1e-3);  // within one step of the crossing
+  EXPECT_NE(r.reason.find("ground impact"), std::string::npos);
+  EXPECT_NEAR(r.samples.back().t, r.t_final, 1e-12);  // data up to the end
+
+  o.termination.ground_altitude.reset();
+  o.termination.max_speed = 5;
+  r = Simulate(m, init, off, WindField(), o);
+  EXPECT_EQ(r.status, SimStatus::kStateLimitExceeded);
+  EXPECT_NEAR(r.t_final, 5 / 9.80665, 1e-3);
+
+  struct NanAfterHalfSecond final : CommandSource {
+    Vector5<double> Command(double t, const Vector12<double>&) override {
+      return Vector5<double>::Constant(t < 0.5 ? 0.0 : std::nan(""));
+    }
+  } nan_source;
+  o.termination.max_speed = 500;
+  r = Simulate(m, init, nan_source, WindField(), o);
+  EXPECT_EQ(r.status, SimStatus::kNanDetected);
+  EXPECT_NEAR(r.t_final, 0.5, 1.5e-3);
+  EXPECT_TRUE(r.samples.back().x.allFinite());  // the last written sample is the last finite one
+}
+
+TEST(SimulatorTermination, StepSizeUnderflow) {
+  const Manoeuvre m;
+  SimulationOptions o = test::TightOptions(1.0, 10);
+  o.integrator.dt_min = 0.05;  // the manoeuvre needs far smaller steps at rtol 1e-12
+  InputSchedule in = InputSchedule::Constant(m.u);
+  const SimulationResult r = Simulate(m.model, m.init, in, WindField(), o);
+  EXPECT_EQ(r.status, SimStatus::kStepSizeUnderflow);
+  EXPECT_NE(r.reason.find("dt_min"), std::string::npos);
+}
+
+TEST(SimulatorOutput, SampleGridAndCommandHold) {
+  const Model<double> m = ActuatorTestModel();
+  std::array<std::vector<ScheduleTerm>, 5> ch;
+  ScheduleTerm ramp;
+  ramp.type = ScheduleTerm::Type::kRamp;
+  ramp.t_start = 0;
+  ramp.t_end = 1;
+  ramp.from = 0;
+  ramp.to = 100;
+  ch[0].push_back(ramp);
+  InputSchedule in(ch);
+  SimulationOptions o = Rk4(1e-3);
+  o.duration = 1.0;
+  o.input_rate = 4;  // command updates at 0, 0.25, 0.5, 0.75
+  o.output_rate = 20;
+  o.ideal_actuators = true;
+  const SimulationResult r = Simulate(m, {}, in, WindField(), o);
+  ASSERT_EQ(r.samples.size(), 21u);
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const Sample& s = r.samples[k];
+    EXPECT_NEAR(s.t, 0.05 * static_cast<double>(k), 1e-12);
+    const double held = 100 * std::min(std::floor(s.t * 4 + 1e-9), 3.0) / 4;  // ZOH of the ramp
+    EXPECT_NEAR(s.u_cmd[0], held, 1e-9) << s.t;
+    EXPECT_NEAR(s.u_actual[0], held, 1e-9) << s.t;
+  }
+  EXPECT_EQ(r.steps, 1000);
+}
+
+TEST(SimulatorOptions, RejectsBadValues) {
+  SimulationOptions o;
+  o.duration = -1;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = SimulationOptions{};
+  o.integrator.dt = 0;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = SimulationOptions{};
+  o.output_rate = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tiltrotor

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Shared fixtures of the test suite: the MODEL_SPEC §2 example vehicle and a tight simulator.
+#include <string>
+
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/model/model.hpp"
+#include "tiltrotor/sim/simulator.hpp"
+
+namespace tiltrotor::test {
+
+inline std::string SourcePath(const std::string& rel) { return std::string(TILTROTOR_SOURCE_DIR) + "/" + rel; }
+
+/// The spec-example vehicle with its aero block switched off (MODEL_SPEC §11: "aero off unless stated").
+inline VehicleParams SpecVehicle() {
+  VehicleParams v = LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml"));
+  v.components.aero_drag = false;
+  return v;
+}
+
+/// "Sim" of MODEL_SPEC §11: DOPRI 5(4) with rtol = atol = 1e-12 (≤ 1e-10), ideal actuators.
+inline SimulationOptions TightOptions(double duration, double output_rate = 100) {
+  SimulationOptions o;
+  o.duration = duration;
+  o.input_rate = 10;  // constant inputs: the update rate only restarts the integrator
+  o.output_rate = output_rate;
+  o.ideal_actuators = true;
+  o.integrator.type = IntegratorType::kDopri5;
+  o.integrator.rtol = 1e-12;
+  o.integrator.atol = 1e-12;
+  return o;
+}
+
+/// Simulate a constant input from x0 with TightOptions.
+inline SimulationResult SimulateConstant(const Model<double>& model, const Vector12<double>& x0,
+                                         const Vector5<double>& u, double duration, double output_rate = 100) {
+  InputSchedule in = InputSchedule::Constant(u);
+  InitialConditions init;
+  init.x0 = x0;
+  return Simulate(model, init, in, WindField(), TightOptions(duration, output_rate));
+}
+
+}  // namespace tiltrotor::test
