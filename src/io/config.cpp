@@ -33,23 +33,24 @@ std::string FormatWhat(const std::string& file, int line, int column, const std:
 
 /// Read the given spelling of an optional number into `*out` (SI), recording it under `field` (the
 /// ParameterError field name). Returns the value read, if any.
-std::optional<YamlValue> ReadNumber(const YamlMap& map, std::span<const UnitKey> spellings, const NumberSpec& spec,
-                                    double* out, FieldLocations* locations = nullptr, const std::string& field = {}) {
+std::optional<YamlValue> ReadNumber(const YamlMap& map, std::span<const UnitKey> spellings,
+                                    const NumberSpec& spec, double* out, FieldLocations* locations = nullptr,
+                                    const std::string& field = {}) {
   const auto given = map.FindOneOf(spellings);
   if (!given) return std::nullopt;
-  const auto& [value, to_si] = *given;
-  std::string_view unit;
-  for (const UnitKey& s : spellings)
-    if (value.path() == map.self().ChildPath(s.key)) unit = s.unit;
-  *out = value.Number(unit.empty() ? spec : NumberSpec{spec.sign, fmt::format("{} in {}", spec.expected, unit)}) *
-         to_si;
+  const auto& [value, spelling] = *given;
+  *out = value.Number(spelling.unit.empty()
+                          ? spec
+                          : NumberSpec{spec.sign, fmt::format("{} in {}", spec.expected, spelling.unit)}) *
+         spelling.to_si;
   if (locations) locations->Add(field, value);
   return value;
 }
 
 /// The single-spelling form.
-std::optional<YamlValue> ReadNumber(const YamlMap& map, std::string_view key, const NumberSpec& spec, double* out,
-                                    FieldLocations* locations = nullptr, const std::string& field = {}) {
+std::optional<YamlValue> ReadNumber(const YamlMap& map, std::string_view key, const NumberSpec& spec,
+                                    double* out, FieldLocations* locations = nullptr,
+                                    const std::string& field = {}) {
   const UnitKey spelling[] = {{key, 1.0, {}}};
   return ReadNumber(map, spelling, spec, out, locations, field);
 }
@@ -80,18 +81,20 @@ void ReadVector3(const YamlMap& map, std::string_view key, const NumberSpec& spe
 
 // ---- vehicle schema ----------------------------------------------------------------------------------
 
-constexpr std::string_view kVehicleKeys[] = {"name", "description", "mass_kg", "inertia_kg_m2",
-                                             "rotors", "tilt", "aero", "components"};
+constexpr std::string_view kVehicleKeys[] = {"name",   "description", "mass_kg", "inertia_kg_m2",
+                                             "rotors", "tilt",        "aero",    "components"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 constexpr std::string_view kRotorSetKeys[] = {"left", "right", "back"};  // kRotorNames order
-constexpr std::string_view kRotorKeys[] = {"position_m",      "kT_N_s2",         "kQ_N_m_s2",     "spin",
-                                           "inertia_kg_m2",   "omega_min_rad_s", "omega_min_rpm", "omega_max_rad_s",
-                                           "omega_max_rpm",   "tau_up_s",        "tau_down_s",    "k_drag_N_s_m"};
-constexpr UnitKey kOmegaMin[] = {{"omega_min_rad_s", 1.0, "rad/s"}, {"omega_min_rpm", kRpmToRadPerSecond, "rpm"}};
-constexpr UnitKey kOmegaMax[] = {{"omega_max_rad_s", 1.0, "rad/s"}, {"omega_max_rpm", kRpmToRadPerSecond, "rpm"}};
+constexpr std::string_view kRotorKeys[] = {
+    "position_m",    "kT_N_s2",         "kQ_N_m_s2",     "spin",     "inertia_kg_m2", "omega_min_rad_s",
+    "omega_min_rpm", "omega_max_rad_s", "omega_max_rpm", "tau_up_s", "tau_down_s",    "k_drag_N_s_m"};
+constexpr UnitKey kOmegaMin[] = {{"omega_min_rad_s", 1.0, "rad/s"},
+                                 {"omega_min_rpm", kRpmToRadPerSecond, "rpm"}};
+constexpr UnitKey kOmegaMax[] = {{"omega_max_rad_s", 1.0, "rad/s"},
+                                 {"omega_max_rpm", kRpmToRadPerSecond, "rpm"}};
 constexpr std::string_view kSpinNames[] = {"ccw", "cw"};  // sigma = +1, -1
-constexpr std::string_view kTiltKeys[] = {"min", "min_deg", "max", "max_deg", "tau_s", "rate_max_rad_s",
-                                          "rate_max_deg_s"};
+constexpr std::string_view kTiltKeys[] = {"min",   "min_deg",        "max",           "max_deg",
+                                          "tau_s", "rate_max_rad_s", "rate_max_deg_s"};
 constexpr UnitKey kTiltMin[] = {{"min", 1.0, "rad"}, {"min_deg", kDegToRad, "deg"}};
 constexpr UnitKey kTiltMax[] = {{"max", 1.0, "rad"}, {"max_deg", kDegToRad, "deg"}};
 constexpr UnitKey kTiltRate[] = {{"rate_max_rad_s", 1.0, "rad/s"}, {"rate_max_deg_s", kDegToRad, "deg/s"}};
@@ -119,26 +122,29 @@ RotorParams ReadRotor(const YamlValue& value, const std::string& field, FieldLoc
   const std::string p = field + ".";
   RotorParams r;
   const YamlValue position = m.Require("position_m", "the hub position [x, y, z] in m");
-  r.position_B = position.Vector3({Sign::kAny, "a hub position: a list of 3 numbers [x, y, z] in m (body FRD)"});
+  r.position_B =
+      position.Vector3({Sign::kAny, "a hub position: a list of 3 numbers [x, y, z] in m (body FRD)"});
   locations->Add(p + "position", position);
-  r.k_T = RequireNumber(m, "kT_N_s2", {Sign::kNonNegative, "a thrust coefficient >= 0 N s^2"}, locations, p + "k_T");
-  ReadNumber(m, "kQ_N_m_s2", {Sign::kNonNegative, "a drag-torque coefficient >= 0 N m s^2"}, &r.k_Q, locations,
-             p + "k_Q");
+  r.k_T = RequireNumber(m, "kT_N_s2", {Sign::kNonNegative, "a thrust coefficient >= 0 N s^2"}, locations,
+                        p + "k_T");
+  ReadNumber(m, "kQ_N_m_s2", {Sign::kNonNegative, "a drag-torque coefficient >= 0 N m s^2"}, &r.k_Q,
+             locations, p + "k_Q");
   const YamlValue spin = m.Require("spin", "the spin sense ccw or cw (seen from above)");
   r.sigma = spin.Choice(kSpinNames, "spin sense (seen from above with the thrust axis up)") == 0 ? +1 : -1;
   locations->Add(p + "spin", spin);
-  ReadNumber(m, "inertia_kg_m2", {Sign::kNonNegative, "a rotor polar inertia >= 0 kg m^2"}, &r.inertia, locations,
-             p + "inertia");
+  ReadNumber(m, "inertia_kg_m2", {Sign::kNonNegative, "a rotor polar inertia >= 0 kg m^2"}, &r.inertia,
+             locations, p + "inertia");
   const auto min = ReadNumber(m, kOmegaMin, {Sign::kNonNegative, "a minimum rotor speed >= 0"}, &r.omega_min,
                               locations, p + "omega_min");
-  const auto max = ReadNumber(m, kOmegaMax, {Sign::kPositive, "a maximum rotor speed > 0"}, &r.omega_max, locations,
-                              p + "omega_max");
+  const auto max = ReadNumber(m, kOmegaMax, {Sign::kPositive, "a maximum rotor speed > 0"}, &r.omega_max,
+                              locations, p + "omega_max");
   if (!min && max) locations->Add(p + "omega_min", *max);  // omega_min >= omega_max: blame the limit given
-  ReadNumber(m, "tau_up_s", {Sign::kPositive, "a spin-up time constant > 0 s"}, &r.tau_up, locations, p + "tau_up");
+  ReadNumber(m, "tau_up_s", {Sign::kPositive, "a spin-up time constant > 0 s"}, &r.tau_up, locations,
+             p + "tau_up");
   ReadNumber(m, "tau_down_s", {Sign::kPositive, "a spin-down time constant > 0 s"}, &r.tau_down, locations,
              p + "tau_down");
-  ReadNumber(m, "k_drag_N_s_m", {Sign::kNonNegative, "an H-force coefficient >= 0 N s/m"}, &r.k_drag, locations,
-             p + "k_drag");
+  ReadNumber(m, "k_drag_N_s_m", {Sign::kNonNegative, "an H-force coefficient >= 0 N s/m"}, &r.k_drag,
+             locations, p + "k_drag");
   return r;
 }
 
@@ -146,11 +152,14 @@ TiltServoParams ReadTilt(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(kTiltKeys);
   locations->Add("tilt", value);
   TiltServoParams t;
-  const auto min = ReadNumber(m, kTiltMin, {Sign::kAny, "a tilt limit"}, &t.delta_min, locations, "tilt.delta_min");
-  const auto max = ReadNumber(m, kTiltMax, {Sign::kAny, "a tilt limit"}, &t.delta_max, locations, "tilt.delta_max");
+  const auto min =
+      ReadNumber(m, kTiltMin, {Sign::kAny, "a tilt limit"}, &t.delta_min, locations, "tilt.delta_min");
+  const auto max =
+      ReadNumber(m, kTiltMax, {Sign::kAny, "a tilt limit"}, &t.delta_max, locations, "tilt.delta_max");
   if (!min && max) locations->Add("tilt.delta_min", *max);  // reversed limits: blame the limit given
   ReadNumber(m, "tau_s", {Sign::kPositive, "a servo time constant > 0 s"}, &t.tau, locations, "tilt.tau");
-  ReadNumber(m, kTiltRate, {Sign::kPositive, "a tilt rate limit > 0"}, &t.rate_max, locations, "tilt.rate_max");
+  ReadNumber(m, kTiltRate, {Sign::kPositive, "a tilt rate limit > 0"}, &t.rate_max, locations,
+             "tilt.rate_max");
   return t;
 }
 
@@ -164,10 +173,11 @@ AeroParams ReadAero(const YamlValue& value, FieldLocations* locations) {
               "aero.cd");
   ReadVector3(m, "wetted_area_m2", {Sign::kNonNegative, "a list of 3 wetted areas >= 0 m^2 (x, y, z)"},
               &a.wetted_area, locations, "aero.wetted_area");
-  ReadNumber(m, "reference_length_m", {Sign::kPositive, "a reference length > 0 m"}, &a.reference_length, locations,
-             "aero.reference_length");
-  ReadVector3(m, "center_of_pressure_m", {Sign::kAny, "a point: a list of 3 numbers [x, y, z] in m (body FRD)"},
-              &a.center_of_pressure_B, locations, "aero.center_of_pressure");
+  ReadNumber(m, "reference_length_m", {Sign::kPositive, "a reference length > 0 m"}, &a.reference_length,
+             locations, "aero.reference_length");
+  ReadVector3(m, "center_of_pressure_m",
+              {Sign::kAny, "a point: a list of 3 numbers [x, y, z] in m (body FRD)"}, &a.center_of_pressure_B,
+              locations, "aero.center_of_pressure");
   return a;
 }
 
@@ -189,15 +199,17 @@ VehicleParams ParseVehicle(const YamlValue& value) {
   if (const auto name = m.Find("name")) v.name = name->String("a vehicle name");
   if (const auto d = m.Find("description")) d->String("a description (text)");
   v.mass = RequireNumber(m, "mass_kg", {Sign::kPositive, "a mass > 0 kg"}, &locations, "mass");
-  const YamlValue inertia = m.Require("inertia_kg_m2", "the inertia mapping {xx, yy, zz, xy, xz, yz} in kg m^2");
+  const YamlValue inertia =
+      m.Require("inertia_kg_m2", "the inertia mapping {xx, yy, zz, xy, xz, yz} in kg m^2");
   v.inertia = ReadInertia(inertia);
   locations.Add("inertia", inertia);
   const YamlValue rotors = m.Require("rotors", "the rotor mappings left, right and back");
   const YamlMap rm = rotors.Map(kRotorSetKeys);
   locations.Add("rotors", rotors);
   for (int i = 0; i < 3; ++i)
-    v.rotors[i] = ReadRotor(rm.Require(kRotorSetKeys[i], fmt::format("the {} rotor's mapping", kRotorSetKeys[i])),
-                            fmt::format("rotors.{}", kRotorNames[i]), &locations);
+    v.rotors[i] =
+        ReadRotor(rm.Require(kRotorSetKeys[i], fmt::format("the {} rotor's mapping", kRotorSetKeys[i])),
+                  fmt::format("rotors.{}", kRotorNames[i]), &locations);
   if (const auto tilt = m.Find("tilt")) v.tilt = ReadTilt(*tilt, &locations);
   if (const auto aero = m.Find("aero")) v.aero = ReadAero(*aero, &locations);
   if (const auto c = m.Find("components")) v.components = ReadComponents(*c);
@@ -216,20 +228,20 @@ VehicleParams LoadVehicleFile(const std::filesystem::path& file, std::string not
 
 // ---- scenario schema ---------------------------------------------------------------------------------
 
-constexpr std::string_view kScenarioKeys[] = {"name",          "description",       "vehicle", "duration_s",
-                                              "environment",   "wind",              "initial_state",
-                                              "initial_actuators", "inputs",        "actuators",
-                                              "integrator",    "output",            "termination"};
+constexpr std::string_view kScenarioKeys[] = {
+    "name",       "description",   "vehicle",           "duration_s", "environment",
+    "wind",       "initial_state", "initial_actuators", "inputs",     "actuators",
+    "integrator", "output",        "termination"};
 constexpr std::string_view kEnvironmentKeys[] = {"gravity_m_s2", "origin_altitude_m"};
 constexpr std::string_view kWindKeys[] = {"constant_m_s", "gusts", "turbulence"};
 constexpr std::string_view kGustKeys[] = {"t_start_s", "duration_s", "amplitude_m_s"};
-constexpr std::string_view kTurbulenceKeys[] = {"intensity",    "altitude_m",     "sigma_m_s", "scale_length_m",
-                                                "airspeed_m_s", "sample_rate_hz", "seed"};
+constexpr std::string_view kTurbulenceKeys[] = {
+    "intensity", "altitude_m", "sigma_m_s", "scale_length_m", "airspeed_m_s", "sample_rate_hz", "seed"};
 constexpr std::string_view kIntensityNames[] = {"light", "moderate", "severe"};
 constexpr double kIntensityW20[] = {7.7, 15.4, 23.1};  // wind speed at 20 ft [m/s] (MIL-F-8785C)
-constexpr std::string_view kInitialStateKeys[] = {"x",     "y",       "z",   "u",       "v",   "w",       "phi",
-                                                  "phi_deg", "theta", "theta_deg", "psi", "psi_deg", "p",
-                                                  "p_deg_s", "q",     "q_deg_s",   "r",   "r_deg_s"};
+constexpr std::string_view kInitialStateKeys[] = {"x",   "y",       "z",     "u",         "v",   "w",
+                                                  "phi", "phi_deg", "theta", "theta_deg", "psi", "psi_deg",
+                                                  "p",   "p_deg_s", "q",     "q_deg_s",   "r",   "r_deg_s"};
 constexpr UnitKey kStateX[] = {{"x", 1.0, {}}};
 constexpr UnitKey kStateY[] = {{"y", 1.0, {}}};
 constexpr UnitKey kStateZ[] = {{"z", 1.0, {}}};
@@ -247,14 +259,18 @@ struct StateKey {
   std::span<const UnitKey> spellings;
   std::string_view expected;
 };
-constexpr StateKey kStates[12] = {
-    {kStateX, "a north position in m"},       {kStateY, "an east position in m"},
-    {kStateZ, "a down position in m (altitude above the origin is -z)"},
-    {kStateU, "a body x velocity in m/s"},    {kStateV, "a body y velocity in m/s"},
-    {kStateW, "a body z velocity in m/s"},    {kStatePhi, "a roll angle"},
-    {kStateTheta, "a pitch angle strictly between -90 and 90 deg"},
-    {kStatePsi, "a yaw angle"},               {kStateP, "a body roll rate"},
-    {kStateQ, "a body pitch rate"},           {kStateR, "a body yaw rate"}};
+constexpr StateKey kStates[12] = {{kStateX, "a north position in m"},
+                                  {kStateY, "an east position in m"},
+                                  {kStateZ, "a down position in m (altitude above the origin is -z)"},
+                                  {kStateU, "a body x velocity in m/s"},
+                                  {kStateV, "a body y velocity in m/s"},
+                                  {kStateW, "a body z velocity in m/s"},
+                                  {kStatePhi, "a roll angle"},
+                                  {kStateTheta, "a pitch angle strictly between -90 and 90 deg"},
+                                  {kStatePsi, "a yaw angle"},
+                                  {kStateP, "a body roll rate"},
+                                  {kStateQ, "a body pitch rate"},
+                                  {kStateR, "a body yaw rate"}};
 
 constexpr std::string_view kTerminationKeys[] = {"ground_altitude_m", "max_speed_m_s", "max_rate_rad_s",
                                                  "max_rate_deg_s", "max_distance_m"};
@@ -270,13 +286,14 @@ constexpr UnitKey kChannelOmegaR[] = {{"omega_r", 1.0, "rad/s"}, {"omega_r_rpm",
 constexpr UnitKey kChannelOmegaB[] = {{"omega_b", 1.0, "rad/s"}, {"omega_b_rpm", kRpmToRadPerSecond, "rpm"}};
 constexpr UnitKey kChannelDeltaL[] = {{"delta_l", 1.0, "rad"}, {"delta_l_deg", kDegToRad, "deg"}};
 constexpr UnitKey kChannelDeltaR[] = {{"delta_r", 1.0, "rad"}, {"delta_r_deg", kDegToRad, "deg"}};
-constexpr std::span<const UnitKey> kChannels[5] = {kChannelOmegaL, kChannelOmegaR, kChannelOmegaB, kChannelDeltaL,
-                                                   kChannelDeltaR};
-constexpr std::string_view kChannelKeys[] = {"omega_l", "omega_l_rpm", "omega_r", "omega_r_rpm", "omega_b",
-                                             "omega_b_rpm", "delta_l", "delta_l_deg", "delta_r", "delta_r_deg"};
-constexpr std::string_view kInputsKeys[] = {"rate_hz", "omega_l", "omega_l_rpm", "omega_r", "omega_r_rpm",
-                                            "omega_b", "omega_b_rpm", "delta_l", "delta_l_deg", "delta_r",
-                                            "delta_r_deg"};
+constexpr std::span<const UnitKey> kChannels[5] = {kChannelOmegaL, kChannelOmegaR, kChannelOmegaB,
+                                                   kChannelDeltaL, kChannelDeltaR};
+constexpr std::string_view kChannelKeys[] = {"omega_l", "omega_l_rpm", "omega_r", "omega_r_rpm",
+                                             "omega_b", "omega_b_rpm", "delta_l", "delta_l_deg",
+                                             "delta_r", "delta_r_deg"};
+constexpr std::string_view kInputsKeys[] = {"rate_hz",     "omega_l", "omega_l_rpm", "omega_r",
+                                            "omega_r_rpm", "omega_b", "omega_b_rpm", "delta_l",
+                                            "delta_l_deg", "delta_r", "delta_r_deg"};
 
 /// Schedule term types and the keys of each (the `type:` is read first to pick the key list).
 constexpr std::string_view kTermTypes[] = {"constant", "trim", "step", "ramp", "table", "sine"};
@@ -286,7 +303,7 @@ constexpr std::string_view kStepTermKeys[] = {"type", "t_s", "value"};
 constexpr std::string_view kRampTermKeys[] = {"type", "t_start_s", "t_end_s", "from", "to"};
 constexpr std::string_view kTableTermKeys[] = {"type", "t_s", "value"};
 constexpr std::string_view kSineTermKeys[] = {"type", "amplitude", "frequency_hz", "phase", "phase_deg"};
-constexpr std::span<const std::string_view> kTermKeys[] = {kConstantTermKeys, kTrimTermKeys, kStepTermKeys,
+constexpr std::span<const std::string_view> kTermKeys[] = {kConstantTermKeys, kTrimTermKeys,  kStepTermKeys,
                                                            kRampTermKeys,     kTableTermKeys, kSineTermKeys};
 constexpr UnitKey kSinePhase[] = {{"phase", 1.0, "rad"}, {"phase_deg", kDegToRad, "deg"}};
 
@@ -301,9 +318,10 @@ class TrimResolver {
       try {
         trim_ = SolveHoverTrim(Model<double>(vehicle_, env_), x0_[8], x0_.head<3>());
       } catch (const std::exception& e) {  // TrimError (or ParameterError from the model)
-        throw term.Error(fmt::format("value {} cannot be resolved: no level hover trim at psi = {:g} deg for "
-                                     "this vehicle: {}",
-                                     term.Text(), x0_[8] / kDegToRad, e.what()));
+        throw term.Error(
+            fmt::format("value {} cannot be resolved: no level hover trim at psi = {:g} deg for "
+                        "this vehicle: {}",
+                        term.Text(), x0_[8] / kDegToRad, e.what()));
       }
     }
     return trim_->u[channel];
@@ -322,18 +340,21 @@ ScheduleTerm ReadTerm(const YamlValue& value, int channel, const UnitKey& unit, 
   const NumberSpec any{Sign::kAny, fmt::format("a number in {}", unit.unit)};
   ScheduleTerm term;
   if (value.IsScalar()) {
-    term.value = value.Number({Sign::kAny, fmt::format("a number in {}, a term mapping {{type: ...}} or a list of "
-                                                       "terms", unit.unit)}) *
-                 unit.to_si;
+    term.value =
+        value.Number({Sign::kAny, fmt::format("a number in {}, a term mapping {{type: ...}} or a list of "
+                                              "terms",
+                                              unit.unit)}) *
+        unit.to_si;
     return term;
   }
   if (!value.IsMap())
     value.FailType("a term", fmt::format("a number in {} or a term mapping {{type: ...}}", unit.unit));
   const auto type_value = value.Peek("type");
   if (!type_value)
-    throw value.ErrorAbout(value.ChildPath("type"),
-                           fmt::format("required key 'type' is missing (in the term that starts here): expected "
-                                       "one of constant, trim, step, ramp, table, sine"));
+    throw value.ErrorAbout(
+        value.ChildPath("type"),
+        fmt::format("required key 'type' is missing (in the term that starts here): expected "
+                    "one of constant, trim, step, ramp, table, sine"));
   const std::size_t type = type_value->Choice(kTermTypes, "term type");
   const YamlMap m = value.Map(kTermKeys[type]);
   switch (type) {
@@ -367,9 +388,10 @@ ScheduleTerm ReadTerm(const YamlValue& value, int channel, const UnitKey& unit, 
       const std::vector<YamlValue> times = t.Items("a list");
       for (std::size_t k = 1; k < term.table_t.size(); ++k)
         if (!(term.table_t[k] > term.table_t[k - 1]))
-          throw times[k].Error(fmt::format("value {} is out of range: expected a time > the previous one ({:g} s); "
-                                           "table times must be strictly increasing",
-                                           times[k].Text(), term.table_t[k - 1]));
+          throw times[k].Error(
+              fmt::format("value {} is out of range: expected a time > the previous one ({:g} s); "
+                          "table times must be strictly increasing",
+                          times[k].Text(), term.table_t[k - 1]));
       const YamlValue v = m.Require("value", "a list of values, one per time");
       const std::string expected =
           fmt::format("a list of {} values in {} (one per entry of t_s)", term.table_t.size(), unit.unit);
@@ -392,21 +414,16 @@ ScheduleTerm ReadTerm(const YamlValue& value, int channel, const UnitKey& unit, 
 }
 
 /// A channel: a number, one term mapping or a list of terms (summed).
-std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, int channel, const UnitKey& unit, TrimResolver* trim) {
+std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, int channel, const UnitKey& unit,
+                                      TrimResolver* trim) {
   std::vector<ScheduleTerm> terms;
   if (value.IsSequence()) {
-    for (const YamlValue& item : value.Items("a list of terms")) terms.push_back(ReadTerm(item, channel, unit, trim));
+    for (const YamlValue& item : value.Items("a list of terms"))
+      terms.push_back(ReadTerm(item, channel, unit, trim));
   } else {
     terms.push_back(ReadTerm(value, channel, unit, trim));
   }
   return terms;
-}
-
-/// The unit spelling that `value` (a child of `map`) was given with.
-const UnitKey& SpellingOf(const YamlMap& map, std::span<const UnitKey> spellings, const YamlValue& value) {
-  for (const UnitKey& s : spellings)
-    if (value.path() == map.self().ChildPath(s.key)) return s;
-  return spellings.front();
 }
 
 InputSchedule ReadInputs(const YamlValue& value, TrimResolver* trim, double* rate) {
@@ -415,7 +432,7 @@ InputSchedule ReadInputs(const YamlValue& value, TrimResolver* trim, double* rat
   std::array<std::vector<ScheduleTerm>, 5> channels;
   for (int i = 0; i < 5; ++i)
     if (const auto given = m.FindOneOf(kChannels[i]))
-      channels[i] = ReadChannel(given->first, i, SpellingOf(m, kChannels[i], given->first), trim);
+      channels[i] = ReadChannel(given->first, i, given->second, trim);
   return InputSchedule(std::move(channels));
 }
 
@@ -431,8 +448,8 @@ std::optional<Vector5<double>> ReadInitialActuators(const YamlValue& value, cons
   const YamlMap m = value.Map(kChannelKeys);
   Vector5<double> u;
   for (int i = 0; i < 5; ++i) {
-    const auto [v, to_si] = m.RequireOneOf(kChannels[i], "the channel's actual position at t = 0");
-    const UnitKey& unit = SpellingOf(m, kChannels[i], v);
+    const auto [v, unit] = m.RequireOneOf(kChannels[i], "the channel's actual position at t = 0");
+    const double to_si = unit.to_si;
     double lo = 0, hi = 0;
     std::string what;
     if (i < 3) {
@@ -444,10 +461,11 @@ std::optional<Vector5<double>> ReadInitialActuators(const YamlValue& value, cons
       hi = vehicle.tilt.delta_max;
       what = fmt::format("a {} tilt angle", kRotorNames[i - 3]);
     }
-    const std::string expected = fmt::format("{} in [{:.6g}, {:.6g}] {} (the vehicle's limits)", what, lo / to_si,
-                                             hi / to_si, unit.unit);
+    const std::string expected = fmt::format("{} in [{:.6g}, {:.6g}] {} (the vehicle's limits)", what,
+                                             lo / to_si, hi / to_si, unit.unit);
     u[i] = v.Number({Sign::kAny, expected}) * to_si;
-    if (u[i] < lo || u[i] > hi) throw v.Error(fmt::format("value {} is out of range: expected {}", v.Text(), expected));
+    if (u[i] < lo || u[i] > hi)
+      throw v.Error(fmt::format("value {} is out of range: expected {}", v.Text(), expected));
   }
   return u;
 }
@@ -455,17 +473,19 @@ std::optional<Vector5<double>> ReadInitialActuators(const YamlValue& value, cons
 WindParams ReadWind(const YamlValue& value, double default_altitude) {
   const YamlMap m = value.Map(kWindKeys);
   WindParams w;
-  ReadVector3(m, "constant_m_s", {Sign::kAny, "a wind velocity: a list of 3 numbers [north, east, down] in m/s"},
-              &w.constant_N);
+  ReadVector3(m, "constant_m_s",
+              {Sign::kAny, "a wind velocity: a list of 3 numbers [north, east, down] in m/s"}, &w.constant_N);
   if (const auto gusts = m.Find("gusts")) {
-    for (const YamlValue& item : gusts->Items("a list of gust mappings {t_start_s, duration_s, amplitude_m_s}")) {
+    for (const YamlValue& item :
+         gusts->Items("a list of gust mappings {t_start_s, duration_s, amplitude_m_s}")) {
       const YamlMap g = item.Map(kGustKeys);
       GustParams gust;
       gust.t_start = RequireNumber(g, "t_start_s", {Sign::kAny, "a gust start time in s"});
       gust.duration = RequireNumber(g, "duration_s", {Sign::kPositive, "a gust duration > 0 s"});
       gust.amplitude_N = g.Require("amplitude_m_s", "the peak gust velocity [north, east, down] in m/s")
-                             .Vector3({Sign::kAny, "a peak gust velocity: a list of 3 numbers [north, east, down] "
-                                                   "in m/s"});
+                             .Vector3({Sign::kAny,
+                                       "a peak gust velocity: a list of 3 numbers [north, east, down] "
+                                       "in m/s"});
       w.gusts.push_back(gust);
     }
   }
@@ -477,32 +497,35 @@ WindParams ReadWind(const YamlValue& value, double default_altitude) {
     if (intensity && sigma) {
       const bool sigma_later = sigma->node().Mark().pos > intensity->node().Mark().pos;
       const YamlValue& second = sigma_later ? *sigma : *intensity;
-      throw second.Error(fmt::format("value {} conflicts with '{}' (line {}): give either 'intensity' (with "
-                                     "'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
-                                     second.Text(), (sigma_later ? *intensity : *sigma).path(),
-                                     (sigma_later ? *intensity : *sigma).node().Mark().line + 1));
+      throw second.Error(
+          fmt::format("value {} conflicts with '{}' (line {}): give either 'intensity' (with "
+                      "'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
+                      second.Text(), (sigma_later ? *intensity : *sigma).path(),
+                      (sigma_later ? *intensity : *sigma).node().Mark().line + 1));
     }
     if (intensity) {
       if (const auto s = t.Find("scale_length_m"))
-        throw s->Error(fmt::format("value {} is not allowed here: expected 'scale_length_m' only with 'sigma_m_s' "
-                                   "(with 'intensity' the scale lengths follow from the altitude)",
-                                   s->Text()));
+        throw s->Error(
+            fmt::format("value {} is not allowed here: expected 'scale_length_m' only with 'sigma_m_s' "
+                        "(with 'intensity' the scale lengths follow from the altitude)",
+                        s->Text()));
       const double w20 = kIntensityW20[intensity->Choice(kIntensityNames, "turbulence intensity")];
       double altitude = default_altitude;
       ReadNumber(t, "altitude_m", {Sign::kNonNegative, "an altitude above ground >= 0 m"}, &altitude);
       tp = LowAltitudeTurbulence(w20, std::max(altitude, 3.0));
     } else if (sigma) {
       if (const auto a = t.Find("altitude_m"))
-        throw a->Error(fmt::format("value {} is not allowed here: expected 'altitude_m' only with 'intensity'",
-                                   a->Text()));
+        throw a->Error(fmt::format(
+            "value {} is not allowed here: expected 'altitude_m' only with 'intensity'", a->Text()));
       tp.sigma = sigma->Vector3({Sign::kNonNegative, "a list of 3 RMS intensities >= 0 m/s (u, v, w)"});
       ReadVector3(t, "scale_length_m", {Sign::kPositive, "a list of 3 scale lengths > 0 m (u, v, w)"},
                   &tp.scale_length);
     } else {
-      throw turbulence->ErrorAbout(turbulence->ChildPath("intensity"),
-                                   "required key 'intensity' or 'sigma_m_s' is missing (in the mapping that starts "
-                                   "here): expected an intensity class light, moderate or severe, or explicit "
-                                   "RMS intensities sigma_m_s");
+      throw turbulence->ErrorAbout(
+          turbulence->ChildPath("intensity"),
+          "required key 'intensity' or 'sigma_m_s' is missing (in the mapping that starts "
+          "here): expected an intensity class light, moderate or severe, or explicit "
+          "RMS intensities sigma_m_s");
     }
     double airspeed = 0;
     if (ReadNumber(t, "airspeed_m_s", {Sign::kPositive, "a convection airspeed > 0 m/s"}, &airspeed))
@@ -521,9 +544,10 @@ Vector12<double> ReadInitialState(const YamlValue& value) {
     double xi = 0;
     const auto v = ReadNumber(m, kStates[i].spellings, {Sign::kAny, std::string(kStates[i].expected)}, &xi);
     if (i == 7 && v && !(std::abs(xi) < std::numbers::pi / 2))
-      throw v->Error(fmt::format("value {} is out of range: expected a pitch angle strictly between -90 and 90 deg "
-                                 "(the Z-Y-X Euler angles are singular at +-90 deg)",
-                                 v->Text()));
+      throw v->Error(
+          fmt::format("value {} is out of range: expected a pitch angle strictly between -90 and 90 deg "
+                      "(the Z-Y-X Euler angles are singular at +-90 deg)",
+                      v->Text()));
     x[i] = xi;
   }
   return x;
@@ -544,7 +568,8 @@ IntegratorOptions ReadIntegrator(const YamlValue& value) {
   const YamlMap m = value.Map(kIntegratorKeys);
   IntegratorOptions o;
   if (const auto type = m.Find("type"))
-    o.type = type->Choice(kIntegratorNames, "integrator type") == 0 ? IntegratorType::kRk4 : IntegratorType::kDopri5;
+    o.type = type->Choice(kIntegratorNames, "integrator type") == 0 ? IntegratorType::kRk4
+                                                                    : IntegratorType::kDopri5;
   ReadNumber(m, "dt_s", {Sign::kPositive, "a time step > 0 s"}, &o.dt);
   ReadNumber(m, "rtol", {Sign::kPositive, "a relative tolerance > 0"}, &o.rtol);
   ReadNumber(m, "atol", {Sign::kPositive, "an absolute tolerance > 0"}, &o.atol);
@@ -559,16 +584,18 @@ Scenario ParseScenario(const std::filesystem::path& file, const YamlValue& root)
   if (const auto name = m.Find("name")) s.name = name->String("a scenario name");
   if (const auto d = m.Find("description")) s.description = d->String("a description (text)");
 
-  const YamlValue vehicle = m.Require("vehicle", "a vehicle file path (relative to this file) or a vehicle mapping");
+  const YamlValue vehicle =
+      m.Require("vehicle", "a vehicle file path (relative to this file) or a vehicle mapping");
   if (vehicle.IsMap()) {
     s.vehicle = ParseVehicle(vehicle);
   } else {
-    const std::string text = vehicle.String("a vehicle file path (relative to this file) or a vehicle mapping");
+    const std::string text =
+        vehicle.String("a vehicle file path (relative to this file) or a vehicle mapping");
     const std::filesystem::path path = (file.parent_path() / text).lexically_normal();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-      throw vehicle.Error(fmt::format("value {} names the vehicle file '{}', which does not exist", vehicle.Text(),
-                                      path.string()));
+      throw vehicle.Error(fmt::format("value {} names the vehicle file '{}', which does not exist",
+                                      vehicle.Text(), path.string()));
     s.vehicle = LoadVehicleFile(path, "vehicle file referenced at " + vehicle.Where());
   }
 
@@ -605,7 +632,8 @@ Scenario ParseScenario(const std::filesystem::path& file, const YamlValue& root)
       s.options.ideal_actuators = ideal->Bool("true or false");
   if (const auto i = m.Find("integrator")) s.options.integrator = ReadIntegrator(*i);
   if (const auto o = m.Find("output"))
-    ReadNumber(o->Map(kOutputKeys), "rate_hz", {Sign::kPositive, "an output rate > 0 Hz"}, &s.options.output_rate);
+    ReadNumber(o->Map(kOutputKeys), "rate_hz", {Sign::kPositive, "an output rate > 0 Hz"},
+               &s.options.output_rate);
   try {
     s.options.Validate();
   } catch (const std::invalid_argument& e) {

@@ -65,7 +65,8 @@ bool IsQuoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
 
 std::string Lower(std::string_view s) {
   std::string r(s);
-  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(r.begin(), r.end(), r.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return r;
 }
 
@@ -97,8 +98,8 @@ YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note) 
   try {
     doc.root = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
-    throw ConfigError(doc.file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                      "", "malformed YAML: " + e.msg + suffix);
+    throw ConfigError(doc.file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                      e.mark.column >= 0 ? e.mark.column + 1 : 0, "", "malformed YAML: " + e.msg + suffix);
   }
   return doc;
 }
@@ -140,7 +141,9 @@ std::optional<std::string_view> Suggest(std::string_view word, std::span<const s
 YamlValue::YamlValue(const YamlDocument& doc, YAML::Node node, std::string path, YAML::Mark key_mark)
     : doc_(&doc), node_(std::move(node)), path_(std::move(path)), key_mark_(key_mark) {}
 
-YamlValue YamlValue::Root(const YamlDocument& doc) { return YamlValue(doc, doc.root, "", YAML::Mark::null_mark()); }
+YamlValue YamlValue::Root(const YamlDocument& doc) {
+  return YamlValue(doc, doc.root, "", YAML::Mark::null_mark());
+}
 
 std::string YamlValue::Text() const {
   std::string out;
@@ -175,10 +178,14 @@ void YamlValue::FailType(std::string_view kind, std::string_view expected) const
   if (IsNull() && path_.empty()) throw Error(fmt::format("the document is empty: expected {}", expected));
   if (IsNull()) throw Error(fmt::format("no value given: expected {}", expected));
   std::string actual;
-  if (IsSequence()) actual = "a list";
-  else if (IsMap()) actual = "a mapping";
-  else if (IsQuoted(node_)) actual = "a quoted string";
-  else actual = fmt::format("not {}", kind);
+  if (IsSequence())
+    actual = "a list";
+  else if (IsMap())
+    actual = "a mapping";
+  else if (IsQuoted(node_))
+    actual = "a quoted string";
+  else
+    actual = fmt::format("not {}", kind);
   throw Error(fmt::format("value {} is {}: expected {}", Text(), actual, expected));
 }
 
@@ -196,7 +203,8 @@ double YamlValue::Number(const NumberSpec& spec) const {
     throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
   if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
     throw Error(fmt::format("value {} is not a number: expected {}", s, spec.expected));
-  if (!std::isfinite(v)) throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
+  if (!std::isfinite(v))
+    throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
   const bool ok = spec.sign == Sign::kAny || (spec.sign == Sign::kPositive && v > 0) ||
                   (spec.sign == Sign::kNonNegative && v >= 0);
   if (!ok) throw Error(fmt::format("value {} is out of range: expected {}", s, spec.expected));
@@ -285,28 +293,31 @@ std::string YamlValue::ChildPath(std::string_view key) const {
 // ---- YamlMap ------------------------------------------------------------------------------------------
 
 YamlMap::YamlMap(const YamlValue& value, std::span<const std::string_view> keys) : self_(value), keys_(keys) {
-  if (!value.IsMap()) value.FailType("a mapping", fmt::format("a mapping with the keys {}", QuotedList(keys)));
+  if (!value.IsMap())
+    value.FailType("a mapping", fmt::format("a mapping with the keys {}", QuotedList(keys)));
   const YamlDocument& doc = value.document();
   for (const auto& kv : value.node()) {
     const YamlValue key(doc, kv.first, value.ChildPath(kv.first.IsScalar() ? kv.first.Scalar() : "?"),
                         kv.first.Mark());
     if (!kv.first.IsScalar())
-      throw key.Error(fmt::format("key {} is not a plain name: expected one of {}", key.Text(), QuotedList(keys)));
+      throw key.Error(
+          fmt::format("key {} is not a plain name: expected one of {}", key.Text(), QuotedList(keys)));
     const std::string& name = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), name) == keys.end())
       throw key.Error(fmt::format("unknown key '{}'{}; valid keys here: {}", name, SuggestionText(name, keys),
                                   QuotedList(keys)));
     for (const Entry& e : entries_)
       if (e.key == name)
-        throw key.Error(fmt::format("key '{}' is given twice (first at line {})", name,
-                                    e.value.node().Mark().line + 1));
-    entries_.push_back({name, YamlValue(doc, kv.second, key.path(), kv.first.Mark())});
+        throw key.Error(fmt::format("key '{}' is given twice (first at line {})", name, e.line));
+    entries_.push_back(
+        {name, kv.first.Mark().line + 1, YamlValue(doc, kv.second, key.path(), kv.first.Mark())});
   }
 }
 
 void YamlMap::CheckKnown(std::string_view key) const {
   if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
-    throw std::logic_error(fmt::format("config schema: key '{}' read but not declared at '{}'", key, self_.path()));
+    throw std::logic_error(
+        fmt::format("config schema: key '{}' read but not declared at '{}'", key, self_.path()));
 }
 
 std::optional<YamlValue> YamlMap::Find(std::string_view key) const {
@@ -318,13 +329,14 @@ std::optional<YamlValue> YamlMap::Find(std::string_view key) const {
 
 YamlValue YamlMap::Require(std::string_view key, std::string_view expected) const {
   if (auto v = Find(key)) return *v;
-  throw self_.ErrorAbout(self_.ChildPath(key),
-                         fmt::format("required key '{}' is missing (in the mapping that starts here): expected {}",
-                                     key, expected));
+  throw self_.ErrorAbout(
+      self_.ChildPath(key),
+      fmt::format("required key '{}' is missing (in the mapping that starts here): expected {}", key,
+                  expected));
 }
 
-std::optional<std::pair<YamlValue, double>> YamlMap::FindOneOf(std::span<const UnitKey> spellings) const {
-  std::optional<std::pair<YamlValue, double>> found;
+std::optional<std::pair<YamlValue, UnitKey>> YamlMap::FindOneOf(std::span<const UnitKey> spellings) const {
+  std::optional<std::pair<YamlValue, UnitKey>> found;
   for (const UnitKey& s : spellings) {
     const auto v = Find(s.key);
     if (!v) continue;
@@ -339,25 +351,29 @@ std::optional<std::pair<YamlValue, double>> YamlMap::FindOneOf(std::span<const U
                                      second.Text(), first.path(), first.Text(), first.node().Mark().line + 1,
                                      QuotedList(names)));
     }
-    found.emplace(*v, s.to_si);
+    found.emplace(*v, s);
   }
   return found;
 }
 
-std::pair<YamlValue, double> YamlMap::RequireOneOf(std::span<const UnitKey> spellings,
-                                                   std::string_view expected) const {
+std::pair<YamlValue, UnitKey> YamlMap::RequireOneOf(std::span<const UnitKey> spellings,
+                                                    std::string_view expected) const {
   if (auto v = FindOneOf(spellings)) return *v;
+  if (spellings.size() == 1) return {Require(spellings.front().key, expected), spellings.front()};
   std::vector<std::string_view> names;
   for (const UnitKey& u : spellings) names.push_back(u.key);
-  throw self_.ErrorAbout(self_.ChildPath(spellings.front().key),
-                         fmt::format("required key '{}' is missing (in the mapping that starts here; give one of "
-                                     "{}): expected {}",
-                                     spellings.front().key, QuotedList(names), expected));
+  throw self_.ErrorAbout(
+      self_.ChildPath(spellings.front().key),
+      fmt::format("required key '{}' is missing (in the mapping that starts here; give one of "
+                  "{}): expected {}",
+                  spellings.front().key, QuotedList(names), expected));
 }
 
 // ---- FieldLocations -----------------------------------------------------------------------------------
 
-void FieldLocations::Add(const std::string& field, const YamlValue& value) { values_.insert_or_assign(field, value); }
+void FieldLocations::Add(const std::string& field, const YamlValue& value) {
+  values_.insert_or_assign(field, value);
+}
 
 ConfigError FieldLocations::Translate(const ParameterError& e) const {
   const std::string& field = e.field();
@@ -372,7 +388,8 @@ ConfigError FieldLocations::Translate(const ParameterError& e) const {
     const std::string digits = field.substr(open + 1, field.size() - open - 2);
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
     const auto it = values_.find(base);
-    if (it != values_.end() && ec == std::errc() && it->second.IsSequence() && index < it->second.node().size()) {
+    if (it != values_.end() && ec == std::errc() && it->second.IsSequence() &&
+        index < it->second.node().size()) {
       const YamlValue element = it->second.Items("a list")[index];
       return element.Error(fmt::format("value {} is invalid: {}", element.Text(), message));
     }

@@ -43,7 +43,7 @@ struct UnitKey {
 };
 
 /// Unit factors to SI.
-inline constexpr double kDegToRad = 0.017453292519943295;       ///< π/180
+inline constexpr double kDegToRad = 0.017453292519943295;          ///< π/180
 inline constexpr double kRpmToRadPerSecond = 0.10471975511965977;  ///< 2π/60
 
 /// A parsed YAML file: its name as used in messages, a note appended to every message (e.g. which
@@ -140,15 +140,17 @@ class YamlMap {
   std::optional<YamlValue> Find(std::string_view key) const;
   /// The value of a required key; if missing, an error at this mapping naming the key.
   YamlValue Require(std::string_view key, std::string_view expected) const;
-  /// The one given spelling of a key (at most one may be given) and its factor to SI.
-  std::optional<std::pair<YamlValue, double>> FindOneOf(std::span<const UnitKey> spellings) const;
+  /// The value of the one given spelling of a key (at most one may be given) and that spelling.
+  std::optional<std::pair<YamlValue, UnitKey>> FindOneOf(std::span<const UnitKey> spellings) const;
   /// Like FindOneOf, but one spelling is required.
-  std::pair<YamlValue, double> RequireOneOf(std::span<const UnitKey> spellings, std::string_view expected) const;
+  std::pair<YamlValue, UnitKey> RequireOneOf(std::span<const UnitKey> spellings,
+                                             std::string_view expected) const;
 
  private:
   void CheckKnown(std::string_view key) const;
   struct Entry {
     std::string key;
+    int line;  ///< 1-based line of the key
     YamlValue value;
   };
   YamlValue self_;

@@ -106,7 +106,7 @@ class Runner {
     }
     if (!stopped) {
       result_.status = SimStatus::kCompleted;
-      result_.reason = fmt::format("completed: reached the duration t = {:.6g} s", t);
+      result_.reason = fmt::format("reached the end of the run at t = {:.6g} s", t);
     }
     result_.t_final = t;
     result_.final_state = EulerStateFromQuaternionState(s.head<13>());

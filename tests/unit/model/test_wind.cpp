@@ -191,7 +191,7 @@ double BartlettVariance(const std::function<double(double)>& rho, double tau, do
   return sum * ds / kTotal;
 }
 
-// The statistical bounds are 5 standard deviations of the estimator (a Monte Carlo over 100 seeds
+// The statistical bounds are 5 standard deviations of the estimator (a Monte Carlo over 160 seeds
 // confirmed the predicted standard deviations to ±15 %), so the seeded test is not brittle to a
 // change of seed or standard library, yet each bound excludes a factor-of-2 error in σ² or L.
 

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Smoke and contract tests of the `tiltrotor` command-line tool: every command, every shipped
+// scenario, exit codes, outputs, and bad input leaving nothing behind.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../test_support.hpp"
+#include "tiltrotor/analysis/trim.hpp"
+
+namespace tiltrotor {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int code;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A fresh, empty scratch directory per test.
+fs::path Scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests" / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+CliResult Cli(const std::string& args) {
+  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests";
+  fs::create_directories(d);
+  const fs::path out = d / fmt::format("stdout-{}", ::getpid()), err = d / fmt::format("stderr-{}", ::getpid());
+  const std::string cmd = fmt::format("cd '{}' && '{}' {} >'{}' 2>'{}'", TILTROTOR_SOURCE_DIR, TILTROTOR_CLI, args,
+                                      out.string(), err.string());
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
+}
+
+std::vector<std::string> CsvHeader(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line, item;
+  std::getline(in, line);
+  std::vector<std::string> cols;
+  std::stringstream ss(line);
+  while (std::getline(ss, item, ',')) cols.push_back(item);
+  return cols;
+}
+
+std::vector<std::vector<double>> CsvRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line, item;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ss(line);
+    while (std::getline(ss, item, ',')) r.push_back(std::stod(item));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+const std::vector<std::string> kContractColumns{
+    "t",        "x",          "y",          "z",          "u",          "v",          "w",      "phi",
+    "theta",    "psi",        "p",          "q",          "r",          "omega_l",    "omega_r", "omega_b",
+    "delta_l",  "delta_r",    "cmd_omega_l", "cmd_omega_r", "cmd_omega_b", "cmd_delta_l", "cmd_delta_r"};
+
+void ExpectContract(const fs::path& dir) {
+  const std::vector<std::string> h = CsvHeader(dir / "trajectory.csv");
+  ASSERT_GE(h.size(), kContractColumns.size());
+  EXPECT_EQ(std::vector<std::string>(h.begin(), h.begin() + static_cast<long>(kContractColumns.size())), kContractColumns);
+  const nlohmann::json s = nlohmann::json::parse(Slurp(dir / "summary.json"));
+  for (const char* key : {"status", "reason", "t_final", "final_state", "steps", "wall_time_s"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["final_state"].size(), 12u);
+  for (const auto& e : fs::directory_iterator(dir))  // no temporaries left behind
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* c : {"--help", "simulate --help", "rhs --help"}) {
+    const CliResult r = Cli(c);
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+  EXPECT_EQ(Cli("").code, 2);
+  EXPECT_EQ(Cli("frobnicate").code, 2);
+}
+
+TEST(Cli, EveryShippedScenarioRuns) {
+  const fs::path scratch = Scratch();
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(TILTROTOR_SOURCE_DIR) / "configs/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const fs::path out = scratch / e.path().stem();
+    const CliResult r = Cli(fmt::format("simulate '{}' -o '{}'", e.path().string(), out.string()));
+    EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
+    EXPECT_NE(r.out.find("trajectory.csv"), std::string::npos);
+    ExpectContract(out);
+    EXPECT_EQ(nlohmann::json::parse(Slurp(out / "summary.json"))["status"], "completed") << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 2);
+}
+
+TEST(Cli, QuickRunHoldsInputWithoutStepAtStart) {
+  const fs::path out = Scratch() / "quick";
+  const Model<double> m(LoadVehicle(test::SourcePath("configs/vehicles/tt1.yaml")), {});
+  const HoverTrim trim = SolveHoverTrim(m);
+  const std::string u = fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", trim.u[0], trim.u[1], trim.u[2],
+                                    trim.u[3], trim.u[4]);
+  const CliResult r = Cli(fmt::format("simulate --vehicle configs/vehicles/tt1.yaml --state=0,0,-10,0,0,0,0,0,0,0,0,0 "
+                                "--input={} --duration 2 --output-rate 50 -o '{}'", u, out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ExpectContract(out);
+  const auto rows = CsvRows(out / "trajectory.csv");
+  ASSERT_EQ(rows.size(), 101u);
+  for (const auto& row : rows) {
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(row[13 + i], trim.u[i], 1e-9 * (1 + trim.u[i]));  // actual = cmd
+    EXPECT_NEAR(row[3], -10.0, 1e-9);  // the trim holds: z stays put
+  }
+}
+
+TEST(Cli, QuickRunOptionsAndFailedRunExitCode) {
+  const fs::path out = Scratch() / "fall";
+  const CliResult r = Cli(fmt::format("simulate --vehicle configs/vehicles/spec-example.yaml --state=0,0,-1,0,0,0,0,0,0,0,0,0 "
+                                "--input=0,0,0,0,0 --duration 2 --integrator dopri5 --rtol 1e-9 --atol 1e-9 "
+                                "--ideal-actuators --wind=1,0,0 --ground-altitude 0 -o '{}'", out.string()));
+  EXPECT_EQ(r.code, 1) << r.err;  // ground impact: a failed run, data still written
+  ExpectContract(out);
+  const nlohmann::json s = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(s["status"], "ground_impact");
+  EXPECT_NEAR(s["t_final"].get<double>(), std::sqrt(2 / 9.80665), 0.02);  // drag slows the fall a little
+  EXPECT_EQ(s["integrator"], "dopri5");
+}
+
+TEST(Cli, RhsMatchesTheLibraryAndReportsEachComponent) {
+  const VehicleParams v = LoadVehicle(test::SourcePath("configs/vehicles/tt1.yaml"));
+  const Model<double> m(v, {});
+  Vector12<double> x;
+  x << 1, 2, -30, 3, -0.5, 0.2, 0.1, -0.2, 0.3, 0.4, -0.1, 0.2;
+  Vector5<double> u, ud;
+  u << 900, 950, 930, 0.2, -0.1;
+  ud << 100, -50, 20, 1.0, -0.5;
+  const Eigen::Vector3d wind(2, -1, 0.5);
+  const CliResult r = Cli("rhs --vehicle configs/vehicles/tt1.yaml --state=1,2,-30,3,-0.5,0.2,0.1,-0.2,0.3,0.4,-0.1,0.2 "
+                    "--input=900,950,930,0.2,-0.1 --input-rate=100,-50,20,1.0,-0.5 --wind=2,-1,0.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const Vector12<double> f = m.EulerDerivative(x, u, ud, wind);
+  ASSERT_EQ(j["xdot"].size(), 12u);
+  for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(j["xdot"][i].get<double>(), f[i]) << i;
+  for (const auto& [name, w] : m.ComponentWrenches(x, u, ud, wind)) {
+    ASSERT_TRUE(j["wrenches"].contains(name)) << name;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_DOUBLE_EQ(j["wrenches"][name]["force_B"][k].get<double>(), w.F_B[k]);
+      EXPECT_DOUBLE_EQ(j["wrenches"][name]["moment_B"][k].get<double>(), w.M_B[k]);
+    }
+  }
+  const CliResult d = Cli("rhs --vehicle configs/vehicles/tt1.yaml --state=0,0,0,0,0,0,0,0,0,0,0,0 --input=900,900,900,0,0 "
+                    "--disable rotor_gyroscopic,aero_drag");
+  ASSERT_EQ(d.code, 0) << d.err;
+  const nlohmann::json jd = nlohmann::json::parse(d.out);
+  EXPECT_FALSE(jd["wrenches"].contains("rotor_gyroscopic"));
+  EXPECT_FALSE(jd["wrenches"].contains("aero_drag"));
+  EXPECT_TRUE(jd["wrenches"].contains("rotor_thrust"));
+}
+
+TEST(Cli, BadInputExitsTwoWithAClearMessageAndWritesNothing) {
+  const fs::path scratch = Scratch();
+  const fs::path bad_yaml = scratch / "bad.yaml";
+  std::ofstream(bad_yaml) << "vehicle: " << test::SourcePath("configs/vehicles/tt1.yaml") << "\nduration_s: -3\n";
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string quick = "simulate --vehicle configs/vehicles/tt1.yaml --duration 1 ";
+  const std::vector<Case> cases{
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0", "--state: expected 12 comma-separated numbers, got 11"},
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,x,0,0", "--input: 'x' is not a finite number"},
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0 --wind=1,2", "--wind: expected 3"},
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0,nan --input=0,0,0,0,0", "not a finite number"},
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0 --dt -1", "integrator.dt: value -1 must be > 0"},
+      {quick + "--state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0 --integrator euler", "euler"},
+      {"simulate --vehicle configs/vehicles/nope.yaml --state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0 --duration 1",
+       "nope.yaml"},
+      {"simulate '" + bad_yaml.string() + "'", "bad.yaml:2:"},
+      {"rhs --vehicle configs/vehicles/tt1.yaml --state=0,0,0,0,0,0,0,0,0,0,0,0 --input=0,0,0,0,0 --disable gyro",
+       "valid components are gravity"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = scratch / "out";
+    const CliResult r = Cli(c.args + (c.args.rfind("simulate", 0) == 0 ? " -o '" + out.string() + "'" : ""));
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace tiltrotor
