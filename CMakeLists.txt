@@ -31,7 +31,7 @@ target_compile_options(tiltrotor_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
                        -Wno-sign-conversion)
 if(TILTROTOR_NATIVE)
   # GCC 12 reports spurious -Wmaybe-uninitialized inside its own avx512fintrin.h with -march=native.
-  target_compile_options(tiltrotor_warnings INTERFACE -march=native -Wno-maybe-uninitialized)
+  target_compile_options(tiltrotor_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(src)

@@ -8,3 +8,8 @@ target_include_directories(tiltrotor PUBLIC
 target_link_libraries(tiltrotor PUBLIC Eigen3::Eigen Boost::headers yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tiltrotor_warnings>)
 set_target_properties(tiltrotor PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Eigen's fixed-size types change layout with the SIMD level, so everything that includes tiltrotor
+# headers must be compiled with the same -march: the flag is PUBLIC and exported to consumers.
+if(TILTROTOR_NATIVE)
+  target_compile_options(tiltrotor PUBLIC -march=native)
+endif()

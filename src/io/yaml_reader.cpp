@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -59,6 +60,13 @@ void AppendCompact(const YAML::Node& n, std::string* out) {
       return;
     }
   }
+}
+
+/// `s` without a leading '+' before a digit or '.' (std::from_chars accepts '-' but not '+').
+std::string_view WithoutPlusSign(std::string_view s) {
+  if (s.size() > 1 && s[0] == '+' && (std::isdigit(static_cast<unsigned char>(s[1])) || s[1] == '.'))
+    s.remove_prefix(1);
+  return s;
 }
 
 bool IsQuoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
@@ -195,8 +203,7 @@ double YamlValue::Number(const NumberSpec& spec) const {
   const std::string lower = Lower(s);
   if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf")
     throw Error(fmt::format("value {} is not a finite number: expected {}", s, spec.expected));
-  std::string_view digits = s;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  const std::string_view digits = WithoutPlusSign(s);
   double v = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec == std::errc::result_out_of_range && end == digits.data() + digits.size())
@@ -214,8 +221,7 @@ double YamlValue::Number(const NumberSpec& spec) const {
 std::uint64_t YamlValue::Unsigned(std::string_view expected) const {
   if (!IsScalar() || IsQuoted(node_)) FailType("an integer", expected);
   const std::string& s = node_.Scalar();
-  std::string_view digits = s;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  const std::string_view digits = WithoutPlusSign(s);
   std::uint64_t v = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return v;

@@ -942,6 +942,15 @@ std::vector<std::string> ValidKeys(const std::function<void()>& load) {
   return {};
 }
 
+/// Both directions: every key the loader accepts is documented, every documented key is accepted.
+void ExpectSameKeys(const std::set<std::string>& loader, const std::set<std::string>& documented) {
+  EXPECT_GT(loader.size(), 20u);
+  for (const std::string& k : loader)
+    if (!documented.count(k)) ADD_FAILURE() << "accepted by the loader but not in docs/simulate.md: " << k;
+  for (const std::string& k : documented)
+    if (!loader.count(k)) ADD_FAILURE() << "in docs/simulate.md but not accepted by the loader: " << k;
+}
+
 TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
   const auto documented = DocumentedKeys();
   ASSERT_TRUE(documented.count("Vehicle key") && documented.count("Scenario key"));
@@ -966,7 +975,7 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
     for (const std::string& k : ValidKeys([&] { LoadVehicle(f); }))
       vehicle_keys.insert(prefix.empty() ? k : prefix + "." + k);
   }
-  EXPECT_EQ(vehicle_keys, documented.at("Vehicle key"));
+  ExpectSameKeys(vehicle_keys, documented.at("Vehicle key"));
 
   const YAML::Node scenario_base = YAML::Load(
       "vehicle: vehicle.yaml\nduration_s: 1\n"
@@ -1007,7 +1016,7 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
     for (const std::string& k : ValidKeys([&] { LoadScenario(f); }))
       scenario_keys.insert(level.prefix.empty() ? k : level.prefix + "." + k);
   }
-  EXPECT_EQ(scenario_keys, documented.at("Scenario key"));
+  ExpectSameKeys(scenario_keys, documented.at("Scenario key"));
 }
 
 }  // namespace

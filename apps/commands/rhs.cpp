@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `tiltrotor rhs`: the 12-state derivative and every component's wrench at one point, as JSON.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common.hpp"
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/model/model.hpp"
+
+namespace tiltrotor::cli {
+namespace {
+
+struct RhsArgs {
+  std::string vehicle, state, input, input_rate, wind, disable;
+};
+
+int RunRhs(const RhsArgs& a) {
+  VehicleParams v = LoadVehicle(a.vehicle);
+  std::stringstream names(a.disable);
+  for (std::string name; std::getline(names, name, ',');) {
+    try {
+      ComponentSwitch(v.components, name) = false;
+    } catch (const ParameterError& e) {
+      throw UsageError(fmt::format("--disable: {}", e.what()));
+    }
+  }
+  const Model<double> model(v, EnvironmentParams{});
+  const Vector12<double> x = ParseVector("--state", a.state, 12);
+  const Vector5<double> u = ParseVector("--input", a.input, 5);
+  const Vector5<double> ud =
+      a.input_rate.empty() ? Vector5<double>::Zero().eval() : Vector5<double>(ParseVector("--input-rate", a.input_rate, 5));
+  const Eigen::Vector3d w =
+      a.wind.empty() ? Eigen::Vector3d::Zero().eval() : Eigen::Vector3d(ParseVector("--wind", a.wind, 3));
+  const Vector12<double> xd = model.EulerDerivative(x, u, ud, w);
+  nlohmann::json j;
+  j["xdot"] = std::vector<double>(xd.data(), xd.data() + 12);
+  j["wrenches"] = nlohmann::json::object();
+  for (const auto& [name, wr] : model.ComponentWrenches(x, u, ud, w))
+    j["wrenches"][name] = {{"force_B", {wr.F_B.x(), wr.F_B.y(), wr.F_B.z()}},
+                           {"moment_B", {wr.M_B.x(), wr.M_B.y(), wr.M_B.z()}}};
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command RegisterRhs(CLI::App& parent) {
+  auto a = std::make_shared<RhsArgs>();
+  CLI::App* rhs = parent.add_subcommand("rhs", "Print the 12-state derivative and each component's wrench as JSON");
+  rhs->add_option("--vehicle", a->vehicle, "Vehicle YAML file")->required();
+  rhs->add_option("--state", a->state, "State: 12 comma-separated numbers (SI, rad)")->required();
+  rhs->add_option("--input", a->input, "Input: omega_l,omega_r,omega_b,delta_l,delta_r")->required();
+  rhs->add_option("--input-rate", a->input_rate, "Input rates: 5 comma-separated numbers (default 0)");
+  rhs->add_option("--wind", a->wind, "Wind wx,wy,wz in NED [m/s]");
+  rhs->add_option("--disable", a->disable, "Components to switch off, comma-separated");
+  return {rhs, [a] { return RunRhs(*a); }};
+}
+
+}  // namespace tiltrotor::cli

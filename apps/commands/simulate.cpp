@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `tiltrotor simulate`: a scenario file, or a constant input from the command line.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "common.hpp"
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/output.hpp"
+#include "tiltrotor/sim/scenario.hpp"
+
+namespace tiltrotor::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario, vehicle, state, input, wind, output_dir, integrator;
+  std::optional<double> duration, dt, rtol, atol, output_rate, input_rate, ground_altitude;
+  bool ideal = false;
+  bool quiet = false;
+};
+
+int RunSimulate(const SimulateArgs& a) {
+  Scenario sc;
+  if (!a.scenario.empty()) {
+    if (!a.vehicle.empty() || !a.state.empty() || !a.input.empty())
+      throw UsageError("simulate: give either SCENARIO.yaml or --vehicle/--state/--input, not both");
+    sc = LoadScenario(a.scenario);
+  } else {
+    if (a.vehicle.empty() || a.state.empty() || a.input.empty() || !a.duration)
+      throw UsageError("simulate: without a scenario file, --vehicle, --state, --input and --duration are required");
+    sc.name = "cli";
+    sc.vehicle = LoadVehicle(a.vehicle);
+    sc.initial.x0 = ParseVector("--state", a.state, 12);
+    sc.inputs = InputSchedule::Constant(ParseVector("--input", a.input, 5));
+  }
+  SimulationOptions& o = sc.options;
+  if (a.duration) o.duration = *a.duration;
+  if (!a.integrator.empty()) o.integrator.type = a.integrator == "dopri5" ? IntegratorType::kDopri5 : IntegratorType::kRk4;
+  if (a.dt) o.integrator.dt = *a.dt;
+  if (a.rtol) o.integrator.rtol = *a.rtol;
+  if (a.atol) o.integrator.atol = *a.atol;
+  if (a.output_rate) o.output_rate = *a.output_rate;
+  if (a.input_rate) o.input_rate = *a.input_rate;
+  if (a.ground_altitude) o.termination.ground_altitude = *a.ground_altitude;
+  if (a.ideal) o.ideal_actuators = true;
+  if (!a.wind.empty()) sc.wind.constant_N = ParseVector("--wind", a.wind, 3);
+  try {
+    o.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("simulate: {}", e.what()));
+  }
+  const SimulationResult r = RunScenario(sc);
+  WriteSimulationOutputs(a.output_dir, r,
+                         {{"scenario", sc.name},
+                          {"vehicle", sc.vehicle.name},
+                          {"integrator", o.integrator.type == IntegratorType::kRk4 ? "rk4" : "dopri5"}});
+  if (!a.quiet)
+    std::cout << fmt::format("{}: {}\nwrote {}/trajectory.csv ({} samples) and {}/summary.json\n", ToString(r.status),
+                             r.reason, a.output_dir, r.samples.size(), a.output_dir);
+  return r.status == SimStatus::kCompleted ? 0 : 1;
+}
+
+}  // namespace
+
+Command RegisterSimulate(CLI::App& parent) {
+  auto a = std::make_shared<SimulateArgs>();
+  CLI::App* sim = parent.add_subcommand("simulate", "Simulate a scenario file, or a constant input from the command line");
+  sim->add_option("scenario", a->scenario, "Scenario YAML file (see docs/simulate.md)");
+  sim->add_option("-o,--output", a->output_dir, "Output directory (trajectory.csv, summary.json)")->required();
+  sim->add_option("--vehicle", a->vehicle, "Vehicle YAML file (quick run without a scenario)");
+  sim->add_option("--state", a->state,
+                  "Initial state: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
+  sim->add_option("--input", a->input, "Constant input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
+  sim->add_option("--duration", a->duration, "Duration [s]");
+  sim->add_option("--integrator", a->integrator, "rk4 (fixed step, the default) or dopri5 (adaptive)")
+      ->check(CLI::IsMember({"rk4", "dopri5"}));
+  sim->add_option("--dt", a->dt, "RK4 step / DOPRI initial step [s]");
+  sim->add_option("--rtol", a->rtol, "DOPRI relative tolerance");
+  sim->add_option("--atol", a->atol, "DOPRI absolute tolerance");
+  sim->add_option("--output-rate", a->output_rate, "Logged sample rate [Hz]");
+  sim->add_option("--input-rate", a->input_rate, "Command update (ZOH) rate [Hz]");
+  sim->add_option("--ground-altitude", a->ground_altitude, "End the run when the altitude -z falls below this [m]");
+  sim->add_option("--wind", a->wind, "Constant wind wx,wy,wz in NED [m/s]");
+  sim->add_flag("--ideal-actuators", a->ideal, "Actual actuator positions = commanded (jump rule at updates)");
+  sim->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  return {sim, [a] { return RunSimulate(*a); }};
+}
+
+}  // namespace tiltrotor::cli
