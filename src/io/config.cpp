@@ -232,7 +232,8 @@ constexpr std::string_view kScenarioKeys[] = {
     "name",       "description",   "vehicle",           "duration_s", "environment",
     "wind",       "initial_state", "initial_actuators", "inputs",     "actuators",
     "integrator", "output",        "termination"};
-constexpr std::string_view kEnvironmentKeys[] = {"gravity_m_s2", "origin_altitude_m"};
+constexpr std::string_view kEnvironmentKeys[] = {"gravity_m_s2", "origin_altitude_m", "atmosphere"};
+constexpr std::string_view kAtmosphereNames[] = {"isa", "constant"};
 constexpr std::string_view kWindKeys[] = {"constant_m_s", "gusts", "turbulence"};
 constexpr std::string_view kGustKeys[] = {"t_start_s", "duration_s", "amplitude_m_s"};
 constexpr std::string_view kTurbulenceKeys[] = {
@@ -609,6 +610,9 @@ Scenario ParseScenario(const std::filesystem::path& file, const YamlValue& root)
                &s.environment.gravity, &locations, "gravity");
     ReadNumber(em, "origin_altitude_m", {Sign::kAny, "an altitude of the origin above MSL in m"},
                &s.environment.origin_altitude, &locations, "origin_altitude");
+    if (const auto atm = em.Find("atmosphere"))
+      s.environment.constant_atmosphere =
+          atm->Choice(kAtmosphereNames, "atmosphere model ('isa' at the vehicle's altitude, or 'constant')") == 1;
     try {
       s.environment.Validate();
     } catch (const ParameterError& e) {

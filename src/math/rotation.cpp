@@ -17,7 +17,8 @@ Vector4<double> QuaternionFromEuler(double phi, double theta, double psi) {
 
 Vector3<double> EulerFromRotation(const Matrix3<double>& R) {
   const double s = std::clamp(-R(2, 0), -1.0, 1.0);
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(s), std::atan2(R(1, 0), R(0, 0))};
+  // atan2 can return −π (for a −0.0 numerator): map both angles into (−π, π] as documented.
+  return {WrapAngle(std::atan2(R(2, 1), R(2, 2))), std::asin(s), WrapAngle(std::atan2(R(1, 0), R(0, 0)))};
 }
 
 double WrapAngle(double a) {
