@@ -25,6 +25,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Control numerics: SLICOT (Riccati, staircase, pole placement) on LAPACK/BLAS; MAT-files via libmatio.
+find_library(SLICOT_LIBRARY slicot REQUIRED)
+find_package(LAPACK REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_library(tiltrotor_warnings INTERFACE)
 target_compile_options(tiltrotor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

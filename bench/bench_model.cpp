@@ -246,6 +246,19 @@ inline State13 TricopterQuaternionRhs(const Tricopter& p, const State13& x, cons
   return xd;
 }
 
+using State18 = Eigen::Matrix<double, 18, 1>;
+
+/// 18-state: the quaternion tricopter plus the 5 actuator states with first-order dynamics (the
+/// minimal model's physics as the simulator integrates it): the tilt sincos is in every stage.
+inline State18 TricopterActuatorRhs(const Tricopter& p, const VehicleParams& v, const State18& x,
+                                    const Vector5<double>& cmd) {
+  const Vector5<double> u = x.tail<5>();
+  State18 xd;
+  xd.head<13>() = TricopterQuaternionRhs(p, x.head<13>(), MakeTricopterInput(u));
+  xd.tail<5>() = ActuatorRates<double>(v, u, cmd);
+  return xd;
+}
+
 /// Classical RK4, fixed-size Eigen, inputs held over the step.
 template <typename X, typename Rhs> inline void Rk4Step(X& x, double h, const Rhs& f) {
   const X k1 = f(x);
@@ -264,9 +277,16 @@ bool BaselineAgrees(const Fixture& f, std::string* why) {
   const State13 q_ref = f.minimal->QuaternionDerivative(pt.s, pt.u, pt.u_dot, pt.wind_N);
   const double e_err = (TricopterEulerRhs(tri, pt.x, in) - e_ref).lpNorm<Eigen::Infinity>();
   const double q_err = (TricopterQuaternionRhs(tri, pt.s, in) - q_ref).lpNorm<Eigen::Infinity>();
-  if (e_err < 1e-10 && q_err < 1e-10) return true;
+  State18 s;
+  s.head<13>() = pt.s;
+  s.tail<5>() = pt.u;
+  State18 a_ref;
+  a_ref.head<13>() = q_ref;
+  a_ref.tail<5>() = pt.u_dot;
+  const double a_err = (TricopterActuatorRhs(tri, f.minimal_vehicle, s, pt.cmd) - a_ref).lpNorm<Eigen::Infinity>();
+  if (e_err < 1e-10 && q_err < 1e-10 && a_err < 1e-10) return true;
   *why = "baseline disagrees with the minimal model: Euler " + std::to_string(e_err) + ", quaternion " +
-         std::to_string(q_err);
+         std::to_string(q_err) + ", with actuators " + std::to_string(a_err);
   return false;
 }
 
@@ -416,6 +436,29 @@ void BM_BaselineQuaternionRk4Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The quaternion baseline with the actuator states: the direct equivalent of BM_Rk4Step/minimal.
+void BM_BaselineActuatorRk4Step(benchmark::State& state) {
+  const Fixture* f = Get(state);
+  if (!f) return;
+  const Tricopter* tri = GetTricopter(state, *f);
+  if (!tri) return;
+  const Point& p = f->minimal_point;
+  State18 x0;
+  x0.head<13>() = p.s;
+  x0.tail<5>() = p.u;
+  Vector5<double> cmd = p.cmd;
+  const VehicleParams& v = f->minimal_vehicle;
+  const double dt = 1e-3;
+  for (auto _ : state) {
+    State18 x = x0;
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(cmd);
+    Rk4Step(x, dt, [&](const State18& xs) { return TricopterActuatorRhs(*tri, v, xs, cmd); });
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 // ---------------------------------------------------------------------------------------------
 // 4. A 10-s open-loop flight through Simulate(): RK4, dt = 1 ms, input 1 kHz, output 10 Hz.
 // ---------------------------------------------------------------------------------------------
@@ -559,6 +602,7 @@ BENCHMARK(BM_BaselineEulerRhs);
 BENCHMARK(BM_BaselineQuaternionRhs);
 BENCHMARK(BM_BaselineEulerRk4Step);
 BENCHMARK(BM_BaselineQuaternionRk4Step);
+BENCHMARK(BM_BaselineActuatorRk4Step);
 BENCHMARK_CAPTURE(BM_Simulate10s, full, Variant::kFull)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, minimal, Variant::kMinimal)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Linearize, full, Variant::kFull)->Unit(benchmark::kMicrosecond);
