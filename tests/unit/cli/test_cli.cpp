@@ -1,78 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Smoke and contract tests of the `tiltrotor` command-line tool: every command, every shipped
 // scenario, exit codes, outputs, and bad input leaving nothing behind.
-#include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "../test_support.hpp"
+#include "cli_support.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 
 namespace tiltrotor {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// A fresh, empty scratch directory per test.
-fs::path Scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests" / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-CliResult Cli(const std::string& args) {
-  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests";
-  fs::create_directories(d);
-  const fs::path out = d / fmt::format("stdout-{}", ::getpid()), err = d / fmt::format("stderr-{}", ::getpid());
-  const std::string cmd = fmt::format("cd '{}' && '{}' {} >'{}' 2>'{}'", TILTROTOR_SOURCE_DIR, TILTROTOR_CLI, args,
-                                      out.string(), err.string());
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
-}
-
-std::vector<std::string> CsvHeader(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line, item;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream ss(line);
-  while (std::getline(ss, item, ',')) cols.push_back(item);
-  return cols;
-}
-
-std::vector<std::vector<double>> CsvRows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line, item;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream ss(line);
-    while (std::getline(ss, item, ',')) r.push_back(std::stod(item));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using namespace test;  // NOLINT: test helpers
 
 const std::vector<std::string> kContractColumns{
     "t",        "x",          "y",          "z",          "u",          "v",          "w",      "phi",
