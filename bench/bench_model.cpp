@@ -589,6 +589,19 @@ void BM_WindAt(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The quaternion → Euler conversion Simulate() does at every input update (for CommandSource::Command).
+void BM_EulerStateFromQuaternionState(benchmark::State& state) {
+  const Fixture* f = Get(state);
+  if (!f) return;
+  Vector13<double> s = f->full_point.s;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    Vector12<double> x = EulerStateFromQuaternionState(s);
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 // Registration. Times are per item (one RHS, one step, one flight, one Jacobian, one trim).
 BENCHMARK_CAPTURE(BM_QuaternionDerivative, full, Variant::kFull);
 BENCHMARK_CAPTURE(BM_QuaternionDerivative, minimal, Variant::kMinimal);
@@ -612,5 +625,6 @@ BENCHMARK_CAPTURE(BM_SolveHoverTrim, minimal, Variant::kMinimal);
 BENCHMARK(BM_Component)->DenseRange(0, 5);
 BENCHMARK(BM_IsaAtmosphere);
 BENCHMARK(BM_WindAt);
+BENCHMARK(BM_EulerStateFromQuaternionState);
 
 }  // namespace

@@ -17,8 +17,9 @@ Vector4<double> QuaternionFromEuler(double phi, double theta, double psi) {
 
 Vector3<double> EulerFromRotation(const Matrix3<double>& R) {
   const double s = std::clamp(-R(2, 0), -1.0, 1.0);
-  // atan2 can return −π (for a −0.0 numerator): map both angles into (−π, π] as documented.
-  return {WrapAngle(std::atan2(R(2, 1), R(2, 2))), std::asin(s), WrapAngle(std::atan2(R(1, 0), R(0, 0)))};
+  // atan2 returns [−π, π] (−π for a −0.0 numerator): map −π to π, so both angles lie in (−π, π].
+  const auto half_open = [](double a) { return a <= -std::numbers::pi ? std::numbers::pi : a; };
+  return {half_open(std::atan2(R(2, 1), R(2, 2))), std::asin(s), half_open(std::atan2(R(1, 0), R(0, 0)))};
 }
 
 double WrapAngle(double a) {

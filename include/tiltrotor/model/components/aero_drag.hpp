@@ -22,34 +22,38 @@ template <typename T> T SkinFrictionCoefficient(const T& Re) {
 
 template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
  public:
-  explicit AeroDrag(const AeroParams& p) : ForceMomentComponent<T>("aero_drag"), p_(p) {}
+  explicit AeroDrag(const AeroParams& p) : ForceMomentComponent<T>("aero_drag"), p_(p) {
+    cd_area_ = p.cd.cwiseProduct(p.area);
+    r_cp_ = p.center_of_pressure_B.template cast<T>();
+  }
 
  private:
   bool DoNeedsAirData() const override { return true; }
   void DoCalcAndAdd(const ComponentInput<T>& in, Wrench<T>* w) const override {
+    using std::abs;
     using std::sqrt;
     const Vector3<T>& va = in.v_WB_B;
     const T half_rho = T(0.5) * in.air.density;
-    Vector3<T> F = Vector3<T>::Zero();
+    const T rho_L_over_mu = in.air.density * p_.reference_length / in.air.viscosity;
     const T va2 = va.squaredNorm();
+    Vector3<T> F = Vector3<T>::Zero();
     for (int j = 0; j < 3; ++j) {
-      using std::abs;
       const T uj = va[j];
-      F[j] -= half_rho * (p_.cd[j] * p_.area[j]) * abs(uj) * uj;
+      F[j] -= half_rho * cd_area_[j] * abs(uj) * uj;  // form drag on plane j
       if (p_.wetted_area[j] > 0) {
-        const T t2 = va2 - uj * uj;  // |t_j|²
+        const T t2 = va2 - uj * uj;  // |t_j|²: the flow tangential to plane j
         if (ValueOf(t2) > 0) {
           const T t_norm = sqrt(t2);
-          const T Re = in.air.density * t_norm * p_.reference_length / in.air.viscosity;
-          const T k = half_rho * SkinFrictionCoefficient(Re) * p_.wetted_area[j] * t_norm;
-          Vector3<T> t = va;
-          t[j] = T(0);
-          F -= k * t;
+          const T k = half_rho * SkinFrictionCoefficient<T>(rho_L_over_mu * t_norm) * p_.wetted_area[j] * t_norm;
+          for (int i = 0; i < 3; ++i)
+            if (i != j) F[i] -= k * va[i];
         }
       }
     }
-    AddForceAtPoint<T>(p_.center_of_pressure_B.cast<T>(), F, w);
+    AddForceAtPoint<T>(r_cp_, F, w);
   }
+  Eigen::Vector3d cd_area_;
+  Vector3<T> r_cp_;
   AeroParams p_;
 };
 

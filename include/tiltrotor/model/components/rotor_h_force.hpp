@@ -14,22 +14,25 @@ template <typename T> class RotorHForce final : public ForceMomentComponent<T> {
       : ForceMomentComponent<T>("rotor_h_force") {
     for (int i = 0; i < 3; ++i) {
       k_d_[i] = rotors[i].k_drag;
-      r_B_[i] = rotors[i].position_B;
+      r_B_[i] = rotors[i].position_B.template cast<T>();  // cast once, not per evaluation
     }
   }
 
  private:
   void DoCalcAndAdd(const ComponentInput<T>& in, Wrench<T>* w) const override {
+    Vector3<T> F = Vector3<T>::Zero(), M = Vector3<T>::Zero();
     for (int i = 0; i < 3; ++i) {
       const RotorKinematics<T>& rk = in.rotors[i];
-      const Vector3<T> r = r_B_[i].template cast<T>();
-      const Vector3<T> v_hub = in.v_WB_B + in.w_NB_B.cross(r);
-      const Vector3<T> v_perp = v_hub - rk.n_B.dot(v_hub) * rk.n_B;
-      AddForceAtPoint<T>(r, (-k_d_[i] * rk.omega) * v_perp, w);
+      const Vector3<T> v_hub = in.v_WB_B + in.w_NB_B.cross(r_B_[i]);
+      const Vector3<T> F_i = (-k_d_[i] * rk.omega) * (v_hub - rk.n_B.dot(v_hub) * rk.n_B);
+      F += F_i;
+      M += r_B_[i].cross(F_i);
     }
+    w->F_B += F;
+    w->M_B += M;
   }
   std::array<double, 3> k_d_{};
-  std::array<Eigen::Vector3d, 3> r_B_{};
+  std::array<Vector3<T>, 3> r_B_{};
 };
 
 }  // namespace tiltrotor
