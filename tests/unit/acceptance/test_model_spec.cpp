@@ -216,8 +216,10 @@ TEST(AcceptanceAT5, FullRankAtHoverTrimAndPbhFindsNothing) {
   const HoverTrim trim = SolveHoverTrim(m);
   const Linearization lin = Linearize(mad, trim.x, trim.u);
   EXPECT_LE(lin.f0.lpNorm<Eigen::Infinity>(), 1e-12);
-  EXPECT_EQ(ControllabilityMatrixRank(lin.A, lin.B).rank, 12);
-  EXPECT_TRUE(PbhUncontrollableModes(lin.A, lin.B).empty());
+  const StructuralAnalysis s = AnalyzeStructure(lin.A, lin.B);
+  EXPECT_EQ(s.kalman.rank, 12);
+  EXPECT_EQ(s.controllability.dim, 12);  // the AB01ND staircase
+  for (const ModeStructure& mode : s.pbh) EXPECT_TRUE(mode.controllable) << mode.controllability_margin;
 }
 
 // ---------------------------------------------------------------- AT-6 … AT-8: control signs

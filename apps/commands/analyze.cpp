@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `tiltrotor analyze`: structural analysis of the 12-state linearization at the hover trim or at a
+// given point: controllability/observability (staircase, PBH, Kalman rank), modes, Gramian.
+// JSON (default) or a readable table; docs/analyze.md explains every number.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include "common.hpp"
+#include "tiltrotor/analysis/controllability.hpp"
+#include "tiltrotor/analysis/linearize.hpp"
+#include "tiltrotor/analysis/trim.hpp"
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/output.hpp"
+
+namespace tiltrotor::cli {
+namespace {
+
+/// ‖f0‖∞ above which the point is reported as "not an equilibrium".
+constexpr double kEquilibriumTolerance = 1e-9;
+
+struct AnalyzeArgs {
+  std::string vehicle, at, state, input, outputs, format = "json", output;
+  std::optional<double> yaw_deg;
+};
+
+/// Output matrix C: the rows of I for the named states (all states when `names` is empty).
+Eigen::MatrixXd OutputMatrix(const std::string& names, std::vector<std::string>& chosen) {
+  const auto& all = StateNames();
+  std::vector<int> rows;
+  if (names.empty()) {
+    for (int i = 0; i < 12; ++i) rows.push_back(i);
+  } else {
+    std::stringstream ss(names);
+    for (std::string name; std::getline(ss, name, ',');) {
+      const auto it = std::find_if(all.begin(), all.end(), [&](const char* s) { return name == s; });
+      if (it == all.end())
+        throw UsageError(fmt::format("--outputs: '{}' is not a state name; expected some of {}", name, fmt::join(all, ",")));
+      const int i = static_cast<int>(it - all.begin());
+      if (std::find(rows.begin(), rows.end(), i) != rows.end())
+        throw UsageError(fmt::format("--outputs: '{}' is listed twice in '{}'", name, names));
+      rows.push_back(i);
+    }
+  }
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), 12);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    C(static_cast<Eigen::Index>(k), rows[k]) = 1;
+    chosen.emplace_back(all[static_cast<std::size_t>(rows[k])]);
+  }
+  return C;
+}
+
+nlohmann::json Complex(std::complex<double> z) { return {z.real(), z.imag()}; }
+nlohmann::json ComplexList(const std::vector<std::complex<double>>& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (auto z : v) j.push_back(Complex(z));
+  return j;
+}
+template <typename V> std::vector<double> ToStd(const V& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+nlohmann::json ToJson(const StructuralAnalysis& s) {
+  const auto& names = StateNames();
+  nlohmann::json j;
+  j["controllable_dim"] = s.controllability.dim;
+  j["controllability_indices"] = s.controllability.block_sizes;
+  j["staircase_tolerance"] = s.controllability.tolerance;
+  j["staircase_margin"] = s.controllability.margin;
+  j["uncontrollable_modes"] = ComplexList(s.controllability.hidden_eigenvalues);
+  j["observable_dim"] = s.observability.dim;
+  j["observability_staircase_margin"] = s.observability.margin;
+  j["unobservable_modes"] = ComplexList(s.observability.hidden_eigenvalues);
+  j["kalman_rank"] = s.kalman.rank;
+  j["kalman_tolerance"] = s.kalman.tolerance;
+  j["kalman_singular_values"] = ToStd(s.kalman.singular_values);
+  j["pbh_tolerance"] = kPbhTolerance;
+  j["eigenvalues"] = ComplexList(s.modal.eigenvalues);
+  j["modal_transform_condition"] = s.modal.transform_condition;
+  j["modes"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.modal.modes.size(); ++i) {
+    const Mode& m = s.modal.modes[i];
+    nlohmann::json jm;
+    jm["kind"] = ToString(m.kind);
+    jm["eigenvalue"] = Complex(m.eigenvalue);
+    jm["eigenvalues"] = ComplexList(m.eigenvalues);
+    jm["dimension"] = m.dimension;
+    jm["natural_frequency_rad_s"] = m.natural_frequency;
+    jm["damping_ratio"] = m.damping_ratio;  // NaN (λ = 0) and ±∞ are written as null
+    jm["time_constant_s"] = m.time_constant;
+    for (int k = 0; k < 12; ++k) jm["participation"][names[static_cast<std::size_t>(k)]] = m.participation[k];
+    for (int k : DominantStates(m)) jm["dominant_states"].push_back(names[static_cast<std::size_t>(k)]);
+    jm["pbh_controllability_margin"] = s.pbh[i].controllability_margin;
+    jm["pbh_observability_margin"] = s.pbh[i].observability_margin;
+    jm["controllable"] = s.pbh[i].controllable;
+    jm["observable"] = s.pbh[i].observable;
+    j["modes"].push_back(jm);
+  }
+  j["gramian_condition"] = s.gramian.available ? nlohmann::json(s.gramian.condition) : nlohmann::json();
+  if (!s.gramian.available) j["gramian_note"] = s.gramian.reason;
+  j["notes"] = s.notes;
+  return j;
+}
+
+std::string FormatFinite(double v, const char* spec) { return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : (std::isnan(v) ? "-" : "inf"); }
+
+std::string ToText(const StructuralAnalysis& s, const nlohmann::json& point) {
+  const auto& names = StateNames();
+  std::string t = fmt::format("tiltrotor analyze: {}, {}\n", point["vehicle"].get<std::string>(),
+                              point["description"].get<std::string>());
+  t += fmt::format("states {}, inputs {}, outputs {}\n\n", s.n, s.m, s.p);
+  // Eigenvalues as text, a conjugate pair once; "none" for an empty list.
+  const auto list = [](const std::vector<std::complex<double>>& v) {
+    std::vector<std::string> items;
+    for (auto z : v)
+      if (z.imag() >= 0) items.push_back(FormatEigenvalue(z));
+    return items.empty() ? std::string("none") : fmt::format("{}", fmt::join(items, ", "));
+  };
+  const auto hidden = [&](const Staircase& st) { return list(st.hidden_eigenvalues); };
+  const auto flagged = [&](bool controllability) {
+    std::vector<std::complex<double>> v;
+    for (std::size_t i = 0; i < s.pbh.size(); ++i)
+      if (!(controllability ? s.pbh[i].controllable : s.pbh[i].observable)) v.push_back(s.modal.modes[i].eigenvalue);
+    return list(v);
+  };
+  t += fmt::format("controllability  staircase dim {}/{} (AB01ND, tol {:.3g}, margin {:.3g}), indices [{}]\n", s.controllability.dim,
+                   s.n, s.controllability.tolerance, s.controllability.margin, fmt::join(s.controllability.block_sizes, " "));
+  t += fmt::format("                 uncontrollable eigenvalues: {}\n", hidden(s.controllability));
+  t += fmt::format("                 PBH (tol {:.3g}) flags: {}\n", kPbhTolerance, flagged(true));
+  t += fmt::format("                 rank(ctrb) = {} (tol {:.3g})\n", s.kalman.rank, s.kalman.tolerance);
+  t += fmt::format("observability    staircase dim {}/{} (margin {:.3g}); unobservable eigenvalues: {}; PBH flags: {}\n",
+                   s.observability.dim, s.n, s.observability.margin, hidden(s.observability), flagged(false));
+  t += s.gramian.available ? fmt::format("gramian          cond(W_c) = {:.4g}\n\n", s.gramian.condition)
+                           : fmt::format("gramian          not available: {}\n\n", s.gramian.reason);
+  t += fmt::format("{:>4}  {:<11}  {:<24}  {:>10}  {:>7}  {:>10}  {:>3}  {:>9}  {:>9}  {}\n", "mode", "kind",
+                   "eigenvalue [1/s]", "wn [rad/s]", "zeta", "tau [s]", "dim", "PBH ctrb", "PBH obsv", "dominant states");
+  for (std::size_t i = 0; i < s.modal.modes.size(); ++i) {
+    const Mode& m = s.modal.modes[i];
+    std::vector<std::string> dom;
+    for (int k : DominantStates(m)) dom.push_back(fmt::format("{} {:.0f}%", names[static_cast<std::size_t>(k)], 100 * m.participation[k]));
+    t += fmt::format("{:>4}  {:<11}  {:<24}  {:>10.5g}  {:>7}  {:>10}  {:>3}  {:>8.2e}{}  {:>8.2e}{}  {}\n", i + 1,
+                     ToString(m.kind), FormatEigenvalue(m.eigenvalue), m.natural_frequency,
+                     FormatFinite(m.damping_ratio, "{:.3f}"), FormatFinite(m.time_constant, "{:.4g}"), m.dimension,
+                     s.pbh[i].controllability_margin, s.pbh[i].controllable ? " " : "*", s.pbh[i].observability_margin,
+                     s.pbh[i].observable ? " " : "*", fmt::join(dom, ", "));
+  }
+  t += "(* below the PBH tolerance: the mode is uncontrollable / unobservable)\n";
+  if (!s.notes.empty()) {
+    t += "\nnotes:\n";
+    for (const std::string& n : s.notes) t += fmt::format("  - {}\n", n);
+  }
+  return t;
+}
+
+int RunAnalyze(const AnalyzeArgs& a) {
+  const bool given = !a.state.empty() || !a.input.empty();
+  if (given && (a.state.empty() || a.input.empty())) throw UsageError("analyze: --state and --input go together");
+  if (given && (!a.at.empty() || a.yaw_deg)) throw UsageError("analyze: give either --at trim [--yaw-deg] or --state/--input, not both");
+  const VehicleParams vehicle = LoadVehicle(a.vehicle);
+  const Model<double> model(vehicle, EnvironmentParams{});
+  const Model<AutoDiff17> model_ad(vehicle, EnvironmentParams{});
+
+  nlohmann::json j;
+  j["vehicle"] = vehicle.name;
+  Vector12<double> x;
+  Vector5<double> u;
+  if (given) {
+    x = ParseVector("--state", a.state, 12);
+    u = ParseVector("--input", a.input, 5);
+    j["point"] = "state";
+  } else {
+    const double yaw_deg = a.yaw_deg.value_or(0.0);
+    const HoverTrim trim = SolveHoverTrim(model, yaw_deg * std::numbers::pi / 180);
+    x = trim.x;
+    u = trim.u;
+    j["point"] = "trim";
+    j["yaw_deg"] = yaw_deg;
+  }
+  std::vector<std::string> outputs;
+  const Eigen::MatrixXd C = OutputMatrix(a.outputs, outputs);
+  const Linearization lin = Linearize(model_ad, x, u);
+  const double f0_norm = lin.f0.lpNorm<Eigen::Infinity>();
+  const bool equilibrium = f0_norm <= kEquilibriumTolerance;
+  j["state"] = ToStd(x);
+  j["input"] = ToStd(u);
+  j["f0"] = ToStd(lin.f0);
+  j["f0_inf_norm"] = f0_norm;
+  j["equilibrium"] = equilibrium;
+  j["outputs"] = outputs;
+  j["description"] = fmt::format("{}: {} (‖f0‖∞ = {:.3g})",
+                                 given ? "the given point" : fmt::format("hover trim at yaw {} deg", j["yaw_deg"].get<double>()),
+                                 equilibrium ? "equilibrium" : "not an equilibrium, the analysis is of the tangent model",
+                                 f0_norm);
+
+  const StructuralAnalysis s = AnalyzeStructure(lin.A, lin.B, C);
+  j.update(ToJson(s));
+  const std::string text = a.format == "text" ? ToText(s, j) : j.dump(2) + "\n";
+  if (a.output.empty()) {
+    std::cout << text;
+  } else {
+    WriteFileAtomic(a.output, [&](std::ostream& out) { out << text; });
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command RegisterAnalyze(CLI::App& parent) {
+  auto a = std::make_shared<AnalyzeArgs>();
+  CLI::App* cmd = parent.add_subcommand(
+      "analyze", "Controllability, observability, modes and Gramian of the linearization (see docs/analyze.md)");
+  cmd->add_option("--vehicle", a->vehicle, "Vehicle YAML file")->required();
+  cmd->add_option("--at", a->at, "Linearization point: trim (level hover, the default)")->check(CLI::IsMember({"trim"}));
+  cmd->add_option("--yaw-deg", a->yaw_deg, "Heading of the hover trim [deg] (default 0)");
+  cmd->add_option("--state", a->state, "State: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
+  cmd->add_option("--input", a->input, "Input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
+  cmd->add_option("--outputs", a->outputs, "Measured states for observability, comma-separated names (default: all)");
+  cmd->add_option("--format", a->format, "json (default) or text")->check(CLI::IsMember({"json", "text"}));
+  cmd->add_option("-o,--output", a->output, "Write to this file (atomically) instead of standard output");
+  return {cmd, [a] { return RunAnalyze(*a); }};
+}
+
+}  // namespace tiltrotor::cli

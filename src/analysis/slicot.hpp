@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Private prototypes of the SLICOT routines (and the LAPACK routines used with them) that the
+// analysis code calls: the one place for them. SLICOT ships no header, so each prototype is written
+// from the routine's documentation (/usr/share/doc/libslicot-dev/doc/<NAME>.html), for gfortran on
+// LP64 (docs: NUMERICS "Calling SLICOT from C++"):
+//  * every argument is a pointer; arrays are column-major (Eigen's default layout);
+//  * INTEGER → int, DOUBLE PRECISION → double, LOGICAL → int (4 bytes, not bool);
+//  * every CHARACTER argument adds a hidden trailing length (std::size_t), appended after all the
+//    regular arguments, in order. Pass 1 for each single-character option.
+// Not installed: the library's callers include this from src/ only.
+#include <cstddef>
+
+extern "C" {
+
+/// AB01ND: orthogonal staircase (controllable realization) of (A, B): Ac = Zᵀ A Z, Bc = Zᵀ B with
+/// Ac = [Acont *; 0 Auncont]. On exit A holds the whole Ac (its trailing N−NCONT block is Auncont).
+/// TOL is a lower bound on the reciprocal condition number of each rank decision, relative to
+/// ‖[B A]‖_F; TOL ≤ 0 selects N²·ε. LDWORK ≥ max(1, N, 3M). One CHARACTER argument (JOBZ).
+void ab01nd_(const char* jobz, const int* n, const int* m, double* a, const int* lda, double* b, const int* ldb,
+             int* ncont, int* indcon, int* nblk, double* z, const int* ldz, double* tau, const double* tol, int* iwork,
+             double* dwork, const int* ldwork, int* info, std::size_t jobz_len);
+
+/// TB01ID: balance the system matrix [A B; C 0] by a diagonal similarity D (powers of the radix, so
+/// exact): A ← D⁻¹ A D, B ← D⁻¹ B, C ← C D; SCALE = diag(D). JOB 'A' all, 'B' (A, B), 'C' (A, C),
+/// 'N' A only. MAXRED ≤ 0 selects 10. One CHARACTER argument (JOB).
+void tb01id_(const char* job, const int* n, const int* m, const int* p, double* maxred, double* a, const int* lda,
+             double* b, const int* ldb, double* c, const int* ldc, double* scale, int* info, std::size_t job_len);
+
+/// MB03RD: block-diagonalize a matrix in real Schur canonical form by well-conditioned non-orthogonal
+/// similarities (Bavely–Stewart): every elementary transformation has entries ≤ PMAX. JOBX 'U'
+/// post-multiplies X by the transformation; SORT 'S' first groups eigenvalues closer than TOL
+/// (TOL = 0: relative ε^{1/4}·max|λ|). DWORK has N entries. Two CHARACTER arguments (JOBX, SORT).
+void mb03rd_(const char* jobx, const char* sort, const int* n, const double* pmax, double* a, const int* lda, double* x,
+             const int* ldx, int* nblcks, int* blsize, double* wr, double* wi, const double* tol, double* dwork,
+             int* info, std::size_t jobx_len, std::size_t sort_len);
+
+/// SB03OD: Cholesky factor U of the solution of the stable Lyapunov equation; with DICO 'C' and
+/// TRANS 'T': A X + X Aᵀ = −scale² B Bᵀ, X = U Uᵀ (B is N×M on entry, LDB ≥ N, and has max(M, N)
+/// columns; U overwrites its leading N×N part). INFO 2: A is not stable. LDWORK ≥ max(1, 4N + min(M, N)).
+/// Three CHARACTER arguments (DICO, FACT, TRANS).
+void sb03od_(const char* dico, const char* fact, const char* trans, const int* n, const int* m, double* a,
+             const int* lda, double* q, const int* ldq, double* b, const int* ldb, double* scale, double* wr, double* wi,
+             double* dwork, const int* ldwork, int* info, std::size_t dico_len, std::size_t fact_len,
+             std::size_t trans_len);
+
+/// LAPACK DGEES: real Schur form A = VS T VSᵀ in Schur canonical form (standardized 2×2 blocks), as
+/// MB03RD requires. With SORT 'N' the SELECT function and BWORK are not referenced (pass nullptr).
+/// LWORK = −1 is a workspace query. Two CHARACTER arguments (JOBVS, SORT).
+void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, const double*), const int* n, double* a,
+            const int* lda, int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
+            const int* lwork, int* bwork, int* info, std::size_t jobvs_len, std::size_t sort_len);
+
+}  // extern "C"
