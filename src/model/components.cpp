@@ -50,5 +50,7 @@ template std::vector<std::unique_ptr<ForceMomentComponent<double>>> MakeComponen
     const VehicleParams&, const EnvironmentParams&);
 template std::vector<std::unique_ptr<ForceMomentComponent<AutoDiff17>>> MakeComponents<AutoDiff17>(
     const VehicleParams&, const EnvironmentParams&);
+template std::vector<std::unique_ptr<ForceMomentComponent<AutoDiff22>>> MakeComponents<AutoDiff22>(
+    const VehicleParams&, const EnvironmentParams&);
 
 }  // namespace tiltrotor

@@ -1,8 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Exact linearization of the 12-state Euler model by forward-mode automatic differentiation of the
-/// same templated model the simulator uses: A = ∂f/∂x, B = ∂f/∂u at (x0, u0), u̇ = 0.
+/// Exact linearization by forward-mode automatic differentiation of the same templated model the
+/// simulator uses (issue "Analysis" §2–§3, MODEL_SPEC §6, thesis [64]–[69] with the Jacobians taken at
+/// the stated point). Two state forms:
+///  * the thesis's 12-state Euler form x = [x y z u v w φ θ ψ p q r] with inputs u = the actual
+///    actuator positions [ω_l ω_r ω_b δ_l δ_r] and u̇ = 0 (the default);
+///  * the 17-state actuator form [x; ω_l ω_r ω_b δ_l δ_r] with inputs = the commanded positions
+///    (MODEL_SPEC §2 option (a)), whose u̇ = ActuatorRates(u, cmd) feeds the gyroscopic terms.
+/// Any point may be used, an equilibrium or not: the affine term f0 = f(x0, u0) is reported, so
+/// ẋ ≈ f0 + A (x − x0) + B (u − u0) and y ≈ y0 + C (x − x0) + D (u − u0). ψ is not wrapped.
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "tiltrotor/model/model.hpp"
 
 namespace tiltrotor {
@@ -10,15 +21,81 @@ namespace tiltrotor {
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
 using Matrix12x5d = Eigen::Matrix<double, 12, 5>;
 
+/// The bare 12-state Jacobians (fixed size, no names: the hot path of ExponentialEulerStep).
 struct Linearization {
-  Matrix12d A;
-  Matrix12x5d B;
+  Matrix12d A;          ///< ∂f/∂x at (x0, u0)
+  Matrix12x5d B;        ///< ∂f/∂u at (x0, u0)
   Vector12<double> f0;  ///< f(x0, u0): the affine term (zero at an equilibrium)
 };
 
-/// A, B and f0 at (x0, u0) with wind w_N (held constant). The AD model must be built from the
-/// same parameters as the double model (Model<AutoDiff17>(vehicle, env)).
+/// A, B and f0 of the 12-state Euler form at (x0, u0), u̇ = 0, with wind w_N [m/s] (held constant).
+/// The AD model must be built from the same parameters as the double model (Model<AutoDiff17>(vehicle, env)).
 Linearization Linearize(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
                         const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
+
+/// Which state vector a LinearModel uses.
+enum class LinearForm {
+  kEuler,     ///< 12 states x; inputs = actual actuator positions u, u̇ = 0 (MODEL_SPEC §2, §6)
+  kActuator,  ///< 17 states [x; u]; inputs = commanded actuator positions (MODEL_SPEC §2 option (a))
+};
+/// "euler" or "actuator" (the CLI's --form values and the JSON "form" key).
+const char* ToString(LinearForm form);
+
+/// Names of the selectable output sets, in the order of the table in docs/linearize.md:
+///  * "state"            every state (C = I, D = 0): 12 or 17 outputs, named like the states;
+///  * "altitude"         h = h_origin − z [m] (MODEL_SPEC §1; h_origin = EnvironmentParams::origin_altitude);
+///  * "velocity_N"       v_NB_N = R_NB v_NB_B [m/s] (K1), outputs v_NB_{x,y,z}_N;
+///  * "airspeed_B"       v_WB_B = v_NB_B − R_NBᵀ w_N [m/s] (§3.5), outputs v_WB_{x,y,z}_B;
+///  * "euler"            φ, θ, ψ [rad];
+///  * "rates"            p, q, r [rad/s];
+///  * "specific_force_B" accelerometer reading (F − F_g)/m = V̇ + Ω × V − g R_NBᵀ e_z [m/s²] (N1), outputs
+///                       specific_force_{x,y,z}_B (g is subtracted only if the gravity component is on).
+const std::vector<std::string_view>& OutputSetNames();
+
+/// A linear(ized) model with the names and SI units of its states, inputs and outputs.
+/// Units are plain strings: "m", "m/s", "m/s^2", "rad", "rad/s".
+struct LinearModel {
+  LinearForm form = LinearForm::kEuler;
+  Eigen::MatrixXd A;   ///< ∂f/∂x (n×n)
+  Eigen::MatrixXd B;   ///< ∂f/∂u (n×m)
+  Eigen::MatrixXd C;   ///< ∂y/∂x (p×n)
+  Eigen::MatrixXd D;   ///< ∂y/∂u (p×m)
+  Eigen::VectorXd f0;  ///< f(x0, u0) [state units per s]; zero at an equilibrium
+  Eigen::VectorXd y0;  ///< y(x0, u0) [output units]
+  Eigen::VectorXd x0;  ///< the state of the linearization point (n)
+  Eigen::VectorXd u0;  ///< the input of the linearization point (m)
+  std::vector<std::string> state_names, state_units;    ///< n each
+  std::vector<std::string> input_names, input_units;    ///< m each
+  std::vector<std::string> output_names, output_units;  ///< p each
+};
+
+/// The 12-state Euler form at (x0, u0) with u̇ = 0 and wind w_N, one AD pass over 17 directions.
+/// `outputs` lists output-set names (OutputSetNames()); their C, D rows are stacked in that order.
+/// Throws std::invalid_argument for an unknown or repeated output set, a non-finite point, or a
+/// point where the Jacobian is not finite (θ = ±90°, where W(Φ) of (K2) is singular).
+LinearModel LinearizeEuler(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+                           const std::vector<std::string>& outputs = {"state"},
+                           const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
+
+/// The 17-state actuator form at state [x0; u0] (u0: actual actuator positions) and command cmd0,
+/// one AD pass over 22 directions of f17 = [f(x, u, u̇); u̇], u̇ = ActuatorRates(vehicle, u, cmd).
+/// The gyroscopic spin-up and tilt-rate terms (R4) enter through u̇, so B ≠ 0 in the rigid-body rows.
+/// Non-smooth actuator laws: the Jacobian is that of the branch active at the point. At cmd = u
+/// (every equilibrium) that is the small-signal branch: the tilt rate limit is inactive, and the
+/// motor lag uses τ_down, the simulator's branch for cmd ≤ ω (τ_up applies only for cmd > ω).
+/// cmd0 must lie in the actuator ranges ([ω_min, ω_max], [δ_min, δ_max]): outside, the simulator
+/// saturates the command and the model has no input there (std::invalid_argument).
+/// Other errors as for LinearizeEuler.
+LinearModel LinearizeActuator(const Model<AutoDiff22>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+                              const Vector5<double>& cmd0, const std::vector<std::string>& outputs = {"state"},
+                              const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
+
+/// The values y(x, u, u̇) of the output sets `outputs` with the double model, as LinearModel::y0
+/// stacks them ("state" gives x for kEuler and [x; u] for kActuator). For finite-difference checks
+/// and for logging outputs of simulations. Throws std::invalid_argument for unknown names.
+Eigen::VectorXd EvaluateOutputs(const Model<double>& model, LinearForm form, const Vector12<double>& x,
+                                const Vector5<double>& u, const Vector5<double>& u_dot,
+                                const std::vector<std::string>& outputs,
+                                const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
 
 }  // namespace tiltrotor

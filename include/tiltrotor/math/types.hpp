@@ -21,6 +21,8 @@ inline constexpr int kNumInputs = 5;
 
 /// Forward-mode AD scalar with a fixed derivative vector over (x, u): 12 + 5 = 17 directions.
 using AutoDiff17 = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNumStates + kNumInputs, 1>>;
+/// AD scalar over the actuator-state form (x, u_actual, u_cmd): 12 + 5 + 5 = 22 directions.
+using AutoDiff22 = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNumStates + 2 * kNumInputs, 1>>;
 
 /// Plain value of a scalar (identity for double, `.value()` for AutoDiff).
 inline double ValueOf(double x) { return x; }

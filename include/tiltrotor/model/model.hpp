@@ -82,6 +82,7 @@ template <typename T> class Model {
 
 extern template class Model<double>;
 extern template class Model<AutoDiff17>;
+extern template class Model<AutoDiff22>;
 
 /// Convert a 13-state quaternion state to the 12-state Euler interface (ψ not wrapped beyond atan2).
 Vector12<double> EulerStateFromQuaternionState(const Vector13<double>& s);
