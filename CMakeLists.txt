@@ -46,6 +46,7 @@ if(TILTROTOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(examples)  # after tests: the unit tests read an example's output
 if(TILTROTOR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   CLI::App app{"tiltrotor: model, simulate, analyse and control tilt-rotor drones"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tiltrotor 0.1.0");
-  const std::vector<cli::Command> commands{cli::RegisterSimulate(app), cli::RegisterRhs(app)};
+  const std::vector<cli::Command> commands{cli::RegisterSimulate(app), cli::RegisterRhs(app), cli::RegisterLinearize(app),
+                                          cli::RegisterAnalyze(app), cli::RegisterTrim(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

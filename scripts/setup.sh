@@ -9,7 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libslicot-dev liblapack-dev libblas-dev gfortran libmatio-dev
   octave octave-control
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-scipy
 )
 
 missing=()

@@ -27,5 +27,8 @@ struct Command {
 
 Command RegisterSimulate(CLI::App& parent);
 Command RegisterRhs(CLI::App& parent);
+Command RegisterLinearize(CLI::App& parent);
+Command RegisterAnalyze(CLI::App& parent);
+Command RegisterTrim(CLI::App& parent);
 
 }  // namespace tiltrotor::cli

@@ -16,7 +16,7 @@ namespace {
 
 struct SimulateArgs {
   std::string scenario, vehicle, state, input, wind, output_dir, integrator;
-  std::optional<double> duration, dt, rtol, atol, output_rate, input_rate, ground_altitude;
+  std::optional<double> duration, dt, rtol, atol, output_rate, input_rate, ground_altitude, linearization_rate;
   bool ideal = false;
   bool quiet = false;
 };
@@ -37,7 +37,8 @@ int RunSimulate(const SimulateArgs& a) {
   }
   SimulationOptions& o = sc.options;
   if (a.duration) o.duration = *a.duration;
-  if (!a.integrator.empty()) o.integrator.type = a.integrator == "dopri5" ? IntegratorType::kDopri5 : IntegratorType::kRk4;
+  if (!a.integrator.empty()) o.integrator.type = IntegratorTypeFromName(a.integrator);
+  if (a.linearization_rate) o.integrator.linearization_rate = *a.linearization_rate;
   if (a.dt) o.integrator.dt = *a.dt;
   if (a.rtol) o.integrator.rtol = *a.rtol;
   if (a.atol) o.integrator.atol = *a.atol;
@@ -55,7 +56,7 @@ int RunSimulate(const SimulateArgs& a) {
   WriteSimulationOutputs(a.output_dir, r,
                          {{"scenario", sc.name},
                           {"vehicle", sc.vehicle.name},
-                          {"integrator", o.integrator.type == IntegratorType::kRk4 ? "rk4" : "dopri5"}});
+                          {"integrator", ToString(o.integrator.type)}});
   if (!a.quiet)
     std::cout << fmt::format("{}: {}\nwrote {}/trajectory.csv ({} samples) and {}/summary.json\n", ToString(r.status),
                              r.reason, a.output_dir, r.samples.size(), a.output_dir);
@@ -74,11 +75,13 @@ Command RegisterSimulate(CLI::App& parent) {
                   "Initial state: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
   sim->add_option("--input", a->input, "Constant input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
   sim->add_option("--duration", a->duration, "Duration [s]");
-  sim->add_option("--integrator", a->integrator, "rk4 (fixed step, the default) or dopri5 (adaptive)")
-      ->check(CLI::IsMember({"rk4", "dopri5"}));
+  sim->add_option("--integrator", a->integrator,
+                  "rk4 (fixed step, the default), dopri5 (adaptive) or successive-linearization (exponential Euler)")
+      ->check(CLI::IsMember({"rk4", "dopri5", "successive-linearization"}));
   sim->add_option("--dt", a->dt, "RK4 step / DOPRI initial step [s]");
   sim->add_option("--rtol", a->rtol, "DOPRI relative tolerance");
   sim->add_option("--atol", a->atol, "DOPRI absolute tolerance");
+  sim->add_option("--linearization-rate", a->linearization_rate, "Successive-linearization rate 1/T [Hz]");
   sim->add_option("--output-rate", a->output_rate, "Logged sample rate [Hz]");
   sim->add_option("--input-rate", a->input_rate, "Command update (ZOH) rate [Hz]");
   sim->add_option("--ground-altitude", a->ground_altitude, "End the run when the altitude -z falls below this [m]");

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/util/suggest.hpp"
 #include "tiltrotor/math/types.hpp"
 #include "tiltrotor/model/params.hpp"
 
@@ -57,12 +58,6 @@ struct YamlDocument {
 /// Read and parse a file. Throws ConfigError if it does not exist, cannot be read or is not valid
 /// YAML (located at yaml-cpp's parser mark).
 YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note = {});
-
-/// Damerau (optimal string alignment) edit distance.
-std::size_t EditDistance(std::string_view a, std::string_view b);
-/// The candidate closest to `word` if it is close enough (edit distance ≤ max(2, |word|/3)) or if it
-/// is `word` plus a unit suffix (`mass` → `mass_kg`); otherwise none.
-std::optional<std::string_view> Suggest(std::string_view word, std::span<const std::string_view> candidates);
 
 class YamlMap;
 

@@ -6,10 +6,13 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
 
+#include "tiltrotor/analysis/discretize.hpp"
 #include "tiltrotor/model/actuators.hpp"
 
 namespace tiltrotor {
@@ -37,6 +40,80 @@ struct Rhs {
     ds.head<13>() = model.QuaternionDerivative(s.head<13>(), s.tail<5>(), ud, wind.At(t));
     ds.tail<5>() = ud;
   }
+};
+
+/// Successive linearization (IntegratorType::kSuccessiveLinearization, MODEL_SPEC §8): the local
+/// affine model of the Euler model at one linearization instant t_k, and its exact solution.
+///  * Ideal actuators: u is held, so this is the 12-state exponential Euler step of
+///    analysis/discretize.hpp, x(t_k + τ) = x_k + Γ(A_k, τ) f(x_k, u_k) (one 13×13 exponential).
+///  * Actuator dynamics: the 17-state form z = [x, u_act], ż = F(z) = [f(x, u_act, u̇_act), u̇_act],
+///    u̇_act = ActuatorRates(u_act, u_cmd) (so the gyroscopic u̇ terms are linearized too), with
+///    A_k = ∂F/∂z exact (AutoDiff17: its 17 directions are x and u_act; the command is a constant) and
+///    z(t_k + τ) = z_k + [expm([[A_k, F_k], [0, 0]] τ)]_{0:17, 17} (one 18×18 exponential). The
+///    actuator laws are piecewise (τ_up / τ_down, rate limit): A_k is the active branch's.
+class SuccessiveLinearization {
+ public:
+  explicit SuccessiveLinearization(const Model<double>& model) : model_(model.vehicle(), model.environment()) {}
+
+  /// Set the linearization point to the integrator state s, with the held command of `rhs` and its
+  /// wind taken at t_wind [s] (held over the step).
+  void Linearize(const SimState& s, const Rhs& rhs, double t_wind) {
+    x_k_ = EulerStateFromQuaternionState(s.head<13>());
+    u_k_ = s.tail<5>();
+    wind_k_ = rhs.wind.At(t_wind);
+    ideal_ = rhs.ideal;
+    if (ideal_) return;  // ExponentialEulerStep takes its own Jacobian
+    using D = AutoDiff17::DerType;
+    Vector12<AutoDiff17> x;
+    Vector5<AutoDiff17> u;
+    for (int i = 0; i < 12; ++i) x[i] = AutoDiff17(x_k_[i], D::Unit(i));
+    for (int i = 0; i < 5; ++i) u[i] = AutoDiff17(u_k_[i], D::Unit(12 + i));
+    const Vector5<AutoDiff17> ud = ActuatorRates<AutoDiff17>(model_.vehicle(), u, rhs.cmd);
+    const Vector12<AutoDiff17> f = model_.EulerDerivative(x, u, ud, wind_k_.cast<AutoDiff17>());
+    M_.setZero();  // [[A_k, F_k], [0, 0]]
+    for (int r = 0; r < 12; ++r) {
+      M_.block<1, 17>(r, 0) = f[r].derivatives().transpose();
+      M_(r, 17) = f[r].value();
+    }
+    for (int r = 0; r < 5; ++r) {
+      M_.block<1, 17>(12 + r, 0) = ud[r].derivatives().transpose();
+      M_(12 + r, 17) = ud[r].value();
+    }
+  }
+
+  /// The local affine model's solution τ [s] after the linearization instant, as an integrator state.
+  SimState At(double tau) const {
+    SimState s;
+    if (ideal_) {
+      s.head<13>() = QuaternionStateFromEulerState(ExponentialEulerStep(model_, x_k_, u_k_, tau, wind_k_));
+      s.tail<5>() = u_k_;
+      return s;
+    }
+    const Eigen::Matrix<double, 18, 18> E = (M_ * tau).exp();
+    s.head<13>() = QuaternionStateFromEulerState(x_k_ + E.block<12, 1>(0, 17));
+    s.tail<5>() = u_k_ + E.block<5, 1>(12, 17);
+    return s;
+  }
+
+ private:
+  Model<AutoDiff17> model_;
+  Vector12<double> x_k_;
+  Vector5<double> u_k_;
+  Eigen::Vector3d wind_k_;
+  bool ideal_ = true;
+  Eigen::Matrix<double, 18, 18> M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
+};
+
+/// The fewest equal steps no longer than h_max [s] that cover [a, b].
+struct EqualSteps {
+  EqualSteps(double a_, double b_, double h_max)
+      : a(a_), b(b_), n(std::max(1L, static_cast<long>(std::ceil((b_ - a_) / h_max - 1e-9)))),
+        h((b_ - a_) / static_cast<double>(n)) {}
+  /// End of step i (0-based) [s]; exactly b for the last one.
+  double End(long i) const { return i + 1 == n ? b : a + static_cast<double>(i + 1) * h; }
+  double a, b;  ///< the interval [s]
+  long n;       ///< number of steps
+  double h;     ///< step length [s]
 };
 
 /// Why a state ends the run, or nullopt.
@@ -71,6 +148,7 @@ class Runner {
  public:
   Runner(const Model<double>& model, CommandSource& commands, const WindField& wind, const SimulationOptions& opt)
       : model_(model), commands_(commands), opt_(opt), rhs_{model, wind, opt.ideal_actuators, {}} {
+    if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
     const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
     for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
@@ -102,7 +180,11 @@ class Runner {
       }
       RecordDue(t, s);  // a sample at an update instant shows the new command (and post-jump state)
       const double t_end = std::min(static_cast<double>(k + 1) / opt_.input_rate, opt_.duration);
-      stopped = opt_.integrator.type == IntegratorType::kRk4 ? IntegrateRk4(s, t, t_end) : IntegrateDopri(s, t, t_end);
+      switch (opt_.integrator.type) {
+        case IntegratorType::kRk4: stopped = IntegrateRk4(s, t, t_end); break;
+        case IntegratorType::kDopri5: stopped = IntegrateDopri(s, t, t_end); break;
+        case IntegratorType::kSuccessiveLinearization: stopped = IntegrateSuccessiveLinearization(s, t, t_end); break;
+      }
     }
     if (!stopped) {
       result_.status = SimStatus::kCompleted;
@@ -137,15 +219,30 @@ class Runner {
       // Sub-interval up to the next output time or the end of the hold interval.
       double b = t_end;
       if (next_out_ < out_times_.size() && out_times_[next_out_] < b - 1e-12) b = out_times_[next_out_];
-      const long n = std::max(1L, static_cast<long>(std::ceil((b - t) / opt_.integrator.dt - 1e-9)));
-      const double h = (b - t) / static_cast<double>(n);
-      const double a = t;
-      for (long i = 0; i < n; ++i) {
-        rk4_.do_step(rhs_, s, t, h);
-        t = (i + 1 == n) ? b : a + static_cast<double>(i + 1) * h;
+      const EqualSteps steps(t, b, opt_.integrator.dt);
+      for (long i = 0; i < steps.n; ++i) {
+        rk4_.do_step(rhs_, s, t, steps.h);
+        t = steps.End(i);
         if (AfterStep(s, t)) return true;
       }
       if (b < t_end - 1e-12 || IsFinal(t_end)) RecordDue(t, s);
+    }
+    return false;
+  }
+
+  /// Output samples inside a step come from the step's local affine model and do not split steps,
+  /// so the linearization instants depend only on the input updates and linearization_rate.
+  bool IntegrateSuccessiveLinearization(SimState& s, double& t, double t_end) {
+    const EqualSteps steps(t, t_end, 1.0 / opt_.integrator.linearization_rate);
+    for (long i = 0; i < steps.n; ++i) {
+      const double t0 = t;
+      t = steps.End(i);
+      sl_->Linearize(s, rhs_, 0.5 * (t0 + t));
+      while (next_out_ < out_times_.size() && out_times_[next_out_] < t - 1e-12)
+        Record(out_times_[next_out_], sl_->At(out_times_[next_out_] - t0));
+      s = sl_->At(t - t0);
+      if (AfterStep(s, t)) return true;
+      if (t < t_end - 1e-12 || IsFinal(t_end)) RecordDue(t, s);
     }
     return false;
   }
@@ -217,6 +314,7 @@ class Runner {
   const SimulationOptions& opt_;
   Rhs rhs_;
   Rk4 rk4_;
+  std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization
   double dopri_dt_ = 1e-3;
   Vector5<double> cmd_ = Vector5<double>::Zero();
   std::vector<double> out_times_;
@@ -237,6 +335,17 @@ const char* ToString(SimStatus s) {
   return "unknown";
 }
 
+constexpr std::array<const char*, 3> kIntegratorTypeNames{"rk4", "dopri5", "successive-linearization"};
+
+const char* ToString(IntegratorType type) { return kIntegratorTypeNames.at(static_cast<std::size_t>(type)); }
+
+IntegratorType IntegratorTypeFromName(std::string_view name) {
+  for (std::size_t i = 0; i < kIntegratorTypeNames.size(); ++i)
+    if (name == kIntegratorTypeNames[i]) return static_cast<IntegratorType>(i);
+  throw std::invalid_argument(
+      fmt::format("integrator type: '{}' is not one of {}", name, fmt::join(kIntegratorTypeNames, ", ")));
+}
+
 void SimulationOptions::Validate() const {
   auto positive = [](const char* field, double v) {
     if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument(fmt::format("{}: value {} must be > 0", field, v));
@@ -248,6 +357,7 @@ void SimulationOptions::Validate() const {
   positive("integrator.rtol", integrator.rtol);
   positive("integrator.atol", integrator.atol);
   positive("integrator.dt_min", integrator.dt_min);
+  positive("integrator.linearization_rate", integrator.linearization_rate);
   positive("termination.max_speed", termination.max_speed);
   positive("termination.max_rate", termination.max_rate);
   positive("termination.max_distance", termination.max_distance);

@@ -4,8 +4,11 @@
 /// Continuous-time simulation of the model with ZOH inputs (MODEL_SPEC §8 "recommended plant
 /// integrator"): Boost.Odeint fixed-step RK4 or adaptive Dormand–Prince 5(4), restarted at every
 /// input update. The integrator carries a unit quaternion; outputs use the 12-state Euler interface.
+/// Also the thesis's discrete simulator, corrected: successive linearization (exponential Euler,
+/// MODEL_SPEC §8) of the Euler-angle model; see docs/successive-linearization.md.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tiltrotor/model/model.hpp"
@@ -14,7 +17,31 @@
 
 namespace tiltrotor {
 
-enum class IntegratorType { kRk4, kDopri5 };
+/// The plant integrator.
+///  * kRk4: classical Runge–Kutta 4 with a fixed step ≤ IntegratorOptions::dt.
+///  * kDopri5: adaptive Dormand–Prince 5(4) with dense output.
+///  * kSuccessiveLinearization: the thesis's discrete simulator ([72], corrected as MODEL_SPEC §8):
+///    every period T = 1/linearization_rate the 17-state Euler model z = [x (12), u_act (5)],
+///    ż = F(z) = [f(x, u_act, u̇_act), u̇_act] with u̇_act = ActuatorRates(u_act, u_cmd), is linearized
+///    exactly (forward-mode AD) at z_k, and the local affine model ż ≈ F_k + A_k (z − z_k) is
+///    integrated exactly: z_{k+1} = z_k + Γ_k F_k, Γ_k = ∫₀ᵀ e^{A_k τ} dτ, from one 18×18 exponential
+///    expm([[A_k, F_k], [0, 0]] T). With ideal actuators u̇ = 0 and the actuator rows are zero: this
+///    is exactly the 12-state exponential Euler step with u held, which is then what runs
+///    (ExponentialEulerStep, analysis/discretize.hpp: one 13×13 exponential), with the jump rule at
+///    input updates as for the other integrators. Exact for affine systems, second order otherwise.
+///    Steps never cross an input update: each hold interval is divided into the fewest equal steps
+///    no longer than T (exactly T when linearization_rate is a multiple of the input rate). Output
+///    samples inside a step are the local affine model's solution; they do not split steps. The
+///    wind is taken at the step's midpoint and held (keeps second order for a time-varying wind).
+///    Euler angles: singular at θ = ±90° (MODEL_SPEC §3.1), as in the thesis's model.
+enum class IntegratorType { kRk4, kDopri5, kSuccessiveLinearization };
+
+/// The integrator's name in scenario files (`integrator.type`), on the CLI (`--integrator`) and in
+/// summary.json: "rk4", "dopri5", "successive-linearization".
+const char* ToString(IntegratorType type);
+/// Inverse of ToString(IntegratorType); throws std::invalid_argument naming the value and the
+/// valid names.
+IntegratorType IntegratorTypeFromName(std::string_view name);
 
 struct IntegratorOptions {
   IntegratorType type = IntegratorType::kRk4;
@@ -22,6 +49,9 @@ struct IntegratorOptions {
   double rtol = 1e-8;    ///< DOPRI relative tolerance
   double atol = 1e-10;   ///< DOPRI absolute tolerance
   double dt_min = 1e-12; ///< DOPRI: a step shorter than this ends the run (step-size underflow) [s]
+  /// Successive linearization: re-linearization rate 1/T [Hz] (the thesis's "linearization
+  /// frequency", MODEL_SPEC §8), > 0. The default equals 1/dt.
+  double linearization_rate = 1000;
 };
 
 /// Conditions that end a run early. Each limit is checked after every integrator step.

@@ -179,7 +179,7 @@ TEST(Rotation, EulerQuaternionRoundTripsIncludingGimbalLockAnd180) {
     EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-14);
   }
   // ψ = 180° and gimbal lock θ = 90°: R is still reproduced, though the angles are not unique there.
-  for (const Eigen::Vector3d e : {Eigen::Vector3d(0.3, 0.2, kPi), Eigen::Vector3d(0.4, kPi / 2, -0.7)}) {
+  for (const Eigen::Vector3d& e : {Eigen::Vector3d(0.3, 0.2, kPi), Eigen::Vector3d(0.4, kPi / 2, -0.7)}) {
     const Eigen::Matrix3d R = RotationFromEuler(e[0], e[1], e[2]);
     const Eigen::Vector3d back = EulerFromRotation(R);
     EXPECT_LE((RotationFromEuler(back[0], back[1], back[2]) - R).norm(), 1e-7);

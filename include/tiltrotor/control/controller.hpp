@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The controller interface (one file per controller under control/controllers/) and the closed
+/// loop: a CommandSource that runs a controller at the simulator's input (ZOH) rate, from a
+/// measured state (true state, optionally with noise and delay) and a reference.
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tiltrotor/control/options.hpp"
+#include "tiltrotor/control/reference.hpp"
+#include "tiltrotor/model/params.hpp"
+#include "tiltrotor/sim/input_schedule.hpp"
+
+namespace tiltrotor {
+
+/// What a controller is designed from: its own model of the vehicle (it may differ from the
+/// plant's, for robustness studies) and the control period.
+struct ControllerSetup {
+  VehicleParams vehicle;           ///< the controller's vehicle model
+  EnvironmentParams environment;   ///< the controller's environment model (g, air)
+  double rate = 250;               ///< control rate [Hz]; the command is held for 1/rate
+};
+
+/// Counters a controller reports after a run (for metrics).
+struct ControllerStats {
+  long updates = 0;
+  long saturated_updates = 0;   ///< updates in which the allocation hit an actuator limit
+  double max_saturation = 0;    ///< largest fraction of the demanded wrench that had to be dropped
+};
+
+/// Base class of controllers (NVI: public checks, private virtual computes).
+class Controller {
+ public:
+  explicit Controller(std::string name) : name_(std::move(name)) {}
+  virtual ~Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  /// The controller's registry name (e.g. "lqr").
+  const std::string& name() const { return name_; }
+  /// Prepare a run starting at t0 from the measured state x0; clears integrators and filters.
+  void Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0);
+  /// One control step: measured 12-state x and reference r → actuator command [ω_l ω_r ω_b δ_l δ_r]
+  /// (rad/s, rad). Throws std::runtime_error if the controller produced a non-finite command.
+  Vector5<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r);
+  const ControllerStats& stats() const { return stats_; }
+
+ protected:
+  /// For derived classes: record one allocation outcome.
+  void RecordSaturation(bool saturated, double amount);
+
+ private:
+  virtual void DoReset(double t0, const Vector12<double>& x0, const ReferenceSample& r0) = 0;
+  virtual Vector5<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) = 0;
+  std::string name_;
+  ControllerStats stats_;
+};
+
+/// A controller type: builds a controller from its setup and its options (configs/controllers/*.yaml).
+struct ControllerType {
+  std::string name;
+  std::string description;
+  std::function<std::unique_ptr<Controller>(const ControllerSetup&, const ControllerOptions&)> make;
+};
+/// All registered controller types (src/control/registry.cpp).
+const std::vector<ControllerType>& ControllerTypes();
+/// Build a controller by type name; throws ParameterError listing the valid names if unknown, and
+/// if an option is unknown or out of range.
+std::unique_ptr<Controller> MakeController(const std::string& type, const ControllerSetup& setup,
+                                           const ControllerOptions& options);
+
+/// How the controller sees the state: the true state plus optional white noise (standard deviation
+/// per state, SI) and a delay of whole control periods.
+struct SensorParams {
+  Vector12<double> noise_std = Vector12<double>::Zero();
+  int delay_steps = 0;
+  std::uint64_t seed = 1;
+};
+
+/// The closed loop as a CommandSource: measurement → controller → command, at the input rate.
+class ClosedLoop final : public CommandSource {
+ public:
+  ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor = {});
+  Vector5<double> Command(double t, const Vector12<double>& x) override;
+
+ private:
+  Vector12<double> Measure(const Vector12<double>& x);
+  Controller& controller_;
+  const Reference& reference_;
+  SensorParams sensor_;
+  std::mt19937_64 rng_;
+  std::deque<Vector12<double>> pipeline_;
+  bool started_ = false;
+};
+
+}  // namespace tiltrotor

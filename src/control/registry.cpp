@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The controller registry: one entry per controller file in src/control/controllers/.
+#include "tiltrotor/control/controller.hpp"
+
+namespace tiltrotor {
+
+const std::vector<ControllerType>& ControllerTypes() {
+  static const std::vector<ControllerType> types{};
+  return types;
+}
+
+}  // namespace tiltrotor
