@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tiltrotor/analysis/discretize.hpp"
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/config.hpp"
@@ -528,6 +529,36 @@ void BM_SolveHoverTrim(benchmark::State& state, Variant variant) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// One successive-linearization ("exponential Euler") step of the 12-state model at 1 kHz:
+/// exact Jacobian + one 13×13 exponential (issue target ≤ 8 µs).
+void BM_ExponentialEulerStep(benchmark::State& state, Variant variant) {
+  const Fixture* f = Get(state);
+  if (!f) return;
+  const Model<AutoDiff17>& m = variant == Variant::kMinimal ? *f->minimal_ad : *f->full_ad;
+  Point p = f->point(variant);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p);
+    Vector12<double> x = ExponentialEulerStep(m, p.x, p.u, 1e-3, p.wind_N);
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+/// The general trim solver (Levenberg–Marquardt with the exact Jacobian): hover, and 5 m/s forward.
+void BM_SolveTrim(benchmark::State& state, double speed) {
+  const Fixture* f = Get(state);
+  if (!f) return;
+  TrimSpec spec;
+  spec.speed = speed;
+  spec.psi = 0.3;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(spec);
+    TrimResult trim = SolveTrim(*f->full, spec);
+    benchmark::DoNotOptimize(trim);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Diagnostics for the profile: the pieces of one full-model RHS, measured in isolation.
 // ---------------------------------------------------------------------------------------------
@@ -622,6 +653,9 @@ BENCHMARK_CAPTURE(BM_Linearize, full, Variant::kFull)->Unit(benchmark::kMicrosec
 BENCHMARK_CAPTURE(BM_Linearize, minimal, Variant::kMinimal)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SolveHoverTrim, full, Variant::kFull);
 BENCHMARK_CAPTURE(BM_SolveHoverTrim, minimal, Variant::kMinimal);
+BENCHMARK_CAPTURE(BM_ExponentialEulerStep, full, Variant::kFull)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveTrim, hover, 0.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveTrim, forward_5_m_s, 5.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Component)->DenseRange(0, 5);
 BENCHMARK(BM_IsaAtmosphere);
 BENCHMARK(BM_WindAt);
