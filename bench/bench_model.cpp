@@ -26,6 +26,7 @@
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/model/wind.hpp"
 #include "tiltrotor/sim/input_schedule.hpp"
+#include "tiltrotor/sim/integrator_rhs.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 
 #ifndef TILTROTOR_SOURCE_DIR
@@ -128,28 +129,12 @@ const Fixture* Get(benchmark::State& state) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The simulator's integrator right-hand side, replicated from src/sim/simulator.cpp (it is in an
-// anonymous namespace there): 13 rigid-body states + 5 actual actuator positions.
+// The simulator's integrator right-hand side (include/tiltrotor/sim/integrator_rhs.hpp):
+// 13 rigid-body states + 5 actual actuator positions.
 // ---------------------------------------------------------------------------------------------
 
-using SimState = Eigen::Matrix<double, 18, 1>;
+using SimState = IntegratorState;
 using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
-
-struct SimRhs {
-  const Model<double>& model;
-  const WindField& wind;
-  bool ideal;
-  Vector5<double> cmd;  // saturated, held
-
-  Vector5<double> ActuatorRate(const SimState& s) const {
-    return ideal ? Vector5<double>::Zero() : ActuatorRates<double>(model.vehicle(), s.tail<5>(), cmd);
-  }
-  void operator()(const SimState& s, SimState& ds, double t) const {
-    const Vector5<double> ud = ActuatorRate(s);
-    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), s.tail<5>(), ud, wind.At(t));
-    ds.tail<5>() = ud;
-  }
-};
 
 WindField ConstantWind(const Eigen::Vector3d& w_N, double duration) {
   WindParams wp;
@@ -345,7 +330,7 @@ void BM_Rk4Step(benchmark::State& state, Variant variant) {
   if (!f) return;
   const Point& p = f->point(variant);
   const WindField wind = ConstantWind(p.wind_N, 10);
-  const SimRhs rhs{f->model(variant), wind, false, p.cmd};
+  const IntegratorRhs rhs{f->model(variant), wind, false, p.cmd};
   Rk4 rk4;
   SimState s0;
   s0.head<13>() = p.s;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/sim/simulator.hpp"
 
+#include "tiltrotor/sim/integrator_rhs.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -20,27 +22,10 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-/// Integrator state: the 13-state rigid body followed by the 5 actual actuator positions.
-using SimState = Eigen::Matrix<double, 18, 1>;
+using SimState = IntegratorState;
+using Rhs = IntegratorRhs;
 using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
 using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, odeint::vector_space_algebra>;
-
-/// ẋ of the integrator state with the (saturated) command held.
-struct Rhs {
-  const Model<double>& model;
-  const WindField& wind;
-  bool ideal;
-  Vector5<double> cmd;  // saturated, held
-
-  Vector5<double> ActuatorRate(const SimState& s) const {
-    return ideal ? Vector5<double>::Zero() : ActuatorRates<double>(model.vehicle(), s.tail<5>(), cmd);
-  }
-  void operator()(const SimState& s, SimState& ds, double t) const {
-    const Vector5<double> ud = ActuatorRate(s);
-    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), s.tail<5>(), ud, wind.At(t));
-    ds.tail<5>() = ud;
-  }
-};
 
 /// Successive linearization (IntegratorType::kSuccessiveLinearization, MODEL_SPEC §8): the local
 /// affine model of the Euler model at one linearization instant t_k, and its exact solution.
