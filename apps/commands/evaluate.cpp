@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `tiltrotor evaluate`: every controller × every closed-loop scenario → DIR/evaluation.{csv,md}.
+// `tiltrotor evaluate`: every controller × every closed-loop scenario → DIR/evaluation.{csv,mat,md}.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -96,8 +96,8 @@ int RunEvaluate(const EvaluateArgs& a) {
   WriteEvaluation(a.output_dir, rows);
   if (!a.quiet) {
     const long stable = std::count_if(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.metrics.stable; });
-    std::cout << fmt::format("{} of {} runs stable; wrote {}/evaluation.md and {}/evaluation.csv\n", stable, rows.size(),
-                             a.output_dir, a.output_dir);
+    std::cout << fmt::format("{} of {} runs stable; wrote {}/evaluation.md, evaluation.csv and evaluation.mat\n", stable,
+                             rows.size(), a.output_dir);
   }
   return 0;
 }
@@ -107,7 +107,7 @@ int RunEvaluate(const EvaluateArgs& a) {
 Command RegisterEvaluate(CLI::App& parent) {
   auto a = std::make_shared<EvaluateArgs>();
   CLI::App* ev = parent.add_subcommand(
-      "evaluate", "Run controllers x closed-loop scenarios and tabulate the metrics (evaluation.csv, evaluation.md)");
+      "evaluate", "Run controllers x closed-loop scenarios and tabulate the metrics (evaluation.csv, .mat, .md)");
   ev->add_option("-o,--output", a->output_dir, "Output directory")->required();
   ev->add_option("--controllers", a->controllers,
                  "Comma-separated controller names (files NAME.yaml in --controllers-dir; default: all)");

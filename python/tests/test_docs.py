@@ -1,47 +1,338 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The Python snippet of docs/python.md runs as written (from the source tree, writing into a scratch dir).
-import contextlib
-import io
+# The user-task pages of docs/ run as tests (issue 5 §6: "each page runs as a test, so the docs
+# cannot rot"). The convention, for every page in PAGES:
+#
+# * every ```sh block is executed: each non-empty, non-comment line (with `\` continuations) is one
+#   command, run by bash (`-o pipefail`) in a scratch directory that holds the symlinks `configs`,
+#   `scripts` and `examples` to the source tree, with `tiltrotor` on PATH meaning the freshly built
+#   CLI and `python3` meaning /usr/bin/python3, PYTHONPATH pointing at the built module. It must exit
+#   0, or non-zero in a block fenced ```sh expect-fail;
+# * a ```python block is run as one script by that python3, a ```matlab block as one script by
+#   octave-cli (with `pkg load control`; `plot(` lines are left out, there is no display), in the
+#   same directory and in page order, so they read what the commands before them wrote;
+# * ```text, ```console and every other fence are not run (output examples, formulas, C++, YAML);
+# * afterwards the page's check (CHECKS below) compares what the page states (files, numbers,
+#   verdicts, messages) with what the commands wrote and printed.
+#
+# A page that does not exist yet (docs/report.md comes from another branch) is skipped with a
+# message; a page with ```matlab blocks is skipped when octave-cli is not installed.
+import csv
+import json
+import math
 import os
 import re
+import shutil
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
 
-from conftest import SOURCE_DIR
+import numpy as np
+import pytest
+
+from conftest import CLI, SOURCE_DIR
+
+PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md"]
+PYTHON = "/usr/bin/python3"  # Debian's, with numpy and scipy (docs/python.md)
+TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
+
+FENCE = re.compile(r"^```(\S*)[ \t]*([^\n]*)\n(.*?)^```[ \t]*$", re.S | re.M)
 
 
-def test_python_md_snippet_runs(tmp_path):
-    text = (SOURCE_DIR / "docs" / "python.md").read_text()
-    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
-    code = code.replace('"configs/', f'"{SOURCE_DIR}/configs/').replace('"results/lqr"', repr(str(tmp_path / "lqr")))
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        exec(compile(code, "docs/python.md", "exec"), {})
-    status, err = out.getvalue().split()
-    assert status == "completed" and float(err) < 0.05, out.getvalue()
-    assert (tmp_path / "lqr" / "trajectory.mat").exists()
+@dataclass
+class Block:
+    lang: str    # sh, python, matlab, text, ...
+    flags: str   # "expect-fail" or empty
+    body: str
+    line: int    # of the opening fence, 1-based
 
 
-def test_matlab_md_runs_in_octave(tmp_path):
-    # docs/matlab.md: the shell commands, then its MATLAB blocks in octave-cli (with `pkg load control`).
-    # Octave cannot open figures here (no display), so the `plot(...)` lines are left out.
-    import shutil
-    import subprocess
+def blocks(text):
+    return [Block(m.group(1), m.group(2).strip(), m.group(3), text.count("\n", 0, m.start()) + 1)
+            for m in FENCE.finditer(text)]
 
-    if shutil.which("octave-cli") is None:
-        import pytest
-        pytest.skip("octave-cli not installed (scripts/setup.sh installs it)")
-    from conftest import run_cli
 
-    text = (SOURCE_DIR / "docs" / "matlab.md").read_text()
-    sh = re.findall(r"```sh\n(.*?)```", text, re.S)
-    assert [s.split()[1] for s in sh] == ["simulate", "linearize"]
-    run_cli("simulate", SOURCE_DIR / "configs/scenarios/tt1-open-loop.yaml", "-o", tmp_path / "results/tt1-open-loop", "-q")
-    run_cli("linearize", "--vehicle", SOURCE_DIR / "configs/vehicles/tt1.yaml", "-o", tmp_path / "hover.mat", "-q")
-    blocks = re.findall(r"```matlab\n(.*?)```", text, re.S)
-    code = "\n".join(line for b in blocks for line in b.splitlines() if not line.lstrip().startswith("plot("))
-    script = tmp_path / "doc.m"
-    script.write_text("pkg load control\n" + code + "\n")
-    p = subprocess.run(["octave-cli", "-q", "--no-history", "--no-init-file", str(script)], cwd=tmp_path,
-                       capture_output=True, text=True, env={**os.environ, "OPENBLAS_NUM_THREADS": "1"}, timeout=300)
-    assert p.returncode == 0, p.stdout + p.stderr
-    assert re.search(r"ans = 1\b", p.stdout), p.stdout       # isequal(data(:, j), rotor_gyroscopic_My_B)
-    assert re.search(r"K =\n", p.stdout), p.stdout           # the LQR gain printed
+def commands(body):
+    """The commands of a ```sh block: one per non-empty, non-comment line, `\\` joining lines."""
+    out, pending = [], ""
+    for line in body.splitlines():
+        if line.rstrip().endswith("\\"):
+            pending += line.strip()[:-1].strip() + " "
+            continue
+        cmd, pending = (pending + line.strip()).strip(), ""
+        if cmd and not cmd.startswith("#"):
+            out.append(cmd)
+    assert not pending, f"a `\\` continuation at the end of the block: {pending!r}"
+    return out
+
+
+def octave_available():
+    return shutil.which("octave-cli") is not None
+
+
+def bare(cmd):
+    """A command without its trailing `# comment`."""
+    return re.sub(r"\s+#\s.*$", "", cmd)
+
+
+@dataclass
+class Run:
+    """One page, executed: where (dir), and what each command and script printed, in page order."""
+    name: str
+    text: str
+    dir: Path
+    outputs: list = field(default_factory=list)  # (label, Block, CompletedProcess); label: the command or LANG@LINE
+
+    def proc(self, cmd):
+        """The run of the command `cmd` (as on the page, without its trailing comment)."""
+        found = [p for c, b, p in self.outputs if b.lang == "sh" and bare(c) == cmd]
+        assert len(found) == 1, f"docs/{self.name}: {len(found)} commands `{cmd}`"
+        return found[0]
+
+    def out(self, cmd):
+        return self.proc(cmd).stdout
+
+    def script_out(self, lang, marker):
+        """The stdout of the one ```python or ```matlab block whose text contains `marker`."""
+        found = [p for c, b, p in self.outputs if b.lang == lang and marker in b.body]
+        assert len(found) == 1, f"docs/{self.name}: {len(found)} {lang} blocks with {marker!r}"
+        return found[0].stdout
+
+    def stated(self, pattern, group=1):
+        """A number the page states: the first match of `pattern` in the page text."""
+        m = re.search(pattern, self.text, re.S)
+        assert m, f"docs/{self.name} no longer states {pattern!r}"
+        return float(m.group(group).replace("−", "-"))
+
+
+def run_page(name, tmp_path):
+    path = SOURCE_DIR / "docs" / name
+    if not path.exists():
+        pytest.skip(f"docs/{name} does not exist (yet): nothing to run")
+    text = path.read_text()
+    page = blocks(text)
+    if any(b.lang == "matlab" for b in page) and not octave_available():
+        pytest.skip(f"docs/{name} has MATLAB blocks and octave-cli is not installed (scripts/setup.sh installs it)")
+    work, bin_dir = tmp_path / "work", tmp_path / "bin"
+    work.mkdir()
+    bin_dir.mkdir()
+    for d in ("configs", "scripts", "examples"):
+        (work / d).symlink_to(SOURCE_DIR / d)
+    (bin_dir / "tiltrotor").symlink_to(Path(CLI).resolve())
+    (bin_dir / "python3").symlink_to(PYTHON)
+    env = {**os.environ, "PATH": f"{bin_dir}:{os.environ.get('PATH', '/usr/bin:/bin')}",
+           "PYTHONPATH": os.environ.get("PYTHONPATH", str(SOURCE_DIR / "build" / "python")),
+           "OPENBLAS_NUM_THREADS": "1", "MPLBACKEND": "Agg", "PYTHONDONTWRITEBYTECODE": "1"}
+    run = Run(name, text, work)
+
+    def execute(label, block, argv, expect_fail=False, stdin=None):
+        p = subprocess.run(argv, cwd=work, env=env, input=stdin, capture_output=True, text=True, timeout=TIMEOUT_S)
+        failed = p.returncode != 0
+        assert failed == expect_fail, (f"docs/{name}: `{label}` exited {p.returncode}"
+                                       f"{' (expected to fail)' if expect_fail else ''}:\n{p.stdout}\n{p.stderr}")
+        run.outputs.append((label, block, p))
+
+    for b in page:
+        where = f"docs/{name}:{b.line}"
+        if b.lang == "sh":
+            assert b.flags in ("", "expect-fail"), f"{where}: unknown sh flag {b.flags!r}"
+            cmds = commands(b.body)
+            assert cmds, f"{where}: an sh block without a command (fence it ```text)"
+            for c in cmds:
+                execute(c, b, ["bash", "-o", "pipefail", "-c", c], expect_fail=b.flags == "expect-fail")
+        elif b.lang == "python":
+            execute(f"python@{b.line}", b, [PYTHON, "-"], stdin=b.body)
+        elif b.lang == "matlab":
+            code = "\n".join(line for line in b.body.splitlines() if not line.lstrip().startswith("plot("))
+            execute(f"matlab@{b.line}", b, ["octave-cli", "-q", "--no-history", "--no-init-file", "--eval",
+                                         "pkg load control\n" + code])
+    return run
+
+
+def near(got, stated, digits, what):
+    """`stated` is `got` printed with `digits` decimals: they agree to one unit of the last digit
+    (half a unit for the rounding, and as much again for a last bit that may differ on another CPU
+    and flip the rounding)."""
+    assert abs(got - stated) <= 10.0 ** -digits, f"{what}: the page states {stated}, the command gives {got}"
+
+
+def csv_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+# ---- the page-specific checks ------------------------------------------------------------------
+
+
+def check_simulate(run):
+    d = run.dir / "results" / "tt1-open-loop"
+    for f in ("trajectory.csv", "trajectory.mat", "summary.json"):
+        assert (d / f).exists(), f
+    # The printed lines are the ones the page shows.
+    assert run.out("tiltrotor simulate configs/scenarios/tt1-open-loop.yaml -o results/tt1-open-loop") in run.text
+    s = json.loads((d / "summary.json").read_text())
+    assert s["status"] == "completed"
+    assert s["samples"] == run.stated(r"at 100 Hz, (\d+) samples")
+    roll = run.dir / "results" / "roll30"
+    m = json.loads((roll / "summary.json").read_text())["metrics"]
+    assert m["stable"] is True
+    near(m["settle_time_s"], run.stated(r"it settles after\s+([\d.]+) s"), 2, "settle time")
+    near(m["final_position_error_m"] * 1e6, run.stated(r"ends ([\d.]+) µm from the set point"), 1, "final error")
+    assert "ref_x_N" in (roll / "trajectory.csv").read_text().split("\n", 1)[0].split(",")
+    # From a state and an input, 2 s at 100 Hz, rotors stopped: it drops, less than in vacuum.
+    z = np.genfromtxt(run.dir / "results" / "drop" / "trajectory.csv", delimiter=",", names=True)["z"]
+    assert len(z) == 201
+    near(z[-1] - z[0], run.stated(r"it has dropped ([\d.]+) m"), 2, "drop")
+    assert z[-1] - z[0] < run.stated(r"g t²/2 = ([\d.]+) m") == pytest.approx(9.80665 * 2**2 / 2, abs=0.005)
+    p = run.proc("tiltrotor simulate configs/scenarios/does-not-exist.yaml -o results/nothing")
+    assert p.returncode == 2 and "does not exist" in p.stderr
+    assert not (run.dir / "results" / "nothing").exists()
+
+
+def check_trim(run):
+    hover = json.loads(run.out("tiltrotor trim --vehicle configs/vehicles/tt1.yaml"))
+    assert hover["residual"] < 1e-12 and hover["objective"] == "level fuselage (theta = 0)"
+    # The 8 m/s example: the page's JSON (full doubles) against the command. The solver stops at a
+    # residual of ~1e-15, so another CPU (FMA, vector width) moves the values by ~1e-13 relative.
+    stated = json.loads(re.search(r"```json\n(.*?)```", run.text, re.S).group(1))
+    got = json.loads(run.out("tiltrotor trim --vehicle configs/vehicles/tt1.yaml --airspeed 8"))
+    for key in ("input", "state", "thrust_N", "virtual_input_N", "xdot"):
+        np.testing.assert_allclose(got[key], stated[key], rtol=1e-9, atol=1e-12, err_msg=key)
+    assert (got["objective"], got["fixed"]) == (stated["objective"], stated["fixed"])
+    # "the nacelles tilt forward by 5.1° (left) and 8.9° (right)", "X_l + X_r = 0.800 N"
+    near(math.degrees(got["input"][3]), run.stated(r"tilt forward by ([\d.]+)° \(left\)"), 1, "left tilt")
+    near(math.degrees(got["input"][4]), run.stated(r"and ([\d.]+)° \(right\)"), 1, "right tilt")
+    v = got["virtual_input_N"]
+    near(v[0] + v[2], run.stated(r"X_l \+ X_r = ([\d.]+) N"), 3, "forward thrust")
+    # The spec-example hover: AT-5's v* and u*, stated in full.
+    spec = json.loads(run.out("tiltrotor trim --vehicle configs/vehicles/spec-example.yaml"))
+    for key in ("virtual_input_N", "input"):
+        listed = re.search(rf"`{key}` = \[([^\]]*)\]", run.text).group(1)
+        np.testing.assert_allclose(spec[key], [float(x.replace("−", "-")) for x in listed.split(",")],
+                                   rtol=1e-9, atol=1e-12, err_msg=key)
+    # Every failure the page runs prints the message the page shows, with the documented exit code.
+    failed = [(c, p) for c, b, p in run.outputs if b.flags == "expect-fail"]
+    assert len(failed) == 5
+    for c, p in failed:
+        assert p.stderr.strip() in run.text.split("\n"), f"`{c}` printed a message the page does not show:\n{p.stderr}"
+        no_trim = p.stderr.startswith("tiltrotor: run failed: ")
+        assert p.returncode == (1 if no_trim else 2), c       # 1: no trim exists; 2: bad input
+
+
+def check_linearize(run):
+    lm = json.loads((run.dir / "spec-hover.json").read_text())
+    A = np.array(lm["A"])
+    assert A.shape == (12, 12) and lm["point"] == "trim" and lm["form"] == "euler"
+    # "The gyroscopic block has eigenvalues 0 and ±0.5414i": the rate block J^-1 [H_r]x of A.
+    ev = np.linalg.eigvals(A[9:12, 9:12])
+    stated = run.stated(r"eigenvalues 0 and ±([\d.]+)i")
+    np.testing.assert_allclose(ev.real, 0, atol=1e-12)
+    np.testing.assert_allclose(sorted(ev.imag), [-stated, 0, stated], atol=1e-4)  # printed to 4 decimals
+    # The actuator form in hover.mat: A17[12:15, 12:15] = -1/tau_down, 25 ms by the page.
+    m = pytest.importorskip("scipy.io").loadmat(run.dir / "hover.mat")
+    assert m["A"].shape == (17, 17) and m["C"].shape == (18, 17)   # outputs: the 17 states and h
+    tau_down = run.stated(r"\((\d+) ms against [\d.]+ ms for the shipped vehicles\)") / 1000
+    np.testing.assert_allclose(np.diag(m["A"])[12:15], -1 / tau_down, rtol=1e-12)
+    assert run.script_out("python", "loadmat").split() == ["(17,", "17)", "omega_l"]
+    assert "ans = omega_l" in run.script_out("matlab", "state_names{13}")
+
+
+def check_control(run):
+    s = json.loads((run.dir / "results" / "roll30" / "summary.json").read_text())
+    assert s["controller"] == "lqr" and s["metrics"]["stable"] is True
+    # Two controllers compared in the wind: the RMS errors the page states.
+    wind = {r["controller"]: r for r in csv_rows(run.dir / "results" / "wind" / "evaluation.csv")}
+    rms = lambda c: float(wind[c]["rms_position_error_m"])
+    near(rms("lqi"), run.stated(r"an RMS\s+position error of ([\d.]+) m"), 3, "lqi in wind")
+    near(rms("lqr"), run.stated(r"an RMS\s+position error of [\d.]+ m against ([\d.]+) m"), 3, "lqr in wind")
+    # The design of one's own against lqr on the 10 m step.
+    mine = {r["controller"]: r for r in csv_rows(run.dir / "results" / "mine" / "evaluation.csv")}
+    assert set(mine) == {"lqr", "lqr-tight"} and all(r["stable"] == "true" for r in mine.values())
+    for i, c in enumerate(("lqr-tight", "lqr")):
+        near(float(mine[c]["settle_time_s"]), run.stated(r"settles in ([\d.]+) s instead of ([\d.]+) s", 1 + i), 2, c)
+        near(float(mine[c]["max_attitude_deg"]), run.stated(r"peak attitude of ([\d.]+)°\s+instead of ([\d.]+)°", 1 + i), 1, c)
+    near(100 * float(mine["lqr-tight"]["saturation_fraction"]), run.stated(r"saturating ([\d.]+) % of the updates"), 1, "saturation")
+    # The whole benchmark: every shipped controller on every closed-loop scenario (its table is
+    # checked by CliEvaluate.TheBenchmarkMeetsItsAcceptanceAndMatchesDocsControl, not here).
+    d = run.dir / "results" / "evaluation"
+    for f in ("evaluation.csv", "evaluation.mat", "evaluation.md"):
+        assert (d / f).exists(), f
+    rows = csv_rows(d / "evaluation.csv")
+    n_controllers = len(list((SOURCE_DIR / "configs" / "controllers").glob("*.yaml")))
+    assert n_controllers == run.stated(r"(\d+) controllers × \d+ scenarios")
+    assert len(rows) == n_controllers * run.stated(r"\d+ controllers × (\d+) scenarios")
+    printed = re.search(r"prints `(\d+ of \d+ runs stable)`", run.text).group(1)
+    assert printed == f"{sum(r['stable'] == 'true' for r in rows)} of {len(rows)} runs stable"
+    assert run.out("tiltrotor evaluate -o results/evaluation").startswith(printed)
+
+
+def check_python(run):
+    assert "simulate(scenario, commands=None)" in run.out(
+        '/usr/bin/python3 -c "import tiltrotor; help(tiltrotor.simulate)"')
+    # The LQR snippet prints "completed <final position error>", "< 0.05 m" by the page.
+    status, err = run.script_out("python", "solve_continuous_are").split()
+    assert status == "completed" and float(err) < run.stated(r"# completed, < ([\d.]+) m")
+    assert (run.dir / "results" / "lqr" / "trajectory.mat").exists()
+    assert (run.dir / "results" / "lqr-hover" / "trajectory.csv").exists()
+    # The closed-loop snippet prints what its comments say.
+    lines = run.script_out("python", "hover-recovery-roll30").splitlines()
+    comments = re.findall(r"# (completed True [\d.]+(?: [\d.]+)?)\n", run.text)
+    assert len(lines) == 3 and len(comments) == 2, (lines, comments)
+    for line, comment in zip(lines, comments):
+        got, stated = line.split(), comment.split()
+        assert got[:2] == stated[:2] == ["completed", "True"]
+        near(float(got[2]), float(stated[2]), 2, "settle time")
+        if len(stated) > 3:
+            near(float(got[3]), float(stated[3]), 4, "final position error")
+    stated = re.search(r"# (<dict>:.*?); \.\.\.\n", run.text).group(1)
+    assert lines[2].startswith(stated), lines[2]
+
+
+def check_matlab(run):
+    for f in ("results/tt1-open-loop/trajectory.mat", "hover.mat", "results/evaluation/evaluation.mat"):
+        assert (run.dir / f).exists(), f
+    out = run.script_out("matlab", "rotor_gyroscopic_My_B")
+    assert re.search(r"ans = 1\b", out), out                  # isequal(data(:, j), rotor_gyroscopic_My_B)
+    assert re.search(r"K =\n", run.script_out("matlab", "lqr(")), "the LQR gain is printed"
+    # The evaluation block, against evaluation.csv: the best RMS tracker, the stable count and the
+    # runs that never settled.
+    out = run.script_out("matlab", "evaluation.mat")
+    rows = csv_rows(run.dir / "results" / "evaluation" / "evaluation.csv")
+    best = min(rows, key=lambda r: float(r["rms_position_error_m"]))
+    m = re.search(r"best: (\S+) on (\S+), ([\d.]+) m RMS", out)
+    assert m, out
+    assert (m.group(1), m.group(2)) == (best["controller"], best["scenario"])
+    near(float(m.group(3)), float(best["rms_position_error_m"]), 4, "best RMS")
+    stated = re.search(r"% best: (\S+) on (\S+), ([\d.]+) m RMS", run.text)
+    assert stated.group(1, 2) == m.group(1, 2)
+    near(float(m.group(3)), float(stated.group(3)), 4, "best RMS (the page)")
+    stable = f"stable runs: {sum(r['stable'] == 'true' for r in rows)} of {len(rows)}"
+    assert stable in out and f"% {stable}\n" in run.text, out
+    never = sorted(r["scenario"] for r in rows if r["settle_time_s"] == "nan")
+    assert sorted(re.findall(r"\[\d+,\d+\] = (\S+)", out)) == never, out
+
+
+def check_report(run):
+    # docs/report.md comes from another branch: its commands ran (above); that it runs one is all
+    # this runner knows about it.
+    assert any(b.lang == "sh" for _, b, _ in run.outputs), "docs/report.md runs no command"
+
+
+CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,
+          "CONTROL.md": check_control, "python.md": check_python, "matlab.md": check_matlab,
+          "report.md": check_report}
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_page_runs_and_states_the_truth(name, tmp_path):
+    run = run_page(name, tmp_path)
+    CHECKS[name](run)
+
+
+def test_runner_reads_blocks_and_commands():
+    # The runner itself, on a made-up page: fences, flags, continuations, comments.
+    page = "x\n```sh\n# c\ntiltrotor a \\\n  --b\n\ntiltrotor c  # note\n```\n```sh expect-fail\nfalse\n```\n```text\n$ no\n```\n"
+    bs = blocks(page)
+    assert [(b.lang, b.flags, b.line) for b in bs] == [("sh", "", 2), ("sh", "expect-fail", 9), ("text", "", 12)]
+    assert commands(bs[0].body) == ["tiltrotor a --b", "tiltrotor c  # note"]
+    assert bare("tiltrotor c  # note") == "tiltrotor c"
+    assert set(CHECKS) == set(PAGES)

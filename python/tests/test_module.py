@@ -5,12 +5,13 @@ import copy
 import csv
 import json
 import math
+import re
 
 import numpy as np
 import pytest
 
 import tiltrotor
-from conftest import SCENARIO, SPEC, TT1, cli_json, run_cli
+from conftest import SCENARIO, SOURCE_DIR, SPEC, TT1, cli_json, run_cli
 
 
 def csv_list(v):
@@ -288,3 +289,76 @@ def test_lqr_and_dlqr_match_scipy_on_the_hover_model(tt1):
     assert np.all(np.abs(Ed) < 1)
     with pytest.raises(RuntimeError, match="not positive definite"):
         tiltrotor.lqr(A, B, Q, -R)
+
+
+ROLL30 = str(SOURCE_DIR / "configs" / "scenarios" / "hover-recovery-roll30.yaml")
+REF_POSITION = ["ref_x_N", "ref_y_N", "ref_z_N"]
+
+
+def test_closed_loop_scenario_file_flies_like_the_cli(tmp_path):
+    # hover-recovery-roll30: the LQR of configs/controllers/lqr.yaml rights the TT-1 from a 30° roll
+    # at 30 m and holds the set point [0, 0, -30] (docs/CONTROL.md).
+    sc = tiltrotor.load_scenario(ROLL30)
+    assert sc.controller == "lqr"
+    r = tiltrotor.simulate(sc)
+    assert r.status == "completed"
+    m = r.summary["metrics"]
+    assert m["stable"] is True
+    # The position error leaves the 0.1 m band while the roll is corrected and re-enters it within
+    # a few seconds (2.7 s in docs/CONTROL.md's table); 5 s leaves half the 10 s run to stay inside.
+    assert 0.5 < m["settle_time_s"] < 5.0
+    # The max attitude is the initial roll, 30° (it only decreases).
+    assert m["max_attitude_deg"] == pytest.approx(30.0, abs=1e-9)
+    # State columns against the reference columns: the set point throughout, and the metrics are
+    # the norms of their difference (final: the last sample; max: over all samples).
+    ref = np.column_stack([r[c] for c in REF_POSITION])
+    np.testing.assert_array_equal(ref, np.tile([0.0, 0.0, -30.0], (len(r), 1)))
+    error = np.linalg.norm(r.x[:, :3] - ref, axis=1)
+    assert error[-1] == pytest.approx(m["final_position_error_m"], rel=1e-12)
+    assert error.max() == pytest.approx(m["max_position_error_m"], rel=1e-12)
+    # Settled: well inside the settle band (0.1 m) at the end, level, at rest.
+    assert error[-1] < 0.02
+    assert np.abs(r.x[0, 6]) == pytest.approx(math.radians(30), abs=1e-12)
+    assert np.abs(r.x[-1, 6:9]).max() < math.radians(0.5) and np.abs(r.x[-1, 3:6]).max() < 0.05
+    # The same scenario through the CLI: the same controller, the same numbers, bit for bit.
+    run_cli("simulate", ROLL30, "-o", tmp_path, "-q")
+    np.testing.assert_array_equal(r.to_numpy(), np.loadtxt(tmp_path / "trajectory.csv", delimiter=",", skiprows=1))
+    assert json.loads((tmp_path / "summary.json").read_text())["metrics"] == m
+
+
+def roll30_dict(controller):
+    return {"vehicle": TT1, "duration_s": 10, "initial_state": {"z": -30, "phi_deg": 30},
+            "control": {"controller": controller, "reference": {"type": "setpoint", "position_m": [0, 0, -30]}},
+            "integrator": {"type": "rk4", "dt_s": 0.001}, "output": {"rate_hz": 100},
+            "termination": {"ground_altitude_m": 0}}
+
+
+def test_closed_loop_scenario_from_a_dict_with_an_inline_controller():
+    # The scenario file's keys as a dict, with configs/controllers/lqr.yaml's content inline: the same run.
+    same = tiltrotor.simulate(tiltrotor.load_scenario(roll30_dict({"type": "lqr", "rate_hz": 500})))
+    np.testing.assert_array_equal(same.to_numpy(), tiltrotor.simulate(tiltrotor.load_scenario(ROLL30)).to_numpy())
+    # Tighter attitude weights at a lower rate: a different controller that still recovers.
+    tight = tiltrotor.load_scenario(
+        roll30_dict({"type": "lqr", "rate_hz": 250, "options": {"max_attitude_error_deg": [5, 5, 20]}}))
+    assert tight.controller == "inline"   # an inline controller has no file stem to be named after
+    r = tiltrotor.simulate(tight)
+    m = r.summary["metrics"]
+    assert r.status == "completed" and m["stable"] is True
+    assert 0.5 < m["settle_time_s"] < 5.0   # as for the file above
+    assert not np.array_equal(r.x, same.x)
+    error = np.linalg.norm(r.x[:, :3] - np.column_stack([r[c] for c in REF_POSITION]), axis=1)
+    assert error[-1] == pytest.approx(m["final_position_error_m"], rel=1e-12) and error[-1] < 0.02
+
+
+def test_bad_inline_controller_option_raises_config_error_at_its_key():
+    d = roll30_dict({"type": "lqr", "rate_hz": 500, "options": {"max_attitude_eror_deg": [5, 5, 20]}})
+    with pytest.raises(tiltrotor.ConfigError) as e:
+        tiltrotor.load_scenario(d)
+    key = "options.max_attitude_eror_deg"   # the key path within the controller's mapping
+    assert e.value.file == "<dict>" and e.value.key == key
+    assert re.match(rf"^<dict>:{e.value.line}:{e.value.column}: key '{key}': ", str(e.value)), str(e.value)
+    assert "unknown option" in str(e.value) and "max_attitude_error_deg" in str(e.value)  # the valid keys
+    # A value out of range is reported at its key (and element) too.
+    d["control"]["controller"] = {"type": "lqr", "rate_hz": 500, "options": {"max_attitude_error_deg": [5, 5, -1]}}
+    with pytest.raises(tiltrotor.ConfigError, match=r"^<dict>:\d+:\d+: key 'options\.max_attitude_error_deg\[2\]': .*value -1 is out of range"):
+        tiltrotor.load_scenario(d)

@@ -4,9 +4,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/mat.hpp"
 #include "tiltrotor/io/output.hpp"
 
 namespace tiltrotor {
@@ -27,6 +30,16 @@ std::string Quoted(const std::string& s) {
 }
 
 std::string Reason(const EvaluationRow& r) { return r.status == "error" ? r.error : r.metrics.unstable_reason; }
+
+/// The numeric columns of EvaluationColumns() (after controller and scenario, before status): stable
+/// as 1/0, then the metrics.
+constexpr std::size_t kNumbers = 12;
+std::array<double, kNumbers> Numbers(const EvaluationRow& r) {
+  const FlightMetrics& m = r.metrics;
+  return {m.stable ? 1.0 : 0.0,    m.settle_time_s,          m.rms_position_error_m, m.max_position_error_m,
+          m.max_attitude_deg,      m.saturation_fraction,    m.overshoot_m,          m.final_position_error_m,
+          m.rms_yaw_error_deg,     m.control_effort,         m.command_variation_per_s, m.energy_J};
+}
 
 }  // namespace
 
@@ -64,18 +77,36 @@ std::vector<std::string> EvaluationColumns() {
 
 void WriteEvaluation(const std::filesystem::path& dir, const std::vector<EvaluationRow>& rows) {
   std::filesystem::create_directories(dir);
+  const std::vector<std::string> columns = EvaluationColumns();  // controller, scenario, the numbers, status, reason
+  if (columns.size() != kNumbers + 4) throw std::logic_error("WriteEvaluation: the columns and Numbers() disagree");
   WriteFileAtomic(dir / "evaluation.csv", [&](std::ostream& os) {
-    os << fmt::format("{}\n", fmt::join(EvaluationColumns(), ","));
+    os << fmt::format("{}\n", fmt::join(columns, ","));
     for (const EvaluationRow& r : rows) {
-      const FlightMetrics& m = r.metrics;
-      os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.controller, r.scenario,
-                        m.stable ? "true" : "false", Num(m.settle_time_s), Num(m.rms_position_error_m),
-                        Num(m.max_position_error_m), Num(m.max_attitude_deg), Num(m.saturation_fraction),
-                        Num(m.overshoot_m), Num(m.final_position_error_m), Num(m.rms_yaw_error_deg),
-                        Num(m.control_effort), Num(m.command_variation_per_s), Num(m.energy_J), r.status,
-                        Quoted(Reason(r)));
+      const std::array<double, kNumbers> n = Numbers(r);
+      os << fmt::format("{},{},{}", r.controller, r.scenario, r.metrics.stable ? "true" : "false");
+      for (std::size_t i = 1; i < kNumbers; ++i) os << ',' << Num(n[i]);
+      os << fmt::format(",{},{}\n", r.status, Quoted(Reason(r)));
     }
   });
+  // evaluation.mat: the same table, one n×1 variable per CSV column (text columns as n×1 cells,
+  // `stable` as 1/0, never-settled as NaN), and `columns`, the names in CSV order (docs/matlab.md).
+  std::vector<MatField> vars;
+  auto text = [&](const std::string& name, auto field) {
+    MatCellColumn c;
+    for (const EvaluationRow& r : rows) c.cells.push_back(field(r));
+    vars.push_back({name, std::move(c)});
+  };
+  text(columns[0], [](const EvaluationRow& r) { return r.controller; });
+  text(columns[1], [](const EvaluationRow& r) { return r.scenario; });
+  for (std::size_t j = 0; j < kNumbers; ++j) {
+    Eigen::MatrixXd column(static_cast<Eigen::Index>(rows.size()), 1);
+    for (std::size_t i = 0; i < rows.size(); ++i) column(static_cast<Eigen::Index>(i), 0) = Numbers(rows[i])[j];
+    vars.push_back({columns[2 + j], std::move(column)});
+  }
+  text(columns[2 + kNumbers], [](const EvaluationRow& r) { return r.status; });
+  text(columns[3 + kNumbers], Reason);
+  vars.push_back({"columns", columns});
+  WriteMatFile(dir / "evaluation.mat", vars);
   WriteFileAtomic(dir / "evaluation.md", [&](std::ostream& os) {
     os << "# Controller evaluation\n\nOne row per (controller, scenario); the stability criterion is at the end.\n\n";
     os << "| controller | scenario | stable | settle [s] | RMS pos. err. [m] | max pos. err. [m] | max attitude [deg] "

@@ -7,6 +7,7 @@
 #include <matio.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <memory>
 #include <stdexcept>
@@ -62,10 +63,12 @@ struct Maker {
                    name);
   }
   VarPtr operator()(const std::string& s) const { return MakeString(name.c_str(), s); }
-  VarPtr operator()(const std::vector<std::string>& cells) const {
-    std::size_t dims[2] = {1, cells.size()};
+  VarPtr operator()(const std::vector<std::string>& cells) const { return Cells(cells, {1, cells.size()}); }
+  VarPtr operator()(const MatCellColumn& column) const { return Cells(column.cells, {column.cells.size(), 1}); }
+  /// A cell array of char row vectors, 1×n or n×1 (one dimension is cells.size()).
+  VarPtr Cells(const std::vector<std::string>& cells, std::array<std::size_t, 2> dims) const {
     std::vector<matvar_t*> elems(cells.size(), nullptr);
-    VarPtr cell = Checked(Mat_VarCreate(name.c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims, elems.data(), 0), name);
+    VarPtr cell = Checked(Mat_VarCreate(name.c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims.data(), elems.data(), 0), name);
     for (std::size_t i = 0; i < cells.size(); ++i)
       Mat_VarSetCell(cell.get(), static_cast<int>(i), MakeString(nullptr, cells[i]).release());  // the cell owns it
     return cell;

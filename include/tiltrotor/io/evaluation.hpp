@@ -34,8 +34,10 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
 std::vector<std::string> EvaluationColumns();
 
 /// Write DIR/evaluation.csv (one row per (controller, scenario), in the given order; a NaN settle
-/// time, i.e. never settled, is written as `nan`) and DIR/evaluation.md (a table of the same, plus
-/// the stability criterion and the reasons of the failures), each atomically.
+/// time, i.e. never settled, is written as `nan`), DIR/evaluation.mat (the same table for MATLAB,
+/// Octave and SciPy: one n×1 variable per column, the text columns as n×1 cell arrays, `stable` as
+/// 1/0, plus `columns`, the names in CSV order; docs/matlab.md) and DIR/evaluation.md (a table of
+/// the same, plus the stability criterion and the reasons of the failures), each atomically.
 void WriteEvaluation(const std::filesystem::path& dir, const std::vector<EvaluationRow>& rows);
 
 }  // namespace tiltrotor

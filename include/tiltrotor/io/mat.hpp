@@ -3,7 +3,7 @@
 /// @file
 /// A small MAT-file (level 5, uncompressed) writer on libmatio, for MATLAB, Octave
 /// (`load FILE.mat`) and SciPy (`scipy.io.loadmat`). Values are real double matrices, char
-/// strings, 1×n cell arrays of strings and (nested) 1×1 structs. Files are written atomically:
+/// strings, 1×n and n×1 cell arrays of strings and (nested) 1×1 structs. Files are written atomically:
 /// to a temporary file in the same directory, renamed into place when complete (as WriteFileAtomic).
 #include <filesystem>
 #include <string>
@@ -21,9 +21,15 @@ struct MatStruct {
   std::vector<MatField> fields;
 };
 
+/// An n×1 cell array of char row vectors: a table's text column, beside its numeric n×1 columns
+/// (a plain std::vector<std::string> is a 1×n cell, a list of names).
+struct MatCellColumn {
+  std::vector<std::string> cells;
+};
+
 /// One value: a real double matrix (column vectors stay n×1), a char row vector, a 1×n cell array
-/// of char row vectors, or a struct.
-using MatValue = std::variant<Eigen::MatrixXd, std::string, std::vector<std::string>, MatStruct>;
+/// of char row vectors, an n×1 one, or a struct.
+using MatValue = std::variant<Eigen::MatrixXd, std::string, std::vector<std::string>, MatCellColumn, MatStruct>;
 
 /// A named value: a variable of the file or a field of a struct. Names must be valid MATLAB
 /// identifiers: a letter, then up to 62 letters, digits or underscores.

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tiltrotor evaluate` and closed-loop `simulate`: the table's contract (columns, one row per
 // (controller, scenario) in order, stable true/false), the metrics in summary.json, the reference
-// columns in the CSV, and the errors for bad selections and bad controller options.
+// columns in the CSV, evaluation.mat read by Octave, and the errors for bad selections and bad
+// controller options.
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
+#include "../octave.hpp"
 #include "cli_support.hpp"
 
 namespace tiltrotor::test {
@@ -59,6 +63,57 @@ TEST(CliEvaluate, OneRowPerControllerAndScenarioWithTheRequiredColumns) {
   EXPECT_NE(md.find("| lqr | hover-recovery-roll30 | yes |"), std::string::npos) << md;
   EXPECT_NE(md.find("Stability criterion"), std::string::npos);
   EXPECT_NE(r.err.find("4/4 runs"), std::string::npos) << r.err;  // plain progress lines (not a terminal)
+}
+
+TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
+  const fs::path dir = Scratch();
+  // lqr never settles on the figure-8 (docs/CONTROL.md): a NaN settle time in the table.
+  const CliResult r = Cli(fmt::format(
+      "evaluate -q --controllers lqr,ndi --scenarios figure8-3ms,hover-recovery-roll30 -o '{}'", dir.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = TextRows(dir / "evaluation.csv");
+  const std::vector<std::string> header = CsvHeader(dir / "evaluation.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  ASSERT_EQ(header.size(), 16u);
+  const std::string mat = (dir / "evaluation.mat").string();
+  // The numeric columns (stable .. energy_J) as Octave reads them, printed with %.17g: exactly the CSV's
+  // doubles (both are round-trip forms of the same value), NaN where the CSV says nan.
+  const Eigen::MatrixXd numbers = OctaveMatrix(fmt::format(
+      "load('{}'); disp_matrix([stable settle_time_s rms_position_error_m max_position_error_m max_attitude_deg "
+      "saturation_fraction overshoot_m final_position_error_m rms_yaw_error_deg control_effort "
+      "command_variation_per_s energy_J])",
+      mat));
+  ASSERT_EQ(numbers.rows(), 4);
+  ASSERT_EQ(numbers.cols(), 12);
+  int never = 0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(numbers(i, 0), rows[i][2] == "true" ? 1.0 : 0.0);
+    for (int j = 1; j < 12; ++j) {
+      const double csv = std::stod(rows[i][2 + j]);
+      if (std::isnan(csv)) {
+        EXPECT_TRUE(std::isnan(numbers(i, j))) << header[2 + j] << " row " << i;
+        ++never;
+      } else {
+        EXPECT_EQ(numbers(i, j), csv) << header[2 + j] << " row " << i;
+      }
+    }
+  }
+  EXPECT_EQ(never, 1);  // lqr / figure8-3ms
+  // The text columns: n×1 cell arrays of the CSV's strings (the reasons of stable runs are empty, and
+  // the CSV line then ends in a comma); `columns` is the header in order.
+  auto cell = [&](std::size_t c) {  // CSV column c as an Octave n×1 cell literal
+    std::string literal;
+    for (const auto& row : rows) literal += fmt::format("'{}';", c < row.size() ? row[c] : "");
+    return "{" + literal + "}";
+  };
+  const Eigen::MatrixXd text = OctaveMatrix(fmt::format(
+      "load('{}'); disp_matrix([iscellstr(controller) size(controller) size(reason) all(strcmp(controller, {})) "
+      "all(strcmp(scenario, {})) all(strcmp(status, {})) all(strcmp(reason, {})) strcmp(strjoin(columns, ','), '{}') "
+      "size(columns)])",
+      mat, cell(0), cell(1), cell(14), cell(15), fmt::join(header, ",")));
+  const Eigen::RowVectorXd expected{{1, 4, 1, 4, 1, 1, 1, 1, 1, 1, 1, 16}};
+  ASSERT_EQ(text.size(), expected.size()) << text;
+  for (Eigen::Index k = 0; k < expected.size(); ++k) EXPECT_EQ(text(0, k), expected[k]) << "entry " << k;
 }
 
 TEST(CliEvaluate, QuietPrintsNothingAndRunsWritesEachRun) {

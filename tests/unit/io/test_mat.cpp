@@ -24,7 +24,7 @@ using test::OctaveMatrix;
 using test::Scratch;
 
 /// A file with every kind of value: matrices (extreme and non-representable-in-decimal values,
-/// a column vector, an empty matrix), a string, a cell array of strings and a nested struct.
+/// a column vector, an empty matrix), a string, a 1×n and an n×1 cell array of strings and a nested struct.
 std::vector<MatField> Sample() {
   Eigen::MatrixXd A(2, 3);
   A << 1.0 / 3, -2.5e-300, std::numbers::pi, 1e300, -7, std::numeric_limits<double>::min();
@@ -33,6 +33,7 @@ std::vector<MatField> Sample() {
           {"E", Eigen::MatrixXd(0, 3)},
           {"s", std::string("rad/s^2")},
           {"names", std::vector<std::string>{"omega_l", "", "delta_r"}},
+          {"col", MatCellColumn{{"lqr", "ndi"}}},
           {"st", MatStruct{{{"state", std::vector<std::string>{"x", "y"}},
                             {"inner", MatStruct{{{"T", Eigen::MatrixXd::Constant(1, 1, 0.02)}, {"label", std::string("zoh")}}}}}}}};
 }
@@ -55,14 +56,16 @@ TEST(MatFile, OctaveLoadsMatricesStringsCellsAndNestedStructs) {
   const Eigen::MatrixXd got = OctaveMatrix(fmt::format(
       "load('{}'); disp_matrix([A(:); size(A)'; v(:); size(v)'; size(E)'; strcmp(s, 'rad/s^2'); ischar(s); "
       "iscellstr(names); size(names)'; strcmp(names{{1}}, 'omega_l'); isempty(names{{2}}); strcmp(names{{3}}, 'delta_r'); "
-      "isstruct(st); iscellstr(st.state); strcmp(st.state{{2}}, 'y'); st.inner.T; strcmp(st.inner.label, 'zoh')])",
+      "isstruct(st); iscellstr(st.state); strcmp(st.state{{2}}, 'y'); st.inner.T; strcmp(st.inner.label, 'zoh'); "
+      "iscellstr(col); size(col)'; strcmp(col{{2}}, 'ndi')])",
       file.string()));
   const Eigen::MatrixXd A = std::get<Eigen::MatrixXd>(Sample()[0].value);
-  Eigen::VectorXd expected(28);
+  Eigen::VectorXd expected(32);
   expected << Eigen::Map<const Eigen::VectorXd>(A.data(), 6), 2, 3,  // A, size(A)
       0.1, 0.2, 0.3, 3, 1, 0, 3,                               // v, size(v), size(E)
       1, 1, 1, 1, 3, 1, 1, 1,                                  // s, names
-      1, 1, 1, 0.02, 1;                                        // st
+      1, 1, 1, 0.02, 1,                                        // st
+      1, 2, 1, 1;                                              // col, a 2×1 cell
   ASSERT_EQ(got.size(), expected.size()) << got;
   for (Eigen::Index i = 0; i < expected.size(); ++i) EXPECT_EQ(got(i, 0), expected[i]) << "entry " << i;
 }
@@ -78,6 +81,7 @@ text = lambda c: str(c[0]) if c.size else ''
 st, inner = m['st'][0, 0], m['st'][0, 0]['inner'][0, 0]
 print(json.dumps({{'A': m['A'].tolist(), 'v': m['v'].tolist(), 'E': list(m['E'].shape), 's': text(m['s']),
   'names': [text(c) for c in m['names'][0]], 'names_shape': list(m['names'].shape),
+  'col': [text(c) for c in m['col'][:, 0]], 'col_shape': list(m['col'].shape),
   'state': [text(c) for c in st['state'][0]], 'T': inner['T'].tolist(), 'label': text(inner['label'])}}))
 )",
                                                      file.string()));
@@ -93,6 +97,8 @@ print(json.dumps({{'A': m['A'].tolist(), 'v': m['v'].tolist(), 'E': list(m['E'].
   EXPECT_EQ(j["names"], nlohmann::json({"omega_l", "", "delta_r"}));
   EXPECT_EQ(j["names_shape"], nlohmann::json({1, 3}));
   EXPECT_EQ(j["state"], nlohmann::json({"x", "y"}));
+  EXPECT_EQ(j["col"], nlohmann::json({"lqr", "ndi"}));
+  EXPECT_EQ(j["col_shape"], nlohmann::json({2, 1}));
   EXPECT_EQ(j["T"], nlohmann::json::parse("[[0.02]]"));
   EXPECT_EQ(j["label"], "zoh");
 }
