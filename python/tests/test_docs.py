@@ -110,6 +110,8 @@ def run_page(name, tmp_path):
         pytest.skip(f"docs/{name} does not exist (yet): nothing to run")
     text = path.read_text()
     page = blocks(text)
+    indented = re.findall(r"^[ \t]+```(?:sh|python|matlab)\b.*$", text, re.M)
+    assert not indented, f"docs/{name}: indented fences are not run, write them at the line start: {indented}"
     if any(b.lang == "matlab" for b in page) and not octave_available():
         pytest.skip(f"docs/{name} has MATLAB blocks and octave-cli is not installed (scripts/setup.sh installs it)")
     work, bin_dir = tmp_path / "work", tmp_path / "bin"
