@@ -2,15 +2,21 @@
 // Google Benchmarks of the linear-optimal controllers on TT-1 (configs/vehicles/tt1.yaml):
 //  * BM_ClosedLoopLqr10s: a 10-s closed-loop flight (recovery from 30° roll and 3 m/s), lqr at
 //    500 Hz, full model (actuator lag, gyroscopics, drag), RK4 at 1 kHz, log at 10 Hz;
-//  * BM_CareHover12x5: one Care() (SB02OD, checks and residual included) on the exact hover model;
+//  * BM_CareHover12x5: one Care() (input checks, SB02MD or its SB02OD fallback, residual and
+//    eig(A − BK) included) on the exact hover model; the label names the solver that ran;
+//  * BM_CareHover12x5Sb02od: the same with the SB02OD solver forced (the former path);
+//  * BM_DareHover12x5: one Dare() on its 500-Hz zero-order-hold discretization (weights × T);
 //  * BM_CareVsOctaveLqr: in one run, N Care() calls timed here and N Octave `lqr` calls timed by
-//    octave-cli's tic/toc on the same matrices; counters ours_us, octave_us (per call) and speedup.
-// Run: build/bench/tiltrotor_bench --benchmark_filter='Lqr|Care'. Figures: docs/control-lqr.md.
+//    octave-cli's tic/toc on the same matrices; counters ours_us, octave_us (wall time per call) and
+//    speedup, and the same from CPU time (ours_cpu_us, octave_cpu_us from Octave's cputime,
+//    speedup_cpu), which a loaded shared machine distorts less.
+// Run: build/bench/tiltrotor_bench --benchmark_filter='Lqr|Care|Dare'. Figures: docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
 #include <fmt/format.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +24,7 @@
 
 #include <unistd.h>
 
+#include "tiltrotor/analysis/discretize.hpp"
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/controller.hpp"
@@ -80,14 +87,35 @@ void BM_ClosedLoopLqr10s(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopLqr10s)->Unit(benchmark::kMillisecond);
 
-void BM_CareHover12x5(benchmark::State& state) {
+void RunCare(benchmark::State& state, RiccatiSolver solver) {
   const HoverProblem& p = Problem();
+  RiccatiSolver ran = RiccatiSolver::kAuto;
   for (auto _ : state) {
-    RiccatiSolution s = Care(p.A, p.B, p.Q, p.R);
+    RiccatiSolution s = Care(p.A, p.B, p.Q, p.R, {}, kRiccatiResidualTolerance, solver);
     benchmark::DoNotOptimize(s.K.data());
+    ran = s.solver;
   }
+  state.SetLabel(RiccatiSolverName(ran));
 }
+void BM_CareHover12x5(benchmark::State& state) { RunCare(state, RiccatiSolver::kAuto); }
 BENCHMARK(BM_CareHover12x5)->Unit(benchmark::kMicrosecond);
+void BM_CareHover12x5Sb02od(benchmark::State& state) { RunCare(state, RiccatiSolver::kGeneralizedSchur); }
+BENCHMARK(BM_CareHover12x5Sb02od)->Unit(benchmark::kMicrosecond);
+
+void BM_DareHover12x5(benchmark::State& state) {
+  const HoverProblem& p = Problem();
+  const double T = 1.0 / 500;
+  const DiscreteLti d = ZeroOrderHold(p.A, p.B, T);
+  const Eigen::MatrixXd Q = p.Q * T, R = p.R * T;
+  RiccatiSolver ran = RiccatiSolver::kAuto;
+  for (auto _ : state) {
+    RiccatiSolution s = Dare(d.A_d, d.B_d, Q, R);
+    benchmark::DoNotOptimize(s.K.data());
+    ran = s.solver;
+  }
+  state.SetLabel(RiccatiSolverName(ran));
+}
+BENCHMARK(BM_DareHover12x5)->Unit(benchmark::kMicrosecond);
 
 std::string Literal(const Eigen::MatrixXd& M) {
   std::string s = "[";
@@ -98,24 +126,28 @@ std::string Literal(const Eigen::MatrixXd& M) {
   return s + "]";
 }
 
-/// Per-call time [s] of Octave's lqr on the hover problem (n calls after one warm-up), or −1.
-double OctaveLqrSeconds(const HoverProblem& p, int n) {
+struct OctaveTiming {
+  double wall = -1, cpu = -1;  ///< per call [s]; −1: Octave did not run
+};
+
+/// Per-call wall (tic/toc) and CPU (cputime) time of Octave's lqr on the hover problem (n calls
+/// after one warm-up).
+OctaveTiming OctaveLqrSeconds(const HoverProblem& p, int n) {
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / fmt::format("tiltrotor-bench-lqr-{}.m", static_cast<long>(::getpid()));
   std::ofstream(file) << fmt::format(
       "pkg load control; A = {}; B = {}; Q = {}; R = {}; K = lqr(A, B, Q, R);\n"
-      "t = tic; for k = 1:{}, K = lqr(A, B, Q, R); end; printf('%.9g\\n', toc(t) / {});\n",
-      Literal(p.A), Literal(p.B), Literal(p.Q), Literal(p.R), n, n);
+      "t = tic; c = cputime; for k = 1:{}, K = lqr(A, B, Q, R); end;\n"
+      "printf('%.9g %.9g\\n', toc(t) / {}, (cputime - c) / {});\n",
+      Literal(p.A), Literal(p.B), Literal(p.Q), Literal(p.R), n, n, n);
   const std::string cmd =
       fmt::format("OPENBLAS_NUM_THREADS=1 octave-cli -q --no-history --no-init-file '{}' 2>/dev/null", file.string());
-  double t = -1;
+  OctaveTiming t;
   if (FILE* f = ::popen(cmd.c_str(), "r")) {
     char buf[256];
     while (std::fgets(buf, sizeof buf, f)) {
-      try {
-        t = std::stod(buf);
-      } catch (const std::exception&) {
-      }
+      double wall = 0, cpu = 0;
+      if (std::sscanf(buf, "%lf %lf", &wall, &cpu) == 2) t = {wall, cpu};
     }
     ::pclose(f);
   }
@@ -123,28 +155,41 @@ double OctaveLqrSeconds(const HoverProblem& p, int n) {
   return t;
 }
 
+/// CPU time of this process [s].
+double ProcessCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void BM_CareVsOctaveLqr(benchmark::State& state) {
   const HoverProblem& p = Problem();
   const int n = 200;
-  double ours = 0, octave = -1;
+  double ours = 0, ours_cpu = 0;
+  OctaveTiming octave;
   for (auto _ : state) {
     RiccatiSolution warm = Care(p.A, p.B, p.Q, p.R);
     benchmark::DoNotOptimize(warm.K.data());
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = ProcessCpuSeconds();
     for (int k = 0; k < n; ++k) {
       RiccatiSolution s = Care(p.A, p.B, p.Q, p.R);
       benchmark::DoNotOptimize(s.K.data());
     }
+    ours_cpu = (ProcessCpuSeconds() - c0) / n;
     ours = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
     octave = OctaveLqrSeconds(p, n);
   }
-  if (octave <= 0) {
+  if (octave.wall <= 0) {
     state.SkipWithError("octave-cli with the control package did not run");
     return;
   }
   state.counters["ours_us"] = ours * 1e6;
-  state.counters["octave_us"] = octave * 1e6;
-  state.counters["speedup"] = octave / ours;
+  state.counters["octave_us"] = octave.wall * 1e6;
+  state.counters["speedup"] = octave.wall / ours;
+  state.counters["ours_cpu_us"] = ours_cpu * 1e6;
+  state.counters["octave_cpu_us"] = octave.cpu * 1e6;
+  state.counters["speedup_cpu"] = octave.cpu > 0 ? octave.cpu / ours_cpu : 0.0;
 }
 BENCHMARK(BM_CareVsOctaveLqr)->Iterations(1)->Unit(benchmark::kMillisecond);
 

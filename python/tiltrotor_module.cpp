@@ -592,7 +592,8 @@ participation, Gramian condition. Returns a dict with the keys of `tiltrotor ana
         "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(),
         "Continuous LQR like MATLAB/python-control lqr: minimises the integral of x'Qx + u'Ru + 2x'Nu for "
         "dx/dt = Ax + Bu with u = -Kx. Returns (K, S, E): the gain, the stabilising CARE solution and the "
-        "closed-loop eigenvalues eig(A - BK). SLICOT SB02OD; the Riccati residual is checked. Raises RuntimeError "
+        "closed-loop eigenvalues eig(A - BK). SLICOT SB02MD (Hamiltonian Schur), falling back to SB02OD; the "
+        "Riccati residual is checked. Raises RuntimeError "
         "saying why (R not positive definite, (A, B) not stabilisable, residual too large).");
   m.def("dlqr",
         [gain_tuple](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,

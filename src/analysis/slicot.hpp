@@ -75,4 +75,22 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
              double* dwork, const int* ldwork, int* bwork, int* info, std::size_t dico_len, std::size_t jobb_len,
              std::size_t fact_len, std::size_t uplo_len, std::size_t jobl_len, std::size_t sort_len);
 
+/// SB02MD: stabilising solution X of the continuous (DICO 'C': Q + AᵀX + XA − XGX = 0) or discrete
+/// (DICO 'D': X = AᵀXA − AᵀXB(R + BᵀXB)⁻¹BᵀXA + Q) Riccati equation by Laub's Schur method on the
+/// 2N×2N Hamiltonian (symplectic) matrix, given G = B R⁻¹ Bᵀ (N×N, symmetric) instead of B and R; no
+/// cross term (remove it first: A − B R⁻¹ Lᵀ, Q − L R⁻¹ Lᵀ). UPLO 'U': the upper triangles of G and Q
+/// are read; SCAL 'G': Q and G are balanced by ‖Q‖₁/‖G‖₁. Stabilising: DICO 'C' with SORT 'S', or
+/// DICO 'D' with HINV 'D' and SORT 'U' (H is built from A⁻¹: A must be nonsingular, else INFO 1;
+/// on exit A holds A⁻¹). Q is overwritten by X (symmetrised). RCOND: reciprocal 1-norm condition
+/// estimate of U₁₁ in X = U₂₁U₁₁⁻¹ (INFO 5 when < ε). WR/WI (2N): WR(1:N) + iWI(1:N) is the
+/// closed-loop spectrum. S and U are 2N×2N (LDS, LDU ≥ 2N); IWORK 2N; BWORK (LOGICAL) 2N;
+/// LDWORK ≥ max(2, 6N) ('C') or max(3, 6N) ('D'), more is faster (DGEES inside: query it); no
+/// workspace query of its own. INFO 2: no Schur form, 3: reordering failed, 4: fewer than N stable
+/// eigenvalues. Five CHARACTER arguments (DICO, HINV, UPLO, SCAL, SORT).
+void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal, const char* sort, const int* n,
+             double* a, const int* lda, const double* g, const int* ldg, double* q, const int* ldq, double* rcond,
+             double* wr, double* wi, double* s, const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
+             const int* ldwork, int* bwork, int* info, std::size_t dico_len, std::size_t hinv_len,
+             std::size_t uplo_len, std::size_t scal_len, std::size_t sort_len);
+
 }  // extern "C"

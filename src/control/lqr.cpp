@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "../analysis/slicot.hpp"
 #include "tiltrotor/analysis/controllability.hpp"
@@ -56,10 +57,41 @@ std::string InfoMessage(int info) {
   }
 }
 
-RiccatiSolution SolveRiccati(bool discrete, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                             const Eigen::MatrixXd& Q_in, const Eigen::MatrixXd& R_in, const Eigen::MatrixXd& N_in,
-                             double residual_tolerance) {
-  const char* what = discrete ? "Dare" : "Care";
+std::string SchurInfoMessage(int info) {
+  switch (info) {
+    case 1: return "A − B R⁻¹ Nᵀ is (numerically) singular (the discrete symplectic matrix needs its inverse)";
+    case 2: return "the Hamiltonian/symplectic matrix could not be reduced to real Schur form";
+    case 3: return "its real Schur form could not be ordered";
+    case 4: return "it has fewer than n stable eigenvalues (eigenvalues on or near the stability boundary)";
+    case 5: return "U₁₁ in S = U₂₁U₁₁⁻¹ is singular to working precision";
+    default: return fmt::format("illegal argument {}", -info);
+  }
+}
+
+/// The validated, symmetrised data of one Riccati problem, with R = L Lᵀ (Cholesky) and the data
+/// of the equivalent problem without cross term: A − Bₜ Nₜᵀ, G = Bₜ Bₜᵀ, Q − Nₜ Nₜᵀ.
+struct Problem {
+  bool discrete = false;
+  const char* what = "";
+  const Eigen::MatrixXd* A = nullptr;
+  const Eigen::MatrixXd* B = nullptr;
+  Eigen::MatrixXd Q, R, N;  ///< N = 0 (n×m) without cross term
+  bool cross = false;       ///< N ≠ 0
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::MatrixXd Bt, Nt, Qt;   ///< B L⁻ᵀ, N L⁻ᵀ, Q − N R⁻¹ Nᵀ
+};
+
+/// Smallest and largest-magnitude eigenvalue of a symmetric matrix (its diagonal if it is diagonal:
+/// the common weights, no eigensolver needed).
+std::pair<double, double> SymmetricEigenRange(const Eigen::MatrixXd& M) {
+  if (M.isDiagonal(0.0)) return {M.diagonal().minCoeff(), M.diagonal().cwiseAbs().maxCoeff()};
+  const Eigen::VectorXd e = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
+  return {e.minCoeff(), e.cwiseAbs().maxCoeff()};
+}
+
+void Prepare(Problem& p, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q_in,
+             const Eigen::MatrixXd& R_in, const Eigen::MatrixXd& N_in) {
+  const char* what = p.what;
   const Eigen::Index n = A.rows(), m = B.cols();
   if (n == 0 || A.cols() != n) throw std::invalid_argument(fmt::format("{}: A is {}×{}, expected a non-empty square matrix", what, A.rows(), A.cols()));
   if (B.rows() != n || m == 0)
@@ -69,84 +101,202 @@ RiccatiSolution SolveRiccati(bool discrete, const Eigen::MatrixXd& A, const Eige
   CheckSquare(what, "R", R_in, m);
   CheckSymmetric(what, "Q", Q_in);
   CheckSymmetric(what, "R", R_in);
-  Eigen::MatrixXd N = N_in.size() == 0 ? Eigen::MatrixXd::Zero(n, m) : N_in;
-  if (N.rows() != n || N.cols() != m || !N.allFinite())
+  if (N_in.size() != 0 && (N_in.rows() != n || N_in.cols() != m || !N_in.allFinite()))
     throw std::invalid_argument(fmt::format("{}: N is {}×{}, expected {}×{} and finite (or empty for no cross term)", what,
                                             N_in.rows(), N_in.cols(), n, m));
-  Eigen::MatrixXd Q = 0.5 * (Q_in + Q_in.transpose()), R = 0.5 * (R_in + R_in.transpose());
+  p.A = &A;
+  p.B = &B;
+  p.N = N_in.size() == 0 ? Eigen::MatrixXd::Zero(n, m) : N_in;
+  p.cross = p.N.cwiseAbs().maxCoeff() > 0;
+  p.Q = 0.5 * (Q_in + Q_in.transpose());
+  p.R = 0.5 * (R_in + R_in.transpose());
 
-  // R > 0 (u = −Kx needs R⁻¹) and [Q N; Nᵀ R] ≥ 0 (a non-negative cost).
-  const Eigen::VectorXd r_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R, Eigen::EigenvaluesOnly).eigenvalues();
-  if (!(r_eig.minCoeff() > 1e-14 * std::max(r_eig.cwiseAbs().maxCoeff(), 1e-300)))
+  // R > 0 (u = −Kx needs R⁻¹).
+  const auto [r_min, r_max] = SymmetricEigenRange(p.R);
+  if (!(r_min > 1e-14 * std::max(r_max, 1e-300)))
     throw std::runtime_error(fmt::format("{}: R is not positive definite (its smallest eigenvalue is {:.6g}, largest {:.6g})",
-                                         what, r_eig.minCoeff(), r_eig.maxCoeff()));
-  Eigen::MatrixXd W(n + m, n + m);
-  W << Q, N, N.transpose(), R;
-  const Eigen::VectorXd w_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(W, Eigen::EigenvaluesOnly).eigenvalues();
-  if (w_eig.minCoeff() < -1e-10 * w_eig.cwiseAbs().maxCoeff())
+                                         what, r_min, r_max));
+  p.llt.compute(p.R);
+  p.Bt = p.llt.matrixL().solve(B.transpose()).transpose();
+  p.Qt = p.Q;
+  if (p.cross) {
+    p.Nt = p.llt.matrixL().solve(p.N.transpose()).transpose();
+    p.Qt.noalias() -= p.Nt * p.Nt.transpose();
+    p.Qt = 0.5 * (p.Qt + p.Qt.transpose());
+  }
+  // [Q N; Nᵀ R] ≥ 0 (a non-negative cost) ⇔ its Schur complement Q − N R⁻¹ Nᵀ ≥ 0, as R > 0.
+  const auto [qt_min, qt_max] = SymmetricEigenRange(p.Qt);
+  if (qt_min < -1e-10 * std::max({qt_max, r_max, p.Q.cwiseAbs().maxCoeff()}))
     throw std::runtime_error(fmt::format(
-        "{}: the cost [Q N; Nᵀ R] is not positive semidefinite (smallest eigenvalue {:.6g}): Q − N R⁻¹ Nᵀ must be ≥ 0",
-        what, w_eig.minCoeff()));
+        "{}: the cost [Q N; Nᵀ R] is not positive semidefinite: Q − N R⁻¹ Nᵀ must be ≥ 0 (its smallest eigenvalue is "
+        "{:.6g})", what, qt_min));
+}
 
-  // Stabilisability: every uncontrollable eigenvalue (orthogonal staircase) must be stable. The
-  // uncontrollable eigenvalues stay in eig(A − BK) for every K, so a stable closed loop proves
-  // stabilisability: the staircase runs only to explain a failure.
-  const auto check_stabilisable = [&] {
-    const Staircase st = ControllabilityStaircase(A, B);
-    std::vector<cd> bad;
-    for (cd h : st.hidden_eigenvalues)
-      if (discrete ? std::abs(h) >= 1 - 1e-10 : h.real() >= -1e-10 * std::max(1.0, std::abs(h))) bad.push_back(h);
-    if (!bad.empty())
-      throw std::runtime_error(fmt::format("{}: (A, B) is not stabilisable: the uncontrollable eigenvalues {} are not {}",
-                                           what, List(bad),
-                                           discrete ? "inside the unit circle" : "in the open left half-plane"));
-  };
+/// Stabilisability: every uncontrollable eigenvalue (orthogonal staircase) must be stable. The
+/// uncontrollable eigenvalues stay in eig(A − BK) for every K, so a stable closed loop proves
+/// stabilisability: the staircase runs only to explain a failure.
+void CheckStabilisable(const Problem& p) {
+  const Staircase st = ControllabilityStaircase(*p.A, *p.B);
+  std::vector<cd> bad;
+  for (cd h : st.hidden_eigenvalues)
+    if (p.discrete ? std::abs(h) >= 1 - 1e-10 : h.real() >= -1e-10 * std::max(1.0, std::abs(h))) bad.push_back(h);
+  if (!bad.empty())
+    throw std::runtime_error(fmt::format("{}: (A, B) is not stabilisable: the uncontrollable eigenvalues {} are not {}",
+                                         p.what, List(bad),
+                                         p.discrete ? "inside the unit circle" : "in the open left half-plane"));
+}
 
-  const int ni = static_cast<int>(n), mi = static_cast<int>(m), p = 0, two_n = 2 * ni, ld_st = 2 * ni + mi;
+/// S (symmetrised X), K, the relative residual and E = eig(A − BK) from a solver's X; returns
+/// whether the closed loop is stable. The residual reuses the products K needs (a few n×n ones).
+bool Complete(const Problem& p, const Eigen::MatrixXd& X, RiccatiSolution& sol) {
+  const Eigen::MatrixXd &A = *p.A, &B = *p.B;
+  sol.S = 0.5 * (X + X.transpose());
+  const Eigen::MatrixXd& S = sol.S;
+  Eigen::MatrixXd Res;
+  double scale = 0;
+  if (p.discrete) {
+    const Eigen::MatrixXd SB = S * B, SA = S * A;
+    const Eigen::MatrixXd G = p.R + B.transpose() * SB;
+    sol.K = G.partialPivLu().solve(SB.transpose() * A + p.N.transpose());  // LU: see NUMERICS (not Cholesky)
+    const Eigen::MatrixXd AtSA = A.transpose() * SA, cross_term = (A.transpose() * SB + p.N) * sol.K;
+    Res = AtSA - S - cross_term + p.Q;
+    scale = AtSA.norm() + S.norm() + cross_term.norm() + p.Q.norm();
+  } else {
+    // W = L⁻¹(BᵀS + Nᵀ) = BₜᵀS + Nₜᵀ: K = L⁻ᵀW and (SB + N)R⁻¹(BᵀS + Nᵀ) = WᵀW.
+    Eigen::MatrixXd W = p.Bt.transpose() * S;
+    if (p.cross) W += p.Nt.transpose();
+    sol.K = p.llt.matrixU().solve(W);
+    const Eigen::MatrixXd AtS = A.transpose() * S, cross_term = W.transpose() * W;
+    Res = AtS + AtS.transpose() - cross_term + p.Q;
+    scale = 2 * AtS.norm() + cross_term.norm() + p.Q.norm();
+  }
+  sol.residual = scale > 0 ? Res.norm() / scale : Res.norm();
+  sol.E = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * sol.K, false).eigenvalues();
+  bool stable = sol.K.allFinite();
+  for (Eigen::Index i = 0; i < sol.E.size(); ++i) stable = stable && (p.discrete ? std::abs(sol.E[i]) < 1 : sol.E[i].real() < 0);
+  return stable;
+}
+
+/// SB02MD's arrays, kept per thread and sized once per n (LDWORK from a DGEES workspace query).
+struct SchurWorkspace {
+  int n = -1, ldwork = 0;
+  Eigen::MatrixXd A, G, X, S, U;
+  Eigen::VectorXd wr, wi, dwork;
+  std::vector<int> iwork, bwork;
+  void Resize(int n_new) {
+    if (n_new == n) return;
+    n = n_new;
+    const int two_n = 2 * n;
+    A.resize(n, n);
+    G.resize(n, n);
+    X.resize(n, n);
+    S.resize(two_n, two_n);
+    U.resize(two_n, two_n);
+    wr.resize(two_n);
+    wi.resize(two_n);
+    iwork.assign(two_n, 0);
+    bwork.assign(two_n, 0);
+    double opt = 0;
+    int sdim = 0, query = -1, info = 0;
+    dgees_("V", "N", nullptr, &two_n, S.data(), &two_n, &sdim, wr.data(), wi.data(), U.data(), &two_n, &opt, &query,
+           nullptr, &info, 1, 1);
+    // DGEES's optimum for the 2n Schur form; 6n is SB02MD's minimum; 64n covers the inversion of A
+    // (DGETRI) in the discrete case.
+    ldwork = std::max({6 * n, info == 0 ? static_cast<int>(opt) : 0, 64 * n}) + 16;
+    dwork.resize(ldwork);
+  }
+};
+
+/// The fast path: SB02MD on the problem without cross term. Returns "" and fills `sol` when the
+/// result is accepted, else the reason it is not (see kSchurMinRcond). `valid` tells whether `sol`
+/// nevertheless holds a stable solution within the residual tolerance (rejected on rcond only).
+std::string TrySchur(const Problem& p, double residual_tolerance, RiccatiSolution& sol, bool& valid) {
+  valid = false;
+  const int n = static_cast<int>(p.A->rows()), two_n = 2 * n;
+  thread_local SchurWorkspace w;
+  w.Resize(n);
+  w.A = *p.A;
+  if (p.cross) w.A.noalias() -= p.Bt * p.Nt.transpose();
+  w.G.noalias() = p.Bt * p.Bt.transpose();
+  w.X = p.Qt;
+  double rcond = 0;
+  int info = 0;
+  // Continuous: stable eigenvalues first. Discrete: H built from A (HINV 'D'), so |λ| > 1 first.
+  sb02md_(p.discrete ? "D" : "C", "D", "U", "G", p.discrete ? "U" : "S", &n, w.A.data(), &n, w.G.data(), &n,
+          w.X.data(), &n, &rcond, w.wr.data(), w.wi.data(), w.S.data(), &two_n, w.U.data(), &two_n, w.iwork.data(),
+          w.dwork.data(), &w.ldwork, w.bwork.data(), &info, 1, 1, 1, 1, 1);
+  if (info != 0) return fmt::format("SB02MD failed (INFO = {}): {}", info, SchurInfoMessage(info));
+  sol.rcond = rcond;
+  sol.solver = RiccatiSolver::kHamiltonianSchur;
+  if (!Complete(p, w.X, sol)) return fmt::format("its closed loop is not stable (eigenvalues {})", List(sol.E));
+  if (!(sol.residual <= residual_tolerance))
+    return fmt::format("its relative residual {:.3g} exceeds the tolerance {:.3g}", sol.residual, residual_tolerance);
+  valid = true;
+  if (!(rcond >= kSchurMinRcond))
+    return fmt::format("SB02MD's rcond of U₁₁ is {:.3g} < {:.3g}", rcond, kSchurMinRcond);
+  return {};
+}
+
+RiccatiSolution SolveGeneralized(Problem& p, double residual_tolerance, RiccatiSolution sol);
+
+RiccatiSolution SolveRiccati(bool discrete, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                             const Eigen::MatrixXd& Q_in, const Eigen::MatrixXd& R_in, const Eigen::MatrixXd& N_in,
+                             double residual_tolerance, RiccatiSolver solver) {
+  Problem p;
+  p.discrete = discrete;
+  p.what = discrete ? "Dare" : "Care";
+  const char* what = p.what;
+  Prepare(p, A, B, Q_in, R_in, N_in);
+
+  if (solver == RiccatiSolver::kGeneralizedSchur) return SolveGeneralized(p, residual_tolerance, RiccatiSolution{});
+  RiccatiSolution fast;
+  bool valid = false;
+  std::string reason = TrySchur(p, residual_tolerance, fast, valid);
+  // Forced SB02MD: the rcond criterion only chooses between solvers, so a valid result is returned.
+  if (reason.empty() || (solver == RiccatiSolver::kHamiltonianSchur && valid)) return fast;
+  if (solver == RiccatiSolver::kHamiltonianSchur)
+    throw std::runtime_error(fmt::format("{}: the Hamiltonian Schur solution (SB02MD) is not accepted: {}", what, reason));
+  RiccatiSolution sol;
+  sol.fallback_reason = reason;
+  if (!valid) return SolveGeneralized(p, residual_tolerance, std::move(sol));
+  // Rejected on rcond only: SB02OD is given the chance, but if it fails the SB02MD result stands.
+  try {
+    return SolveGeneralized(p, residual_tolerance, std::move(sol));
+  } catch (const std::runtime_error& e) {
+    fast.fallback_reason = fmt::format("{}; SB02OD was tried and failed ({}), so the SB02MD result is kept", reason, e.what());
+    return fast;
+  }
+}
+
+/// SB02OD on the original data (never forms R⁻¹), then the same completion and checks.
+RiccatiSolution SolveGeneralized(Problem& p, double residual_tolerance, RiccatiSolution sol) {
+  const char* what = p.what;
+  const Eigen::MatrixXd &A = *p.A, &B = *p.B;
+  const bool discrete = p.discrete;
+
+  const Eigen::Index n = A.rows(), m = B.cols();
+  const int ni = static_cast<int>(n), mi = static_cast<int>(m), p_out = 0, two_n = 2 * ni, ld_st = 2 * ni + mi;
   const int ldwork = std::max({7 * (2 * ni + 1) + 16, 16 * ni, 2 * ni + mi, 3 * mi}) * 4 + 64;
   Eigen::MatrixXd X(n, n), S(ld_st, ld_st), T(ld_st, ld_st), U(two_n, two_n);
   Eigen::VectorXd alfar(two_n), alfai(two_n), beta(two_n), dwork(ldwork);
   std::vector<int> iwork(std::max({1, mi, two_n})), bwork(two_n);
   double rcond = 0, tol = 0;
   int info = 0;
-  const bool cross = N.cwiseAbs().maxCoeff() > 0;
-  sb02od_(discrete ? "D" : "C", "B", "N", "U", cross ? "N" : "Z", "S", &ni, &mi, &p, A.data(), &ni, B.data(), &ni,
-          Q.data(), &ni, R.data(), &mi, N.data(), &ni, &rcond, X.data(), &ni, alfar.data(), alfai.data(), beta.data(),
-          S.data(), &ld_st, T.data(), &ld_st, U.data(), &two_n, &tol, iwork.data(), dwork.data(), &ldwork, bwork.data(),
-          &info, 1, 1, 1, 1, 1, 1);
+  sb02od_(discrete ? "D" : "C", "B", "N", "U", p.cross ? "N" : "Z", "S", &ni, &mi, &p_out, A.data(), &ni, B.data(), &ni,
+          p.Q.data(), &ni, p.R.data(), &mi, p.N.data(), &ni, &rcond, X.data(), &ni, alfar.data(), alfai.data(),
+          beta.data(), S.data(), &ld_st, T.data(), &ld_st, U.data(), &two_n, &tol, iwork.data(), dwork.data(), &ldwork,
+          bwork.data(), &info, 1, 1, 1, 1, 1, 1);
   if (info != 0) {
-    check_stabilisable();
+    CheckStabilisable(p);
     throw std::runtime_error(fmt::format("{}: SLICOT SB02OD failed (INFO = {}): {}", what, info, InfoMessage(info)));
   }
-
-  RiccatiSolution sol;
   sol.rcond = rcond;
-  sol.S = 0.5 * (X + X.transpose());
-  const Eigen::MatrixXd& Sx = sol.S;
-  Eigen::MatrixXd Res;
-  double scale = 0;
-  if (discrete) {
-    const Eigen::MatrixXd SB = Sx * B, SA = Sx * A;
-    const Eigen::MatrixXd G = R + B.transpose() * SB;
-    sol.K = G.partialPivLu().solve(SB.transpose() * A + N.transpose());  // LU: see NUMERICS (not Cholesky)
-    const Eigen::MatrixXd AtSA = A.transpose() * SA, cross_term = (A.transpose() * SB + N) * sol.K;
-    Res = AtSA - Sx - cross_term + Q;
-    scale = AtSA.norm() + Sx.norm() + cross_term.norm() + Q.norm();
-  } else {
-    const Eigen::MatrixXd SBN = Sx * B + N;
-    sol.K = R.llt().solve(SBN.transpose());
-    const Eigen::MatrixXd AtS = A.transpose() * Sx, cross_term = SBN * sol.K;
-    Res = AtS + AtS.transpose() - cross_term + Q;
-    scale = 2 * AtS.norm() + cross_term.norm() + Q.norm();
-  }
-  sol.residual = scale > 0 ? Res.norm() / scale : Res.norm();
-  sol.E = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * sol.K, false).eigenvalues();
-  bool stable = true;
-  for (Eigen::Index i = 0; i < sol.E.size(); ++i) stable = stable && (discrete ? std::abs(sol.E[i]) < 1 : sol.E[i].real() < 0);
-  if (!stable) check_stabilisable();
-  if (!stable)
+  sol.solver = RiccatiSolver::kGeneralizedSchur;
+  if (!Complete(p, X, sol)) {
+    CheckStabilisable(p);
     throw std::runtime_error(fmt::format("{}: the closed loop A − BK is not stable (eigenvalues {}): (Q, A) has an "
                                          "unobservable mode on the stability boundary", what, List(sol.E)));
+  }
   if (!(sol.residual <= residual_tolerance))
     throw std::runtime_error(fmt::format("{}: the Riccati residual is too large: relative residual {:.3g} > tolerance "
                                          "{:.3g} (ill-conditioned problem; SB02OD rcond = {:.3g})",
@@ -171,13 +321,24 @@ Eigen::MatrixXcd AdmissibleSubspace(const Eigen::MatrixXd& A, const Eigen::Matri
 }  // namespace
 
 RiccatiSolution Care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& N, double residual_tolerance) {
-  return SolveRiccati(false, A, B, Q, R, N, residual_tolerance);
+                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& N, double residual_tolerance,
+                     RiccatiSolver solver) {
+  return SolveRiccati(false, A, B, Q, R, N, residual_tolerance, solver);
 }
 
 RiccatiSolution Dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& N, double residual_tolerance) {
-  return SolveRiccati(true, A, B, Q, R, N, residual_tolerance);
+                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& N, double residual_tolerance,
+                     RiccatiSolver solver) {
+  return SolveRiccati(true, A, B, Q, R, N, residual_tolerance, solver);
+}
+
+const char* RiccatiSolverName(RiccatiSolver solver) {
+  switch (solver) {
+    case RiccatiSolver::kAuto: return "auto";
+    case RiccatiSolver::kHamiltonianSchur: return "SB02MD (Hamiltonian Schur)";
+    case RiccatiSolver::kGeneralizedSchur: return "SB02OD (generalized Schur)";
+  }
+  return "?";
 }
 
 AugmentedSystem LqiAugment(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C_int) {

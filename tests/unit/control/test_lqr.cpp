@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Design numerics of control/lqr.hpp: CARE/DARE (SB02OD) against closed forms and Octave's lqr/dlqr
-// (with a cross term), the integral augmentation, and the robust pole placement against Octave's
+// Design numerics of control/lqr.hpp: CARE/DARE (SB02MD, SB02OD fallback) against closed forms and
+// Octave's lqr/dlqr (with a cross term), the two solvers against each other and the fallback
+// criteria, the integral augmentation, and the robust pole placement against Octave's
 // place where that works (single input: the gain is unique) and on the 12×5 hover model, where
 // SB01BD (and so Octave's place) returns a useless gain.
 #include <gtest/gtest.h>
@@ -68,7 +69,7 @@ TEST(Care, DoubleIntegratorClosedForm) {
   B << 0, 1;
   const RiccatiSolution s = Care(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1));
   const double r3 = std::sqrt(3.0);
-  EXPECT_NEAR(s.K(0, 0), 1.0, 1e-12);  // well conditioned 2×2: a few ulps of SB02OD
+  EXPECT_NEAR(s.K(0, 0), 1.0, 1e-12);  // well conditioned 2×2: a few ulps
   EXPECT_NEAR(s.K(0, 1), r3, 1e-12);
   EXPECT_NEAR(s.S(0, 0), r3, 1e-12);
   EXPECT_NEAR(s.S(0, 1), 1.0, 1e-12);
@@ -98,8 +99,8 @@ TEST(Care, MatchesOctaveLqrOnTheHoverModelWithCrossTerm) {
   const Eigen::MatrixXd K_oct = OctaveMatrix(setup + "[K, S] = lqr(A, B, Q, R, N); disp_matrix(K)");
   const Eigen::MatrixXd S_oct = OctaveMatrix(setup + "[K, S] = lqr(A, B, Q, R, N); disp_matrix(S)");
   ASSERT_EQ(K_oct.rows(), 5);
-  // Same algorithm (SB02OD) on the same data; the residual is ~1e-13, so agreement to 1e-9 relative
-  // leaves room for the different scaling/ordering of the two calls.
+  // SB02MD here, SB02OD in Octave; both residuals are ~1e-13, so agreement to 1e-9 relative leaves
+  // room for the two methods' different rounding.
   EXPECT_LT(Rel(s.K, K_oct), 1e-9);
   EXPECT_LT(Rel(s.S, S_oct), 1e-9);
   EXPECT_LT(s.residual, 1e-10);
@@ -135,12 +136,126 @@ TEST(Care, FailureMessagesSayWhy) {
   EXPECT_NE(RuntimeMessage([&] { Care(A, B, I2, -I1); }).find("R is not positive definite"), std::string::npos);
   EXPECT_NE(RuntimeMessage([&] { Dare(0.5 * A, B, I2, Eigen::MatrixXd::Zero(1, 1)); }).find("R is not positive definite"),
             std::string::npos);
-  // A zero residual tolerance is never met: the residual check must fire with its own message.
-  EXPECT_NE(RuntimeMessage([&] { Care(A, B, I2, I1, {}, 0.0); }).find("residual is too large"), std::string::npos);
+  // A zero residual tolerance is not met by a residual with rounding in it: the residual check must
+  // fire with its own message (after SB02MD is rejected for the same reason, SB02OD runs).
+  Eigen::MatrixXd A2(2, 2), B2(2, 1);
+  A2 << -1, 0.3, 0.7, -2;
+  B2 << 0.2, 1;
+  ASSERT_GT(Care(A2, B2, I2, I1, {}, 1.0, RiccatiSolver::kGeneralizedSchur).residual, 0.0);
+  EXPECT_NE(RuntimeMessage([&] { Care(A2, B2, I2, I1, {}, 0.0); }).find("residual is too large"), std::string::npos);
   Eigen::MatrixXd N(2, 1);
   N << 10, 0;  // Q − N R⁻¹ Nᵀ < 0
   EXPECT_NE(RuntimeMessage([&] { Care(A, B, I2, I1, N); }).find("not positive semidefinite"), std::string::npos);
   EXPECT_THROW(Care(A, B, Eigen::MatrixXd::Identity(3, 3), I1), std::invalid_argument);
+}
+
+/// Largest distance from an eigenvalue of `a` to the nearest of `b`, relative to max |b| (the two
+/// solvers' E come from separate eigensolver runs, so their order may differ).
+double SpectrumDistance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  double d = 0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) d = std::max(d, (b.array() - a[i]).abs().minCoeff());
+  return d / b.cwiseAbs().maxCoeff();
+}
+
+TEST(Care, HamiltonianSchurIsChosenOnTheHoverModelAndAgreesWithSb02od) {
+  const Linearization lin = HoverModel();
+  const Eigen::MatrixXd A = lin.A, B = lin.B;
+  for (const Eigen::MatrixXd& N : {Eigen::MatrixXd(), HoverN()}) {
+    const RiccatiSolution fast = Care(A, B, HoverQ(), HoverR(), N);
+    const RiccatiSolution ref = Care(A, B, HoverQ(), HoverR(), N, kRiccatiResidualTolerance, RiccatiSolver::kGeneralizedSchur);
+    EXPECT_EQ(fast.solver, RiccatiSolver::kHamiltonianSchur) << fast.fallback_reason;
+    EXPECT_EQ(fast.fallback_reason, "");
+    EXPECT_EQ(ref.solver, RiccatiSolver::kGeneralizedSchur);
+    // Two backward-stable methods on a problem with rcond ≈ 1e-2..1e-3 and residuals ~1e-14: they agree
+    // to ~1e-12 here; 1e-9 is the bound the Octave comparison (same algorithm) already uses.
+    EXPECT_LT(Rel(fast.K, ref.K), 1e-9);
+    EXPECT_LT(Rel(fast.S, ref.S), 1e-9);
+    EXPECT_LT(SpectrumDistance(fast.E, ref.E), 1e-9);
+    EXPECT_LT(fast.residual, 1e-12);
+    EXPECT_GT(fast.rcond, kSchurMinRcond);
+  }
+}
+
+TEST(Care, HamiltonianSchurIsKeptForAnIllConditionedDiagonalR) {
+  // Two decoupled double integrators, the second input 1e10 times cheaper (cond(R) = 1e10). Forming
+  // B R⁻¹ Bᵀ is exact here, and SB02MD stays accurate (measured: residual 3e-12, K to 1.2e-11;
+  // SB02OD: residual 1.5e-8, K to 4e-8): no fallback on cond(R).
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4), B = Eigen::MatrixXd::Zero(4, 2);
+  A(0, 1) = A(2, 3) = 1;
+  B(1, 0) = B(3, 1) = 1;
+  const double r2 = 1e-10;
+  Eigen::MatrixXd R(2, 2);
+  R << 1, 0, 0, r2;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(4, 4);
+  const RiccatiSolution s = Care(A, B, Q, R);
+  EXPECT_EQ(s.solver, RiccatiSolver::kHamiltonianSchur) << s.fallback_reason;
+  // Closed form per axis (ẍ = u, Q = I, r): K = [1/√r, √((1 + 2√r)/r)], zero coupling.
+  EXPECT_NEAR(s.K(0, 0), 1.0, 1e-12);
+  EXPECT_NEAR(s.K(0, 1), std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(s.K(1, 2) * std::sqrt(r2), 1.0, 1e-10);  // relative (the entry is 1e5); measured 1.2e-11
+  EXPECT_NEAR(s.K(1, 3) / std::sqrt((1 + 2 * std::sqrt(r2)) / r2), 1.0, 1e-10);
+  EXPECT_LT(std::abs(s.K(0, 2)) + std::abs(s.K(0, 3)) + std::abs(s.K(1, 0)) + std::abs(s.K(1, 1)), 1e-6);
+  EXPECT_LT(s.residual, 1e-10);
+}
+
+TEST(Care, FallsBackToSb02odForANearlyUncontrollableModeAndAgreesWithOctave) {
+  // ẋ₁ = x₁ + εu, ẋ₂ = −x₂ + u with ε = 3e-4: the unstable mode is barely reachable, ‖S‖ ≈ 3e7, and
+  // SB02MD's rcond of U₁₁ (≈ 3e-8) is far below kSchurMinRcond: auto runs SB02OD.
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 1, 0, 0, -1;
+  B << 3e-4, 1;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = Eigen::MatrixXd::Identity(1, 1);
+  const RiccatiSolution s = Care(A, B, Q, R);
+  EXPECT_EQ(s.solver, RiccatiSolver::kGeneralizedSchur);
+  EXPECT_NE(s.fallback_reason.find("rcond"), std::string::npos) << s.fallback_reason;
+  EXPECT_LT(s.residual, 1e-9);  // measured 2e-10 (SB02MD: 2e-9)
+  const std::string setup = fmt::format("pkg load control; A = {}; B = {}; Q = {}; R = {};", OctaveLiteral(A),
+                                        OctaveLiteral(B), OctaveLiteral(Q), OctaveLiteral(R));
+  const Eigen::MatrixXd K_oct = OctaveMatrix(setup + "K = lqr(A, B, Q, R); disp_matrix(K)");
+  const Eigen::MatrixXd S_oct = OctaveMatrix(setup + "[K, S] = lqr(A, B, Q, R); disp_matrix(S)");
+  // Same algorithm as Octave; the problem's condition (≈ 1/rcond ≈ 1e8) times ε allows ~1e-8.
+  EXPECT_LT(Rel(s.K, K_oct), 1e-7);
+  EXPECT_LT(Rel(s.S, S_oct), 1e-7);
+  // Forced, SB02MD's result is still accepted by the residual check and agrees with the fallback
+  // to ε/rcond ≈ 1e-8 (1e-6 with margin).
+  const RiccatiSolution fast = Care(A, B, Q, R, {}, kRiccatiResidualTolerance, RiccatiSolver::kHamiltonianSchur);
+  EXPECT_EQ(fast.solver, RiccatiSolver::kHamiltonianSchur);
+  EXPECT_LT(fast.rcond, kSchurMinRcond);
+  EXPECT_LT(Rel(fast.K, s.K), 1e-6);
+  EXPECT_LT(Rel(fast.S, s.S), 1e-6);
+  EXPECT_LT(SpectrumDistance(fast.E, s.E), 1e-6);
+}
+
+TEST(Dare, HamiltonianSchurOnTheHoverModelAndFallbackForASingularA) {
+  const Linearization lin = HoverModel();
+  const DiscreteLti d = ZeroOrderHold(lin.A, lin.B, 1.0 / 250);
+  const double T = 1.0 / 250;
+  const RiccatiSolution fast = Dare(d.A_d, d.B_d, HoverQ() * T, HoverR() * T, HoverN() * T);
+  const RiccatiSolution ref = Dare(d.A_d, d.B_d, HoverQ() * T, HoverR() * T, HoverN() * T, kRiccatiResidualTolerance,
+                                   RiccatiSolver::kGeneralizedSchur);
+  EXPECT_EQ(fast.solver, RiccatiSolver::kHamiltonianSchur) << fast.fallback_reason;
+  EXPECT_EQ(ref.solver, RiccatiSolver::kGeneralizedSchur);
+  // As the Octave dlqr comparison: eigenvalues near 1 at 4 ms make the DARE stiffer, 1e-7.
+  EXPECT_LT(Rel(fast.K, ref.K), 1e-7);
+  EXPECT_LT(Rel(fast.S, ref.S), 1e-7);
+  EXPECT_LT(SpectrumDistance(fast.E, ref.E), 1e-7);
+
+  // x₁⁺ = x₁ + x₂, x₂⁺ = u (a one-step input delay): A is singular, SB02MD cannot build the
+  // symplectic matrix (INFO 1), SB02OD can. Octave's dlqr is the reference.
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 1, 1, 0, 0;
+  B << 0, 1;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = Eigen::MatrixXd::Identity(1, 1);
+  const RiccatiSolution s = Dare(A, B, Q, R);
+  EXPECT_EQ(s.solver, RiccatiSolver::kGeneralizedSchur);
+  EXPECT_NE(s.fallback_reason.find("INFO = 1"), std::string::npos) << s.fallback_reason;
+  const std::string setup = fmt::format("pkg load control; A = {}; B = {}; Q = {}; R = {};", OctaveLiteral(A),
+                                        OctaveLiteral(B), OctaveLiteral(Q), OctaveLiteral(R));
+  const Eigen::MatrixXd K_oct = OctaveMatrix(setup + "[K, S] = dlqr(A, B, Q, R); disp_matrix(K)");
+  const Eigen::MatrixXd S_oct = OctaveMatrix(setup + "[K, S] = dlqr(A, B, Q, R); disp_matrix(S)");
+  EXPECT_LT(Rel(s.K, K_oct), 1e-12);  // 2×2, well conditioned, same algorithm: a few ulps
+  EXPECT_LT(Rel(s.S, S_oct), 1e-12);
+  EXPECT_THROW(Dare(A, B, Q, R, {}, kRiccatiResidualTolerance, RiccatiSolver::kHamiltonianSchur), std::runtime_error);
 }
 
 TEST(LqiAugment, BuildsTheIntegratorRowsAndIsSolvableOnHover) {
