@@ -50,7 +50,7 @@ const HoverProblem& Problem() {
   static const HoverProblem p = [] {
     const VehicleParams v = Tt1();
     const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}));
-    const Linearization lin = Linearize(Model<AutoDiff17>(v, {}), trim.x, trim.u);
+    const Linearization lin = Linearize(Model<AutoDiff16>(v, {}), trim.x, trim.u);
     Eigen::VectorXd q(12), r(5);
     q << 1, 1, 4, 1, 1, 4, 33, 33, 8, 0.9, 0.9, 0.9;
     r << 4.4e-5, 4.4e-5, 4.4e-5, 14.6, 14.6;

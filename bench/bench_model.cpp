@@ -60,7 +60,7 @@ struct Fixture {
   EnvironmentParams env_const;  ///< constant_atmosphere = true (diagnostic: the cost of the ISA per RHS)
   VehicleParams full_vehicle, minimal_vehicle;
   std::unique_ptr<Model<double>> full, minimal, full_const;
-  std::unique_ptr<Model<AutoDiff17>> full_ad, minimal_ad;
+  std::unique_ptr<Model<AutoDiff16>> full_ad, minimal_ad;
   HoverTrim full_trim, minimal_trim;
   Point full_point, minimal_point;
 
@@ -103,8 +103,8 @@ Fixture MakeFixture() {
   f.full = std::make_unique<Model<double>>(f.full_vehicle, f.env);
   f.minimal = std::make_unique<Model<double>>(f.minimal_vehicle, f.env);
   f.full_const = std::make_unique<Model<double>>(f.full_vehicle, f.env_const);
-  f.full_ad = std::make_unique<Model<AutoDiff17>>(f.full_vehicle, f.env);
-  f.minimal_ad = std::make_unique<Model<AutoDiff17>>(f.minimal_vehicle, f.env);
+  f.full_ad = std::make_unique<Model<AutoDiff16>>(f.full_vehicle, f.env);
+  f.minimal_ad = std::make_unique<Model<AutoDiff16>>(f.minimal_vehicle, f.env);
   f.full_trim = SolveHoverTrim(*f.full);
   f.minimal_trim = SolveHoverTrim(*f.minimal);
   f.full_point = Perturb(f.full_vehicle, f.full_trim);
@@ -491,7 +491,7 @@ void BM_Simulate10s(benchmark::State& state, Variant variant) {
 void BM_Linearize(benchmark::State& state, Variant variant) {
   const Fixture* f = Get(state);
   if (!f) return;
-  const Model<AutoDiff17>& m = variant == Variant::kMinimal ? *f->minimal_ad : *f->full_ad;
+  const Model<AutoDiff16>& m = variant == Variant::kMinimal ? *f->minimal_ad : *f->full_ad;
   Point p = f->point(variant);
   for (auto _ : state) {
     benchmark::DoNotOptimize(p);
@@ -519,7 +519,7 @@ void BM_SolveHoverTrim(benchmark::State& state, Variant variant) {
 void BM_ExponentialEulerStep(benchmark::State& state, Variant variant) {
   const Fixture* f = Get(state);
   if (!f) return;
-  const Model<AutoDiff17>& m = variant == Variant::kMinimal ? *f->minimal_ad : *f->full_ad;
+  const Model<AutoDiff16>& m = variant == Variant::kMinimal ? *f->minimal_ad : *f->full_ad;
   Point p = f->point(variant);
   for (auto _ : state) {
     benchmark::DoNotOptimize(p);

@@ -528,7 +528,7 @@ says which limit), ValueError for a bad request.)doc");
         if (form == "actuator")
           return LinearizeActuator(Model<AutoDiff22>(v, env), x0, u0, cmd ? Vec5(*cmd, "cmd") : u0, outputs, Vec3(wind, "wind"));
         if (cmd) throw py::value_error("linearize: cmd is for form='actuator'");
-        return LinearizeEuler(Model<AutoDiff17>(v, env), x0, u0, outputs, Vec3(wind, "wind"));
+        return LinearizeEuler(Model<AutoDiff16>(v, env), x0, u0, outputs, Vec3(wind, "wind"));
       },
       "vehicle"_a, "x"_a = py::none(), "u"_a = py::none(), "form"_a = "euler", "outputs"_a = std::vector<std::string>{"state"},
       "wind"_a = py::none(), "cmd"_a = py::none(),
@@ -546,7 +546,7 @@ euler, rates, specific_force_B). wind: constant, NED [m/s].)doc");
       [](const VehicleParams& v, std::optional<Eigen::VectorXd> x, std::optional<Eigen::VectorXd> u,
          std::optional<std::vector<std::string>> outputs, double yaw) {
         const auto [x0, u0] = Point(v, x, u, yaw, "analyze");
-        const Linearization lin = Linearize(Model<AutoDiff17>(v, EnvironmentParams{}), x0, u0);
+        const Linearization lin = Linearize(Model<AutoDiff16>(v, EnvironmentParams{}), x0, u0);
         std::vector<std::string> chosen;
         std::vector<int> rows;
         const auto& all = StateNames();

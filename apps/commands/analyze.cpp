@@ -130,7 +130,7 @@ int RunAnalyze(const AnalyzeArgs& a) {
   if (given && (!a.at.empty() || a.yaw_deg)) throw UsageError("analyze: give either --at trim [--yaw-deg] or --state/--input, not both");
   const VehicleParams vehicle = LoadVehicle(a.vehicle);
   const Model<double> model(vehicle, EnvironmentParams{});
-  const Model<AutoDiff17> model_ad(vehicle, EnvironmentParams{});
+  const Model<AutoDiff16> model_ad(vehicle, EnvironmentParams{});
 
   nlohmann::json j;
   j["vehicle"] = vehicle.name;

@@ -107,7 +107,7 @@ int RunLinearize(const LinearizeArgs& a) {
   }
   // Actuator form: the actual positions equal the command (settled actuators, u̇ = 0).
   const LinearModel lm = a.form == "actuator" ? LinearizeActuator(Model<AutoDiff22>(vehicle, env), x, u, u, outputs, wind)
-                                              : LinearizeEuler(Model<AutoDiff17>(vehicle, env), x, u, outputs, wind);
+                                              : LinearizeEuler(Model<AutoDiff16>(vehicle, env), x, u, outputs, wind);
   const std::string point = given ? "given" : "trim";
   if (a.output.empty()) {
     std::cout << ToJson(lm, vehicle.name, point).dump(2) << "\n";

@@ -84,7 +84,7 @@ DiscreteStateSpace Tustin(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, co
   return {a, b.topLeftCorner(n, m), c.topLeftCorner(p, n), d.topLeftCorner(p, m), T};
 }
 
-Vector12<double> ExponentialEulerStep(const Model<AutoDiff17>& model, const Vector12<double>& x,
+Vector12<double> ExponentialEulerStep(const Model<AutoDiff16>& model, const Vector12<double>& x,
                                       const Vector5<double>& u, double T, const Eigen::Vector3d& wind_N) {
   const Linearization lin = Linearize(model, x, u, wind_N);
   Eigen::Matrix<double, 13, 13> M = Eigen::Matrix<double, 13, 13>::Zero();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Exact Jacobians by forward-mode AD: the 12-state Euler form (AutoDiff17) and the 17-state actuator
-// form (AutoDiff22), plus the named output sets (one templated output function for double and AD).
+// Exact Jacobians by forward-mode AD: the 12-state Euler form (AutoDiff16, no directions for the
+// horizontal position, of which f does not depend) and the 17-state actuator form (AutoDiff22), plus the named output sets (one templated output function for double and AD).
 #include "tiltrotor/analysis/linearize.hpp"
 
 #include <fmt/format.h>
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/actuators.hpp"
@@ -131,20 +132,22 @@ void RequireRegularEuler(const char* what, double theta) {
         what, theta, tol));
 }
 
-/// Values and the derivatives split into the first n (state) and the last m (input) directions.
+/// Values and the Jacobian rows (JacobianRow) split into the first n (state) and the other (input) columns.
 template <typename AD>
 void Split(const std::vector<AD>& g, Eigen::Index n, Eigen::VectorXd* value, Eigen::MatrixXd* d_state,
            Eigen::MatrixXd* d_input) {
   const auto rows = static_cast<Eigen::Index>(g.size());
-  const Eigen::Index m = AD::DerType::RowsAtCompileTime - n;
+  using Row = decltype(JacobianRow(std::declval<const AD&>()));
+  const Eigen::Index m = Row::ColsAtCompileTime - n;
   value->resize(rows);
   d_state->resize(rows, n);
   d_input->resize(rows, m);
   for (Eigen::Index r = 0; r < rows; ++r) {
     const AD& gr = g[static_cast<std::size_t>(r)];
+    const Row row = JacobianRow(gr);
     (*value)[r] = gr.value();
-    d_state->row(r) = gr.derivatives().head(n).transpose();
-    d_input->row(r) = gr.derivatives().tail(m).transpose();
+    d_state->row(r) = row.head(n);
+    d_input->row(r) = row.tail(m);
   }
 }
 
@@ -159,6 +162,16 @@ LinearModel Assemble(const char* what, LinearForm form, const std::vector<AD>& f
   const Eigen::Index n = act ? 17 : 12;
   Split(f, n, &lm.f0, &lm.A, &lm.B);
   Split(y, n, &lm.y0, &lm.C, &lm.D);
+  if (!act) {  // AutoDiff16 has no x, y directions: the state outputs x, y get their ∂y/∂x = 1 here
+    Eigen::Index row = 0;
+    for (const OutputSetInfo* s : sets) {
+      if (s->set == OutputSet::kState) {
+        lm.C(row, 0) = 1;
+        lm.C(row + 1, 1) = 1;
+      }
+      row += s->set == OutputSet::kState ? n : static_cast<Eigen::Index>(s->outputs.size());
+    }
+  }
   lm.x0.resize(n);
   lm.x0.head<12>() = x0;
   if (act) lm.x0.tail<5>() = u0;
@@ -196,17 +209,19 @@ LinearModel Assemble(const char* what, LinearForm form, const std::vector<AD>& f
 
 }  // namespace
 
-Linearization Linearize(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+Linearization Linearize(const Model<AutoDiff16>& model, const Vector12<double>& x0, const Vector5<double>& u0,
                         const Eigen::Vector3d& wind_N) {
-  const Vector12<AutoDiff17> x = Seeded<AutoDiff17>(x0, 0);
-  const Vector5<AutoDiff17> u = Seeded<AutoDiff17>(u0, 12);
-  const Vector12<AutoDiff17> f =
-      model.EulerDerivative(x, u, Vector5<AutoDiff17>::Zero(), wind_N.cast<AutoDiff17>());
+  Vector12<AutoDiff16> x;
+  Vector5<AutoDiff16> u;
+  SeedEulerJacobian(x0, u0, &x, &u);
+  const Vector12<AutoDiff16> f =
+      model.EulerDerivative(x, u, Vector5<AutoDiff16>::Zero(), wind_N.cast<AutoDiff16>());
   Linearization lin;
   for (int r = 0; r < 12; ++r) {
+    const auto row = JacobianRow(f[r]);
     lin.f0[r] = f[r].value();
-    lin.A.row(r) = f[r].derivatives().head<12>().transpose();
-    lin.B.row(r) = f[r].derivatives().tail<5>().transpose();
+    lin.A.row(r) = row.head<12>();
+    lin.B.row(r) = row.tail<5>();
   }
   return lin;
 }
@@ -222,7 +237,7 @@ const std::vector<std::string_view>& OutputSetNames() {
   return names;
 }
 
-LinearModel LinearizeEuler(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+LinearModel LinearizeEuler(const Model<AutoDiff16>& model, const Vector12<double>& x0, const Vector5<double>& u0,
                            const std::vector<std::string>& outputs, const Eigen::Vector3d& wind_N) {
   const char* what = "LinearizeEuler";
   RequireFinite(what, "x0", x0);
@@ -230,11 +245,12 @@ LinearModel LinearizeEuler(const Model<AutoDiff17>& model, const Vector12<double
   RequireFinite(what, "wind_N", Eigen::Vector3d(wind_N));
   RequireRegularEuler(what, x0[7]);
   const auto sets = ParseOutputSets(outputs);
-  const Vector12<AutoDiff17> x = Seeded<AutoDiff17>(x0, 0);
-  const Vector5<AutoDiff17> u = Seeded<AutoDiff17>(u0, 12);
-  const Vector3<AutoDiff17> w = wind_N.cast<AutoDiff17>();
-  const Vector12<AutoDiff17> xdot = model.EulerDerivative(x, u, Vector5<AutoDiff17>::Zero(), w);
-  const std::vector<AutoDiff17> f(xdot.data(), xdot.data() + 12);
+  Vector12<AutoDiff16> x;
+  Vector5<AutoDiff16> u;
+  SeedEulerJacobian(x0, u0, &x, &u);
+  const Vector3<AutoDiff16> w = wind_N.cast<AutoDiff16>();
+  const Vector12<AutoDiff16> xdot = model.EulerDerivative(x, u, Vector5<AutoDiff16>::Zero(), w);
+  const std::vector<AutoDiff16> f(xdot.data(), xdot.data() + 12);
   return Assemble(what, LinearForm::kEuler, f, OutputValues(model, LinearForm::kEuler, x, u, xdot, w, sets), sets, x0,
                   u0, u0);
 }

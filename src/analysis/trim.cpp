@@ -127,7 +127,7 @@ struct Attempt {
 /// The trim equations for one flight condition and one set of fixed variables.
 class TrimProblem {
  public:
-  TrimProblem(const Model<double>& model, const Model<AutoDiff17>& ad, const TrimSpec& spec,
+  TrimProblem(const Model<double>& model, const Model<AutoDiff16>& ad, const TrimSpec& spec,
               const std::map<std::string, double>& fixed)
       : model_(model), ad_(ad), spec_(spec), fixed_(fixed) {
     v_NB_N_ << spec.speed * std::cos(spec.psi), spec.speed * std::sin(spec.psi), -spec.climb_rate;
@@ -194,16 +194,16 @@ class TrimProblem {
   /// Their exact Jacobian with respect to y: forward-mode AutoDiff through the same model, one
   /// derivative direction per free unknown (the chain rule through x(z) included).
   void Jacobian(const Eigen::VectorXd& y, Eigen::MatrixXd* J) const {
-    using D = AutoDiff17::DerType;
+    using D = AutoDiff16::DerType;
     const TrimVector z = Full(y);
-    std::array<AutoDiff17, kNumTrimVariables> za;
-    for (int k = 0; k < kNumTrimVariables; ++k) za[k] = AutoDiff17(z[k], D::Zero());
+    std::array<AutoDiff16, kNumTrimVariables> za;
+    for (int k = 0; k < kNumTrimVariables; ++k) za[k] = AutoDiff16(z[k], D::Zero());
     for (int i = 0; i < num_free(); ++i) za[Index(i)].derivatives()[i] = scale_[Index(i)];
-    Vector5<AutoDiff17> u;
+    Vector5<AutoDiff16> u;
     for (int j = 0; j < 5; ++j) u[j] = za[kZInput + j];
-    const Vector5<AutoDiff17> ud = Vector5<AutoDiff17>::Constant(AutoDiff17(0.0, D::Zero()));
-    const Vector12<AutoDiff17> f =
-        ad_.EulerDerivative(State(za[kZPhi], za[kZTheta]), u, ud, spec_.wind_N.cast<AutoDiff17>());
+    const Vector5<AutoDiff16> ud = Vector5<AutoDiff16>::Constant(AutoDiff16(0.0, D::Zero()));
+    const Vector12<AutoDiff16> f =
+        ad_.EulerDerivative(State(za[kZPhi], za[kZTheta]), u, ud, spec_.wind_N.cast<AutoDiff16>());
     for (int k = 0; k < 6; ++k) J->row(k) = f[kDynamicRows[k]].derivatives().head(num_free()).transpose();
   }
 
@@ -313,7 +313,7 @@ class TrimProblem {
   }
 
   const Model<double>& model_;
-  const Model<AutoDiff17>& ad_;
+  const Model<AutoDiff16>& ad_;
   const TrimSpec& spec_;
   std::map<std::string, double> fixed_;
   Eigen::Vector3d v_NB_N_;
@@ -417,7 +417,7 @@ std::array<ActuatorMargin, 5> ActuatorMargins(const VehicleParams& vehicle, cons
 TrimResult SolveTrim(const Model<double>& model, const TrimSpec& spec) {
   ValidateSpec(spec);
   RequireTrimmable(model);
-  const Model<AutoDiff17> ad(model.vehicle(), model.environment());
+  const Model<AutoDiff16> ad(model.vehicle(), model.environment());
   if (!spec.fixed.empty()) {
     const TrimProblem p(model, ad, spec, spec.fixed);
     const Attempt a = SolveFixed(p, model, spec, 0.0);

@@ -48,7 +48,7 @@ std::vector<std::unique_ptr<ForceMomentComponent<T>>> MakeComponents(const Vehic
 
 template std::vector<std::unique_ptr<ForceMomentComponent<double>>> MakeComponents<double>(
     const VehicleParams&, const EnvironmentParams&);
-template std::vector<std::unique_ptr<ForceMomentComponent<AutoDiff17>>> MakeComponents<AutoDiff17>(
+template std::vector<std::unique_ptr<ForceMomentComponent<AutoDiff16>>> MakeComponents<AutoDiff16>(
     const VehicleParams&, const EnvironmentParams&);
 template std::vector<std::unique_ptr<ForceMomentComponent<AutoDiff22>>> MakeComponents<AutoDiff22>(
     const VehicleParams&, const EnvironmentParams&);

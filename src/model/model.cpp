@@ -126,7 +126,7 @@ template <typename T> Vector3<T> Model<T>::RotorMomentum(const Vector5<T>& u) co
 }
 
 template class Model<double>;
-template class Model<AutoDiff17>;
+template class Model<AutoDiff16>;
 template class Model<AutoDiff22>;
 
 Vector12<double> EulerStateFromQuaternionState(const Vector13<double>& s) {

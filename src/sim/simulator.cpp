@@ -33,7 +33,7 @@ using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, ode
 ///    analysis/discretize.hpp, x(t_k + τ) = x_k + Γ(A_k, τ) f(x_k, u_k) (one 13×13 exponential).
 ///  * Actuator dynamics: the 17-state form z = [x, u_act], ż = F(z) = [f(x, u_act, u̇_act), u̇_act],
 ///    u̇_act = ActuatorRates(u_act, u_cmd) (so the gyroscopic u̇ terms are linearized too), with
-///    A_k = ∂F/∂z exact (AutoDiff17: its 17 directions are x and u_act; the command is a constant) and
+///    A_k = ∂F/∂z exact (AutoDiff16 over x and u_act; the command is a constant) and
 ///    z(t_k + τ) = z_k + [expm([[A_k, F_k], [0, 0]] τ)]_{0:17, 17} (one 18×18 exponential). The
 ///    actuator laws are piecewise (τ_up / τ_down, rate limit): A_k is the active branch's.
 class SuccessiveLinearization {
@@ -48,20 +48,18 @@ class SuccessiveLinearization {
     wind_k_ = rhs.wind.At(t_wind);
     ideal_ = rhs.ideal;
     if (ideal_) return;  // ExponentialEulerStep takes its own Jacobian
-    using D = AutoDiff17::DerType;
-    Vector12<AutoDiff17> x;
-    Vector5<AutoDiff17> u;
-    for (int i = 0; i < 12; ++i) x[i] = AutoDiff17(x_k_[i], D::Unit(i));
-    for (int i = 0; i < 5; ++i) u[i] = AutoDiff17(u_k_[i], D::Unit(12 + i));
-    const Vector5<AutoDiff17> ud = ActuatorRates<AutoDiff17>(model_.vehicle(), u, rhs.cmd);
-    const Vector12<AutoDiff17> f = model_.EulerDerivative(x, u, ud, wind_k_.cast<AutoDiff17>());
+    Vector12<AutoDiff16> x;
+    Vector5<AutoDiff16> u;
+    SeedEulerJacobian(x_k_, u_k_, &x, &u);
+    const Vector5<AutoDiff16> ud = ActuatorRates<AutoDiff16>(model_.vehicle(), u, rhs.cmd);
+    const Vector12<AutoDiff16> f = model_.EulerDerivative(x, u, ud, wind_k_.cast<AutoDiff16>());
     M_.setZero();  // [[A_k, F_k], [0, 0]]
     for (int r = 0; r < 12; ++r) {
-      M_.block<1, 17>(r, 0) = f[r].derivatives().transpose();
+      M_.block<1, 17>(r, 0) = JacobianRow(f[r]);
       M_(r, 17) = f[r].value();
     }
     for (int r = 0; r < 5; ++r) {
-      M_.block<1, 17>(12 + r, 0) = ud[r].derivatives().transpose();
+      M_.block<1, 17>(12 + r, 0) = JacobianRow(ud[r]);
       M_(12 + r, 17) = ud[r].value();
     }
   }
@@ -81,7 +79,7 @@ class SuccessiveLinearization {
   }
 
  private:
-  Model<AutoDiff17> model_;
+  Model<AutoDiff16> model_;
   Vector12<double> x_k_;
   Vector5<double> u_k_;
   Eigen::Vector3d wind_k_;

@@ -29,8 +29,8 @@ struct Linearization {
 };
 
 /// A, B and f0 of the 12-state Euler form at (x0, u0), u̇ = 0, with wind w_N [m/s] (held constant).
-/// The AD model must be built from the same parameters as the double model (Model<AutoDiff17>(vehicle, env)).
-Linearization Linearize(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+/// The AD model must be built from the same parameters as the double model (Model<AutoDiff16>(vehicle, env)).
+Linearization Linearize(const Model<AutoDiff16>& model, const Vector12<double>& x0, const Vector5<double>& u0,
                         const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
 
 /// Which state vector a LinearModel uses.
@@ -73,7 +73,7 @@ struct LinearModel {
 /// `outputs` lists output-set names (OutputSetNames()); their C, D rows are stacked in that order.
 /// Throws std::invalid_argument for an unknown or repeated output set, a non-finite point, or a
 /// point where the Jacobian is not finite (θ = ±90°, where W(Φ) of (K2) is singular).
-LinearModel LinearizeEuler(const Model<AutoDiff17>& model, const Vector12<double>& x0, const Vector5<double>& u0,
+LinearModel LinearizeEuler(const Model<AutoDiff16>& model, const Vector12<double>& x0, const Vector5<double>& u0,
                            const std::vector<std::string>& outputs = {"state"},
                            const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
 

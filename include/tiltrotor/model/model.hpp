@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The tilt-rotor rigid-body model ẋ = f(x, u, u̇) (MODEL_SPEC §3.7), templated on the scalar so the
-/// same code gives values (double) and exact Jacobians (AutoDiff17). Immutable after construction:
+/// same code gives values (double) and exact Jacobians (AutoDiff16). Immutable after construction:
 /// all changing data is passed in, so one Model can be shared by many threads.
 #include <memory>
 #include <string>
@@ -81,7 +81,7 @@ template <typename T> class Model {
 };
 
 extern template class Model<double>;
-extern template class Model<AutoDiff17>;
+extern template class Model<AutoDiff16>;
 extern template class Model<AutoDiff22>;
 
 /// Convert a 13-state quaternion state to the 12-state Euler interface (ψ not wrapped beyond atan2).

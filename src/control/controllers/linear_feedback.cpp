@@ -20,7 +20,7 @@ Eigen::VectorXd InverseSquares(const std::vector<double>& max, double scale) {
 }
 
 DesignPoint Linearized(const ControllerSetup& setup, const Vector12<double>& x, const Vector5<double>& u) {
-  const Linearization lin = Linearize(Model<AutoDiff17>(setup.vehicle, setup.environment), x, u);
+  const Linearization lin = Linearize(Model<AutoDiff16>(setup.vehicle, setup.environment), x, u);
   return DesignPoint{x, u, lin.A, lin.B};
 }
 

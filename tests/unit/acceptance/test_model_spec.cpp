@@ -212,7 +212,7 @@ TEST(AcceptanceAT5, ThesisZeroTiltHoverIsNotAnEquilibrium) {
 TEST(AcceptanceAT5, FullRankAtHoverTrimAndPbhFindsNothing) {
   const VehicleParams v = SpecVehicle();
   const Model<double> m(v, {});
-  const Model<AutoDiff17> mad(v, {});
+  const Model<AutoDiff16> mad(v, {});
   const HoverTrim trim = SolveHoverTrim(m);
   const Linearization lin = Linearize(mad, trim.x, trim.u);
   EXPECT_LE(lin.f0.lpNorm<Eigen::Infinity>(), 1e-12);
@@ -429,7 +429,7 @@ TEST(AcceptanceAT10, JumpRuleMatchesSmoothTiltStep) {
 
 // ---------------------------------------------------------------- AT-11: discretisation
 TEST(AcceptanceAT11, ExponentialEulerFreeFallIsExact) {
-  const Model<AutoDiff17> mad(SpecVehicle(), {});
+  const Model<AutoDiff16> mad(SpecVehicle(), {});
   const Vector12<double> x1 = ExponentialEulerStep(mad, Vector12<double>::Zero(), kZero5, 1.0);
   EXPECT_NEAR(x1[2], 4.903325, 1e-12);
   EXPECT_NEAR(x1[5], 9.80665, 1e-12);
@@ -438,7 +438,7 @@ TEST(AcceptanceAT11, ExponentialEulerFreeFallIsExact) {
 TEST(AcceptanceAT11, ThesisFormEqualsExponentialEulerAndVanLoanEqualsSeries) {
   const VehicleParams v = SpecVehicle();
   const Model<double> m(v, {});
-  const Model<AutoDiff17> mad(v, {});
+  const Model<AutoDiff16> mad(v, {});
   const HoverTrim trim = SolveHoverTrim(m);
   Vector12<double> x = trim.x;
   x << 0.3, -0.2, -1.0, 0.4, -0.3, 0.2, 0.1, -0.05, 0.2, 0.3, -0.2, 0.1;
@@ -462,7 +462,7 @@ TEST(AcceptanceAT11, ThesisFormEqualsExponentialEulerAndVanLoanEqualsSeries) {
 TEST(AcceptanceAT11, SuccessiveLinearizationIsSecondOrder) {
   const VehicleParams v = SpecVehicle();
   const Model<double> m(v, {});
-  const Model<AutoDiff17> mad(v, {});
+  const Model<AutoDiff16> mad(v, {});
   const HoverTrim trim = SolveHoverTrim(m);
   Vector5<double> u = trim.u;
   u[0] *= 1.02;

@@ -29,7 +29,7 @@ Eigen::Vector3d OctaveControllability(const Eigen::MatrixXd& A, const Eigen::Mat
 
 /// The 12-state linearization of the spec-example vehicle (aero off) at (x, u).
 Linearization SpecLinearization(const Vector12<double>& x, const Vector5<double>& u) {
-  return Linearize(Model<AutoDiff17>(test::SpecVehicle(), {}), x, u);
+  return Linearize(Model<AutoDiff16>(test::SpecVehicle(), {}), x, u);
 }
 Linearization SpecHover() {
   const HoverTrim trim = SolveHoverTrim(Model<double>(test::SpecVehicle(), {}));

@@ -33,7 +33,7 @@ LinearModel HoverModel(LinearForm form) {
   const VehicleParams v = SpecVehicle();
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}), 0.4);
   const std::vector<std::string> outputs{"state", "altitude", "specific_force_B"};
-  return form == LinearForm::kEuler ? LinearizeEuler(Model<AutoDiff17>(v, {}), trim.x, trim.u, outputs)
+  return form == LinearForm::kEuler ? LinearizeEuler(Model<AutoDiff16>(v, {}), trim.x, trim.u, outputs)
                                     : LinearizeActuator(Model<AutoDiff22>(v, {}), trim.x, trim.u, trim.u, outputs);
 }
 

@@ -54,7 +54,7 @@ Eigen::Vector3d RotorMomentumFromParams(const VehicleParams& v, const Vector5<do
 
 TEST(LinearizeHover, ABlocksMatchModelSpecSection6EntryByEntry) {
   const Hover h;
-  const LinearModel lm = LinearizeEuler(Model<AutoDiff17>(h.v, {}), h.trim.x, h.trim.u);
+  const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(h.v, {}), h.trim.x, h.trim.u);
   // §6: Ṗ = Rz(ψ)V, V̇_x = −gθ, V̇_y = +gφ, Φ̇ = Ω, Ω̇ = J⁻¹[H_r]×Ω; every other entry is zero at hover
   // (V = Ω = 0, aero off: the thrust does not depend on the state).
   const Eigen::Vector3d H = RotorMomentumFromParams(h.v, h.trim.u);
@@ -83,7 +83,7 @@ TEST(LinearizeHover, ABlocksMatchModelSpecSection6EntryByEntry) {
 
 TEST(LinearizeHover, BMatchesVirtualInputChainOfModelSpecSection6) {
   const Hover h;
-  const LinearModel lm = LinearizeEuler(Model<AutoDiff17>(h.v, {}), h.trim.x, h.trim.u);
+  const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(h.v, {}), h.trim.x, h.trim.u);
   // §6: ∂[Fx, Fz, Mx, My, Mz]/∂u = B5 · ∂v/∂u, with ∂(X, Z)/∂(ω, δ) = [[2k_Tω sδ, T cδ], [2k_Tω cδ, −T sδ]]
   // per front rotor and ∂T_b/∂ω_b = 2k_T,b ω_b; B = [0; ∂F/∂u / m; 0; J⁻¹ ∂M/∂u] (Fy ≡ 0).
   const Vector5<double>& u = h.trim.u;
@@ -119,7 +119,7 @@ TEST(LinearizeHover, BMatchesVirtualInputChainOfModelSpecSection6) {
 TEST(LinearizeOutputs, NamedOutputsMatchClosedFormsAtHover) {
   const Hover h;
   const std::vector<std::string> sets{"altitude", "velocity_N", "airspeed_B", "euler", "rates", "specific_force_B"};
-  const LinearModel lm = LinearizeEuler(Model<AutoDiff17>(h.v, {}), h.trim.x, h.trim.u, sets);
+  const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(h.v, {}), h.trim.x, h.trim.u, sets);
   EXPECT_EQ(lm.output_names,
             (std::vector<std::string>{"h", "v_NB_x_N", "v_NB_y_N", "v_NB_z_N", "v_WB_x_B", "v_WB_y_B", "v_WB_z_B", "phi",
                                       "theta", "psi", "p", "q", "r", "specific_force_x_B", "specific_force_y_B",
@@ -137,7 +137,7 @@ TEST(LinearizeOutputs, NamedOutputsMatchClosedFormsAtHover) {
   y0[9] = h.psi;
   C.block<3, 3>(10, 9).setIdentity();
   // Accelerometer at hover: (F − F_g)/m = thrust/m, independent of the state; it reads −g along z_B.
-  D.bottomRows<3>() = LinearizeEuler(Model<AutoDiff17>(h.v, {}), h.trim.x, h.trim.u).B.middleRows<3>(3);
+  D.bottomRows<3>() = LinearizeEuler(Model<AutoDiff16>(h.v, {}), h.trim.x, h.trim.u).B.middleRows<3>(3);
   y0[15] = -kG;
   ExpectMatrixNear(lm.C, C, 1e-14, "C");  // (m g Rᵀe_z)/m − g Rᵀe_z: a few ulp of g
   ExpectMatrixNear(lm.D, D, 1e-15, "D");
@@ -193,7 +193,7 @@ constexpr double kFdTol = 1e-6;
 TEST(LinearizeEuler, JacobiansAndOutputsMatchCentralDifferencesAtRandomPoints) {
   const VehicleParams v = FullVehicle();
   const Model<double> md(v, {});
-  const Model<AutoDiff17> ma(v, {});
+  const Model<AutoDiff16> ma(v, {});
   const std::vector<std::string> sets{"state", "altitude", "velocity_N", "airspeed_B", "specific_force_B"};
   std::mt19937 rng(11);
   for (int trial = 0; trial < 10; ++trial) {
@@ -264,7 +264,7 @@ TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
   const Hover h;
   const VehicleParams& v = h.v;
   const Vector5<double>& u = h.trim.u;
-  const LinearModel e = LinearizeEuler(Model<AutoDiff17>(v, {}), h.trim.x, u);
+  const LinearModel e = LinearizeEuler(Model<AutoDiff16>(v, {}), h.trim.x, u);
   const LinearModel a = LinearizeActuator(Model<AutoDiff22>(v, {}), h.trim.x, u, u);
   ASSERT_EQ(a.A.rows(), 17);
   ASSERT_EQ(a.B.cols(), 5);
@@ -307,7 +307,7 @@ TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
   // Without the gyroscopic component u̇ does not enter f: the coupling block is exactly B12 and B17 = [0; diag(1/τ)].
   VehicleParams ng = v;
   ng.components.rotor_gyroscopic = false;
-  const LinearModel e0 = LinearizeEuler(Model<AutoDiff17>(ng, {}), h.trim.x, u);
+  const LinearModel e0 = LinearizeEuler(Model<AutoDiff16>(ng, {}), h.trim.x, u);
   const LinearModel a0 = LinearizeActuator(Model<AutoDiff22>(ng, {}), h.trim.x, u, u);
   ExpectMatrixNear(a0.A.topRightCorner(12, 5), e0.B, 0, "A17 coupling without gyro");
   ExpectMatrixNear(a0.B.topRows(12), Eigen::MatrixXd::Zero(12, 5), 0, "B17 rigid-body rows without gyro");
@@ -315,7 +315,7 @@ TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
 
 TEST(LinearizeErrors, BadOutputsPointsAndCommandsAreRejectedWithTheirValues) {
   const Hover h;
-  const Model<AutoDiff17> m17(h.v, {});
+  const Model<AutoDiff16> m17(h.v, {});
   const Model<AutoDiff22> m22(h.v, {});
   auto message = [](const auto& f) {
     try {

@@ -132,7 +132,7 @@ TEST(Modes, DefectiveChainIsOneCluster) {
 TEST(Modes, HoverModesOfTheSpecVehicle) {
   const VehicleParams v = test::SpecVehicle();
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}));
-  const Linearization lin = Linearize(Model<AutoDiff17>(v, {}), trim.x, trim.u);
+  const Linearization lin = Linearize(Model<AutoDiff16>(v, {}), trim.x, trim.u);
   const ModalAnalysis modal = AnalyzeModes(lin.A);
   ExpectSameSpectrum(modal.eigenvalues, OctaveEig(lin.A), 1e-10);
   ExpectParticipationSumsToOne(modal);

@@ -269,7 +269,7 @@ TEST(Trim, LinearizeAtAFlightTrimReturnsTheSteadyDerivative) {
   TrimSpec s = Flight(5, 1);
   s.turn_rate = -0.3;
   const TrimResult t = SolveTrim(m, s);
-  const Linearization lin = Linearize(Model<AutoDiff17>(v, {}), t.x, t.u);
+  const Linearization lin = Linearize(Model<AutoDiff16>(v, {}), t.x, t.u);
   EXPECT_LE((lin.f0 - t.x_dot).lpNorm<Eigen::Infinity>(), 1e-10);
   EXPECT_LT(t.x[6], 0);  // left turn: left wing down
 }

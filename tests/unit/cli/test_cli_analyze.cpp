@@ -20,7 +20,7 @@ const std::string kVehicle = "--vehicle configs/vehicles/spec-example.yaml";
 
 /// The library's analysis of the spec-example vehicle as the CLI loads it (aero block on) at (x, u).
 StructuralAnalysis LibraryAnalysis(const Vector12<double>& x, const Vector5<double>& u) {
-  const Linearization lin = Linearize(Model<AutoDiff17>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}), x, u);
+  const Linearization lin = Linearize(Model<AutoDiff16>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}), x, u);
   return AnalyzeStructure(lin.A, lin.B);
 }
 
@@ -100,7 +100,7 @@ TEST(CliAnalyze, InputSubsetAnalyzesThoseColumnsOfB) {
   EXPECT_EQ(j["kinematic_rows"], "kept");
   const HoverTrim trim = SolveHoverTrim(Model<double>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}));
   const Linearization lin =
-      Linearize(Model<AutoDiff17>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}), trim.x, trim.u);
+      Linearize(Model<AutoDiff16>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}), trim.x, trim.u);
   const StructuralAnalysis s = AnalyzeStructure(lin.A, lin.B.leftCols(3));
   EXPECT_EQ(j["kalman_rank"], 11);
   EXPECT_EQ(j["kalman_rank"], s.kalman.rank);

@@ -52,7 +52,7 @@ TEST(CliLinearize, TrimJsonHasNamedMatricesEqualToTheLibrary) {
   // round-trip exactly, so the numbers must be identical.
   const VehicleParams v = LoadVehicle(SourcePath(kVehicle));
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}));
-  const LinearModel lm = LinearizeEuler(Model<AutoDiff17>(v, {}), trim.x, trim.u);
+  const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(v, {}), trim.x, trim.u);
   EXPECT_EQ(FromRows(j["A"], 12), lm.A);
   EXPECT_EQ(FromRows(j["B"], 5), lm.B);
   EXPECT_EQ(FromRows(j["C"], 12), Eigen::MatrixXd::Identity(12, 12));
@@ -102,7 +102,7 @@ TEST(CliLinearize, GivenPointWithWindReportsTheAffineTerm) {
   const Vector12<double> x0 = (Vector12<double>() << 1, 2, -30, 3, 0.5, -0.2, 0.1, -0.05, 0.3, 0.2, -0.1, 0.05).finished();
   const Vector5<double> u0(700, 750, 600, 0.2, 0.1);
   const Eigen::Vector3d wind(2, -1, 0.5);
-  const LinearModel lm = LinearizeEuler(Model<AutoDiff17>(v, {}), x0, u0, {"airspeed_B", "rates"}, wind);
+  const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(v, {}), x0, u0, {"airspeed_B", "rates"}, wind);
   EXPECT_EQ(FromArray(j["f0"]), lm.f0);
   EXPECT_EQ(FromRows(j["A"], 12), lm.A);
   EXPECT_EQ(FromRows(j["C"], 12), lm.C);

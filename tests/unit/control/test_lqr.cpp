@@ -27,7 +27,7 @@ Linearization HoverModel() {
   const VehicleParams v = LoadVehicle(test::SourcePath("configs/vehicles/tt1.yaml"));
   const EnvironmentParams env{};
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, env));
-  return Linearize(Model<AutoDiff17>(v, env), trim.x, trim.u);
+  return Linearize(Model<AutoDiff16>(v, env), trim.x, trim.u);
 }
 
 /// Weights in the scale of the hover model (Bryson: 1 m, 1 m/s, 0.2 rad, 1 rad/s; 100 rad/s, 0.2 rad).

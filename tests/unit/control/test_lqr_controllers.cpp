@@ -213,7 +213,7 @@ TEST(LqrControllers, HeadingDesignIsTheRotatedHoverDesign) {
   // gain with its position columns rotated, which StateError applies at run time.
   const VehicleParams v = Tt1();
   const Model<double> m(v, {});
-  const Model<AutoDiff17> ad(v, {});
+  const Model<AutoDiff16> ad(v, {});
   const HoverTrim t0 = SolveHoverTrim(m, 0.0), t1 = SolveHoverTrim(m, 0.7);
   const Linearization l0 = Linearize(ad, t0.x, t0.u), l1 = Linearize(ad, t1.x, t1.u);
   Eigen::VectorXd q(12), r(5);
@@ -230,7 +230,7 @@ TEST(LqrControllers, PlaceWithFasterPolesRecovers) {
   // User poles: the lqr closed-loop spectrum of the default weights, 1.3 times faster.
   const VehicleParams v = Tt1();
   const HoverTrim t = SolveHoverTrim(Model<double>(v, {}));
-  const Linearization l = Linearize(Model<AutoDiff17>(v, {}), t.x, t.u);
+  const Linearization l = Linearize(Model<AutoDiff16>(v, {}), t.x, t.u);
   Eigen::VectorXd q(12), r(5);
   q << 1, 1, 4, 1, 1, 4, 1 / std::pow(10 * kDeg, 2), 1 / std::pow(10 * kDeg, 2), 1 / std::pow(20 * kDeg, 2),
       1 / std::pow(60 * kDeg, 2), 1 / std::pow(60 * kDeg, 2), 1 / std::pow(60 * kDeg, 2);

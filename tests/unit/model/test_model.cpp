@@ -45,22 +45,40 @@ VehicleParams FullVehicle() {
 TEST(ModelDoubleVsAutoDiff, IdenticalValuesAtRandomPoints) {
   const VehicleParams v = FullVehicle();
   const Model<double> md(v, {});
-  const Model<AutoDiff17> ma(v, {});
+  const Model<AutoDiff16> ma(v, {});
   std::mt19937 rng(42);
   for (int trial = 0; trial < 50; ++trial) {
     const RandomPoint p = MakeRandomPoint(rng);
     const Vector12<double> fd = md.EulerDerivative(p.x, p.u, p.ud, p.wind);
-    const Vector12<AutoDiff17> fa = ma.EulerDerivative(p.x.cast<AutoDiff17>(), p.u.cast<AutoDiff17>(),
-                                                       p.ud.cast<AutoDiff17>(), p.wind.cast<AutoDiff17>());
+    const Vector12<AutoDiff16> fa = ma.EulerDerivative(p.x.cast<AutoDiff16>(), p.u.cast<AutoDiff16>(),
+                                                       p.ud.cast<AutoDiff16>(), p.wind.cast<AutoDiff16>());
     // Same operations in the same order on the value parts: bit-identical is expected; allow 1 ulp-level.
     for (int i = 0; i < 12; ++i) EXPECT_NEAR(fa[i].value(), fd[i], 1e-14 * (1 + std::abs(fd[i]))) << i;
+  }
+}
+
+// AutoDiff16 gives the horizontal position no derivative direction (math/types.hpp): that is exact
+// only because f does not read x or y. Shifting them by 10 km must leave f unchanged bit for bit,
+// with every component on, wind and a non-zero u̇.
+TEST(ModelJacobian, DerivativeIsInvariantUnderHorizontalTranslation) {
+  const VehicleParams v = FullVehicle();
+  const Model<double> md(v, {});
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    const RandomPoint p = MakeRandomPoint(rng);
+    Vector12<double> shifted = p.x;
+    shifted[0] += 1.0e4 * (trial % 2 ? 1 : -1);
+    shifted[1] -= 7.3e3;
+    const Vector12<double> f = md.EulerDerivative(p.x, p.u, p.ud, p.wind);
+    const Vector12<double> fs = md.EulerDerivative(shifted, p.u, p.ud, p.wind);
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(f[i], fs[i]) << i;
   }
 }
 
 TEST(ModelJacobian, AutoDiffMatchesCentralDifferences) {
   const VehicleParams v = FullVehicle();
   const Model<double> md(v, {});
-  const Model<AutoDiff17> ma(v, {});
+  const Model<AutoDiff16> ma(v, {});
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
     const RandomPoint p = MakeRandomPoint(rng);

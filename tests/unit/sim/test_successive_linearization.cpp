@@ -137,7 +137,7 @@ TEST(SuccessiveLinearization, LinearOscillatorIsExactAtAnyPeriod) {
 TEST(SuccessiveLinearization, StepEqualsExponentialEulerStep) {
   const VehicleParams v = SpecVehicle();
   const Model<double> m(v, {});
-  const Model<AutoDiff17> mad(v, {});
+  const Model<AutoDiff16> mad(v, {});
   const HoverTrim trim = SolveHoverTrim(m);
   InitialConditions init;
   init.x0 << 0.3, -0.2, -1.0, 0.4, -0.3, 0.2, 0.1, -0.05, 0.2, 0.3, -0.2, 0.1;
