@@ -69,7 +69,7 @@ struct LinearModel {
   std::vector<std::string> output_names, output_units;  ///< p each
 };
 
-/// The 12-state Euler form at (x0, u0) with u̇ = 0 and wind w_N, one AD pass over 17 directions.
+/// The 12-state Euler form at (x0, u0) with u̇ = 0 and wind w_N, one AD pass (AutoDiff16: 15 directions; f does not depend on x, y).
 /// `outputs` lists output-set names (OutputSetNames()); their C, D rows are stacked in that order.
 /// Throws std::invalid_argument for an unknown or repeated output set, a non-finite point, or a
 /// point where the Jacobian is not finite (θ = ±90°, where W(Φ) of (K2) is singular).
