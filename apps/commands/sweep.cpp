@@ -3,12 +3,14 @@
 // combine shard directories into the results of a single run.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <set>
+#include <thread>
 
 #ifdef TILTROTOR_HAVE_MPI
 #include <mpi.h>
@@ -113,8 +115,14 @@ std::vector<RunRecord> MpiMaster(const CampaignHeader& header, const std::vector
     MPI_Send(idx, 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
   }
   while (out.size() < todo.size()) {
+    // MPI_Probe would spin on a core (OpenMPI polls); a run takes milliseconds, so a 0.2-ms poll
+    // leaves rank 0's core to the workers at a latency of < 2 % of a run.
     MPI_Status st;
-    MPI_Probe(MPI_ANY_SOURCE, kTagRow, MPI_COMM_WORLD, &st);
+    for (int flag = 0;;) {
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagRow, MPI_COMM_WORLD, &flag, &st);
+      if (flag) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     int n = 0;
     MPI_Get_count(&st, MPI_CHAR, &n);
     std::string row(static_cast<std::size_t>(n), '\0');

@@ -226,10 +226,12 @@ TEST(CliEvaluate, TheBenchmarkMeetsItsAcceptanceAndMatchesDocsControl) {
   for (const auto& [key, cells] : fresh) {
     const auto& [controller, scenario] = key;
     const bool stable = cells[2] == "yes";
-    if (controller == "lqr" || controller == "lqi" || controller == "ndi")
+    if (controller == "lqr" || controller == "lqi" || controller == "ndi") {
       EXPECT_TRUE(stable) << controller << " on " << scenario;
-    if (scenario.rfind("hover-recovery", 0) == 0 && controller.find("thesis") == std::string::npos)
+    }
+    if (scenario.rfind("hover-recovery", 0) == 0 && controller.find("thesis") == std::string::npos) {
       EXPECT_TRUE(stable) << controller << " on " << scenario;
+    }
     if (scenario == "figure8-3ms") best_figure8 = std::min(best_figure8, std::stod(cells[4]));
   }
   EXPECT_LE(best_figure8, 0.15);

@@ -223,8 +223,11 @@ TEST(Campaign, PlantPerturbationsLeaveTheControllersModelNominal) {
   const RunRecord r = RunCampaignIndex(c, 0);
   EXPECT_EQ(r.status, "completed") << r.reason;
   ASSERT_EQ(r.metrics.size(), c.metrics.size());
-  for (std::size_t k = 0; k < r.metrics.size(); ++k)  // settle_time_s is NaN if the run never settles
-    if (c.metrics[k] != "settle_time_s") EXPECT_TRUE(std::isfinite(r.metrics[k])) << c.metrics[k];
+  for (std::size_t k = 0; k < r.metrics.size(); ++k) {  // settle_time_s is NaN if the run never settles
+    if (c.metrics[k] != "settle_time_s") {
+      EXPECT_TRUE(std::isfinite(r.metrics[k])) << c.metrics[k];
+    }
+  }
   EXPECT_EQ(r.metrics[0], 1.0);  // stable
   // No pass criteria: pass = completed.
   EXPECT_TRUE(r.pass);
