@@ -15,6 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(TILTROTOR_NATIVE "Tune for the build machine (-march=native); off for portable binaries" ON)
 option(TILTROTOR_BUILD_TESTS "Build the test suite" ON)
 option(TILTROTOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TILTROTOR_BUILD_REPORT "Build `tiltrotor report` (HTML reports; needs Node.js and npm at build time)" ON)
 option(TILTROTOR_BUILD_PYTHON "Build the tiltrotor Python module (pybind11, Debian's /usr/bin/python3)" ON)
 
 include(GNUInstallDirs)

@@ -12,7 +12,12 @@ PACKAGES=(
   octave octave-control
   python3-numpy python3-matplotlib python3-scipy python3-pandas
   python3-pybind11 pybind11-dev python3-pytest python3-yaml
+  chromium python3-pil  # `tiltrotor report` is tested in headless Chromium (python/tests/test_report.py)
 )
+# `tiltrotor report` bundles its web front-end with Node.js and npm at build time. Install Debian's
+# only where they are absent: a NodeSource `nodejs` already ships npm, and Debian's npm conflicts with it.
+command -v node >/dev/null 2>&1 || PACKAGES+=(nodejs)
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

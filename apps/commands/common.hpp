@@ -32,6 +32,7 @@ Command RegisterAnalyze(CLI::App& parent);
 Command RegisterTrim(CLI::App& parent);
 Command RegisterEvaluate(CLI::App& parent);
 Command RegisterPlot(CLI::App& parent);
+Command RegisterReport(CLI::App& parent);
 Command RegisterSweep(CLI::App& parent);
 Command RegisterSweepMerge(CLI::App& parent);
 

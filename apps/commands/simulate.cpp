@@ -61,6 +61,7 @@ int RunSimulate(const SimulateArgs& a) {
   WriteScenarioOutputs(a.output_dir, result,
                        {{"scenario", sc.name},
                         {"vehicle", sc.vehicle.name},
+                        {"geometry", VehicleGeometryJson(sc.vehicle)},
                         {"integrator", ToString(o.integrator.type)}});
   if (!a.quiet) {
     std::cout << fmt::format("{}: {}\n", ToString(r.status), r.reason);

@@ -137,6 +137,18 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
   return j;
 }
 
+nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle) {
+  nlohmann::json rotors = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    const RotorParams& r = vehicle.rotors[static_cast<std::size_t>(i)];
+    rotors.push_back({{"name", kRotorNames[static_cast<std::size_t>(i)]},
+                      {"position_m", {r.position_B.x(), r.position_B.y(), r.position_B.z()}},
+                      {"spin", r.sigma > 0 ? "ccw" : "cw"}});
+  }
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  return {{"rotors", rotors}, {"tilt_min_deg", vehicle.tilt.delta_min * kDeg}, {"tilt_max_deg", vehicle.tilt.delta_max * kDeg}};
+}
+
 void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {
   std::filesystem::create_directories(dir);
   const TrajectoryTable table = MakeTrajectoryTable(result);

@@ -38,6 +38,11 @@ TrajectoryTable MakeTrajectoryTable(const ScenarioResult& result);
 /// for a closed loop also "controller", "metrics" and "controller_stats" (docs/CONTROL.md).
 nlohmann::json ScenarioSummary(const ScenarioResult& result);
 
+/// The vehicle's layout for drawing it (`tiltrotor report`): {"rotors": [{"name", "position_m" (body FRD),
+/// "spin" ("ccw"/"cw" seen from above)} for left, right, back], "tilt_min_deg", "tilt_max_deg"}.
+/// `tiltrotor simulate` and `evaluate` record it as summary.json's "geometry".
+nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle);
+
 /// Create `dir` if needed and write DIR/trajectory.csv, DIR/trajectory.mat (MAT v5: one n×1
 /// variable per CSV column, `data` = the whole table, `columns` = the names as a cell) and
 /// DIR/summary.json, each atomically.

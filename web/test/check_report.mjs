@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Open a `tiltrotor report` HTML file in real headless Chromium (Debian's /usr/bin/chromium, driven by
+// playwright-core; no browser is downloaded) from file:// with #autoplay, and print what the page did as
+// JSON: its own status block, the page errors and console errors, every request that was not file://,
+// and the replay time read twice 1.5 s apart. Screenshots: OUT_DIR/page.png (full page) and
+// OUT_DIR/scene.png (the WebGL canvas). Used by python/tests/test_report.py.
+//   NODE_PATH=build/web/node_modules node check_report.mjs REPORT.html OUT_DIR
+import { createRequire } from 'node:module';
+import { join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+
+// playwright-core is installed by `npm ci` in the build tree (a devDependency of web/package.json); an ES
+// module ignores NODE_PATH, so resolve it from there explicitly.
+const require = createRequire(join(process.env.NODE_PATH || resolve('node_modules'), '..', 'check_report.cjs'));
+const { chromium } = require('playwright-core');
+const [file, outDir] = process.argv.slice(2);
+if (!outDir) { console.error('usage: node check_report.mjs REPORT.html OUT_DIR'); process.exit(2); }
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  // (playwright starts Chromium with a fresh, empty profile directory of its own)
+});
+const out = { pageErrors: [], consoleErrors: [], externalRequests: [] };
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  page.on('pageerror', (e) => out.pageErrors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') out.consoleErrors.push(m.text()); });
+  page.on('request', (r) => { if (!r.url().startsWith('file:') && !r.url().startsWith('data:')) out.externalRequests.push(r.url()); });
+  await page.goto(`${pathToFileURL(resolve(file)).href}#${process.env.REPORT_HASH || 'autoplay'}`);
+  await page.waitForFunction(() => document.body.dataset.reportStatus !== 'loading', null, { timeout: 60000 }).catch(() => {});
+  const status = () => page.evaluate(() => {
+    const s = document.getElementById('report-status');
+    return { status: document.body.dataset.reportStatus, ...s.dataset,
+      errorList: [...document.querySelectorAll('#report-errors li')].map((li) => li.textContent),
+      plotsInDom: document.querySelectorAll('.plot .uplot canvas').length };
+  });
+  out.first = await status();
+  await page.waitForTimeout(1500);
+  out.second = await status();
+  out.title = await page.title();
+  await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });
+  await page.locator('#scene').screenshot({ path: join(outDir, 'scene.png') });
+} finally {
+  await browser.close();
+}
+console.log(JSON.stringify(out, null, 1));
