@@ -40,6 +40,18 @@ try {
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
+  // The controls: pause, then scrub to the middle; hover a plot and read its legend.
+  await page.click('#play');
+  out.afterPause = await status();
+  await page.locator('#scrub').fill('500');
+  out.afterScrub = await status();
+  const plot = page.locator('.plot[data-plot="position"] .u-over');
+  const box = await plot.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.25, box.y + box.height / 2);
+  out.hoverLegend = await page.locator('.plot[data-plot="position"] .u-legend .u-value').allTextContents();
+  await page.mouse.move(0, 0);
+  await page.locator('#scrub').fill('0');
+  await page.click('#play');  // back to the start and playing, for the screenshot
   await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });
   await page.locator('#scene').screenshot({ path: join(outDir, 'scene.png') });
 } finally {

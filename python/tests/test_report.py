@@ -1,0 +1,202 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# `tiltrotor report DIR`: one self-contained HTML file; the data it embeds; bad input; and the page itself
+# opened from file:// in real headless Chromium (Debian's /usr/bin/chromium via playwright-core from
+# build/web/node_modules, web/test/check_report.mjs): no errors, every plot drawn, a non-blank WebGL
+# scene, and a replay that advances.
+import json
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from conftest import CLI, SOURCE_DIR, SPEC, run_cli
+
+SCENARIO = SOURCE_DIR / "configs" / "scenarios" / "position-step-10m.yaml"  # closed loop (LQR), 100 Hz log
+DURATION_S = 4
+SAMPLES = 401  # 4 s at 100 Hz, both ends
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+WEB_BUILD = Path(CLI).resolve().parents[1] / "web"  # build/web: the bundle and npm ci's node_modules
+PLOTS = 9  # position, velocity, attitude, rates, rotor speeds, tilts, Mx, My, Mz
+
+
+def run_data(html):
+    m = re.search(r'<script type="application/json" id="run-data">(.*?)</script>', html, re.S)
+    assert m, "no run data in the page"
+    return json.loads(m.group(1))
+
+
+def csv_columns(path):
+    lines = path.read_text().splitlines()
+    names = lines[0].split(",")
+    rows = [[float(v) for v in line.split(",")] for line in lines[1:] if line]
+    return {n: [r[i] for r in rows] for i, n in enumerate(names)}
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("report") / "step"
+    run_cli("simulate", SCENARIO, "--duration", DURATION_S, "-o", d, "-q")
+    p = run_cli("report", d, "-q", check=False)
+    if p.returncode != 0 and "built without the report" in p.stderr:
+        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    assert p.returncode == 0, p.stderr
+    return d
+
+
+def test_report_is_one_self_contained_file(run):
+    p = run_cli("report", run)
+    out = run / "report.html"
+    size = out.stat().st_size
+    assert p.stdout.startswith(f"wrote {out} (") and f"; {SAMPLES} of {SAMPLES} samples)" in p.stdout, p.stdout
+    # The bundle (three.js + uPlot) is ~650 kB; 401 samples of ~50 columns add a few hundred kB.
+    assert 600_000 < size < 2_000_000, size
+    html = out.read_text(encoding="utf-8")
+    assert html.startswith("<!DOCTYPE html>") and html.rstrip().endswith("</html>")
+    # Nothing is loaded from elsewhere: no external script, stylesheet, image or frame, no <link> at all.
+    assert not re.search(r"<(script|img|iframe|link|source)\b[^>]*\b(src|href)\s*=", html, re.I)
+    assert "<link" not in html.lower()
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", html, re.I)
+    assert not re.search(r"@import|url\(\s*['\"]?https?:", html, re.I)
+    # The libraries' licence comments are kept (three.js and uPlot are MIT).
+    assert "Three.js Authors" in html and "SPDX-License-Identifier: MIT" in html
+    assert "uPlot" in html and "MIT License" in html
+    assert html.count("</script>") == 3  # bootstrap, run data, bundle: nothing ends an element early
+    assert not [f for f in run.iterdir() if f.name.startswith(".")]  # no temporary left behind
+
+
+def test_report_embeds_the_run(run):
+    data = run_data((run / "report.html").read_text(encoding="utf-8"))
+    summary = json.loads((run / "summary.json").read_text())
+    assert data["meta"]["scenario"] == "position-step-10m"
+    assert data["meta"]["controller"] == summary["controller"] == "lqr"
+    assert data["meta"]["samples"] == SAMPLES
+    assert data["metrics"] == summary["metrics"]
+    # The vehicle layout comes from summary.json, which `simulate` writes from TT-1 (configs/vehicles/tt1.yaml).
+    g = data["geometry"]
+    assert g["source"] == "summary.json"
+    assert [r["name"] for r in g["rotors"]] == ["left", "right", "back"]
+    assert g["rotors"][0]["position_m"] == [0.12, -0.2, 0.0] and g["rotors"][0]["spin"] == "cw"
+    assert g["rotors"][2]["position_m"] == [-0.24, 0.0, 0.0] and g["rotors"][2]["spin"] == "ccw"
+    cols = data["columns"]
+    csv = csv_columns(run / "trajectory.csv")
+    for name in ("t", "x", "z", "phi", "omega_l", "cmd_delta_r", "ref_x_N", "rotor_thrust_My_B"):
+        assert name in cols, name
+    for name in ("qw", "wind_x_N", "rotor_thrust_Fz_B"):  # not shown by the page
+        assert name not in cols, name
+    assert len(cols["t"]) == SAMPLES
+    # Values at 6 significant digits: relative error <= 5e-6, plus a tiny absolute floor for values near 0.
+    for name in ("x", "theta", "omega_b", "delta_l"):
+        for a, b in zip(cols[name], csv[name]):
+            assert abs(a - b) <= 5e-6 * abs(b) + 1e-12, name
+    # A constant column is stored once (the setpoint reference: 10 m north).
+    assert cols["ref_x_N"] == 10
+
+
+def test_max_points_keeps_both_ends(run, tmp_path):
+    out = tmp_path / "small.html"
+    p = run_cli("report", run, "-o", out, "--max-points", 50)
+    assert f"50 of {SAMPLES} samples, --max-points" in p.stdout
+    t = run_data(out.read_text(encoding="utf-8"))["columns"]["t"]
+    csv_t = csv_columns(run / "trajectory.csv")["t"]
+    # Evenly spread: sample k is row round(k (n−1)/(m−1)), so the first and the last sample are kept.
+    assert len(t) == 50 and t[0] == 0 and t[-1] == DURATION_S
+    assert t == [round(csv_t[round(k * (SAMPLES - 1) / 49)], 9) for k in range(50)]
+    assert run_cli("report", run, "--max-points", 1, check=False).returncode == 2
+
+
+def test_vehicle_option_and_missing_geometry(run, tmp_path):
+    out = tmp_path / "spec.html"
+    run_cli("report", run, "-o", out, "--vehicle", SPEC, "-q")
+    g = run_data(out.read_text(encoding="utf-8"))["geometry"]
+    assert g["source"] == f"--vehicle {SPEC}"
+    import yaml  # the spec vehicle's own hub positions
+
+    spec = yaml.safe_load(Path(SPEC).read_text())
+    assert g["rotors"][1]["position_m"] == pytest.approx(spec["rotors"]["right"]["position_m"])
+    # A run directory without geometry in summary.json: the page draws its default layout (geometry null).
+    d = tmp_path / "old"
+    d.mkdir()
+    (d / "trajectory.csv").write_text((run / "trajectory.csv").read_text())
+    summary = json.loads((run / "summary.json").read_text())
+    del summary["geometry"]
+    (d / "summary.json").write_text(json.dumps(summary))
+    run_cli("report", d, "-q")
+    assert run_data((d / "report.html").read_text(encoding="utf-8"))["geometry"] is None
+
+
+def test_bad_input(run, tmp_path):
+    p = run_cli("report", tmp_path / "nope", check=False)
+    assert p.returncode == 2 and "is not a directory" in p.stderr and "nope" in p.stderr
+    p = run_cli("report", tmp_path, check=False)
+    assert p.returncode == 2 and "has no trajectory.csv" in p.stderr
+    (tmp_path / "trajectory.csv").write_text("t,a,b\n0,1,2\n")
+    p = run_cli("report", tmp_path, check=False)
+    assert p.returncode == 2 and "missing column(s) x, y, z" in p.stderr
+    header = (run / "trajectory.csv").read_text().splitlines()[0]
+    n = len(header.split(","))
+    (tmp_path / "trajectory.csv").write_text(header + "\n" + ",".join(["0"] * (n - 1)) + ",oops\n")
+    p = run_cli("report", tmp_path, check=False)
+    assert p.returncode == 2 and "trajectory.csv:2: value" in p.stderr and "'oops' is not a number" in p.stderr
+    assert not (tmp_path / "report.html").exists()  # nothing written for bad input
+    p = run_cli("report", run, "-o", tmp_path / "no" / "such" / "dir.html", check=False)
+    assert p.returncode == 2 and "does not exist" in p.stderr
+
+
+def test_failed_report_leaves_the_old_file(run, tmp_path):
+    d = tmp_path / "copy"
+    d.mkdir()
+    for f in ("trajectory.csv", "summary.json"):
+        (d / f).write_text((run / f).read_text())
+    run_cli("report", d, "-q")
+    before = (d / "report.html").read_bytes()
+    (d / "summary.json").write_text("{ not json")
+    p = run_cli("report", d, check=False)
+    assert p.returncode == 2 and "summary.json: not valid JSON" in p.stderr
+    assert (d / "report.html").read_bytes() == before
+    assert sorted(f.name for f in d.iterdir()) == ["report.html", "summary.json", "trajectory.csv"]
+
+
+def test_page_in_headless_chromium(run, tmp_path):
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
+    node_modules = WEB_BUILD / "node_modules"
+    assert (node_modules / "playwright-core").is_dir(), f"{node_modules}: npm ci did not install playwright-core"
+    html = run / "report.html"
+    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(html), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "NODE_PATH": str(node_modules), "CHROMIUM": CHROMIUM})
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    assert r["externalRequests"] == []  # opened from file:// and asked for nothing else
+    first, second = r["first"], r["second"]
+    assert first["status"] == "ok", first
+    assert first["errors"] == "0" and first["errorList"] == []
+    assert int(first["plots"]) == PLOTS and first["plotsInDom"] == PLOTS
+    assert r["title"] == "position-step-10m – tiltrotor report"
+    # The first WebGL frame read back with gl.readPixels: sky, grid, path and vehicle give many colours.
+    assert first["webgl"] == "rendered"
+    assert int(first["webglColors"]) >= 20 and float(first["webglStddev"]) > 2, first
+    # #autoplay: the replay runs at 1× and the two reads are 1.5 s of wall time apart; headless frames
+    # may be throttled, so only ask for 0.3 s of progress (and less than the 4 s run).
+    assert second["replayPlaying"] == "true"
+    assert 0.3 < float(second["replayTime"]) - float(first["replayTime"]) <= 2.0, (first, second)
+    # Pause stops the replay; the slider at 500/1000 is the middle of the run exactly.
+    assert r["afterPause"]["replayPlaying"] == "false"
+    assert float(r["afterScrub"]["replayTime"]) == pytest.approx(DURATION_S / 2, abs=1e-3)
+    # Hovering the position plot at 1/4 of its width shows the values there in its legend: t ≈ 1 s
+    # (± a few pixels), north x between 0 and the 10 m setpoint, altitude 30 m.
+    legend = r["hoverLegend"]
+    assert abs(float(legend[0]) - DURATION_S / 4) < 0.05, legend
+    assert 0 < float(legend[1]) < 10 and float(legend[2]) == 10 and abs(float(legend[5]) - 30) < 0.5, legend
+    # Screenshot of the canvas alone: not blank (a blank canvas has one colour, stddev 0).
+    from PIL import Image, ImageStat
+
+    img = Image.open(tmp_path / "scene.png").convert("RGB")
+    assert img.width > 400 and img.height > 300
+    assert len(img.getcolors(maxcolors=1 << 20) or []) > 100
+    assert max(ImageStat.Stat(img).stddev) > 5
+    page = Image.open(tmp_path / "page.png")
+    assert page.height > 1500  # header, summary, replay and nine plots
