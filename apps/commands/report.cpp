@@ -208,8 +208,9 @@ int RunReport(const ReportArgs& a) {
     geometry["source"] = "summary.json";
   }
 
-  const std::string name = get("scenario").is_string() ? get("scenario").get<std::string>()
-                                                      : fs::absolute(dir).lexically_normal().filename().string();
+  fs::path normal = fs::absolute(dir).lexically_normal();
+  if (normal.filename().empty()) normal = normal.parent_path();  // "results/step/"
+  const std::string name = get("scenario").is_string() ? get("scenario").get<std::string>() : normal.filename().string();
   nlohmann::json meta = {{"scenario", name},           {"run_dir", a.dir},
                          {"samples", table.rows},      {"generated_by", "tiltrotor 0.1.0 report"},
                          {"summary_json", have_summary}};

@@ -15,7 +15,7 @@ const toThree = (n, e, d) => new THREE.Vector3(n, -d, e);
 
 /// A TT-1-like layout, used only if the run records no geometry (and no --vehicle was given).
 const DEFAULT_GEOMETRY = {
-  source: 'default',
+  source: 'a default TT-1-like layout (the run records none: give `tiltrotor report --vehicle V.yaml`)',
   rotors: [
     { name: 'left', position_m: [0.12, -0.2, 0], spin: 'cw' },
     { name: 'right', position_m: [0.12, 0.2, 0], spin: 'ccw' },
