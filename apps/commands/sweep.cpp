@@ -104,33 +104,45 @@ void MpiWorker(const Campaign& c, const CampaignHeader& header) {
   }
 }
 
-/// Rank 0: hand out one run at a time to whichever worker finishes first (dynamic balancing).
+/// Rank 0: hand out run indices to whichever worker finishes first (dynamic balancing). Each worker
+/// holds up to kMpiQueueDepth indices, and a finished run's next index is sent before rank 0
+/// parses and journals (fdatasync) its row, so a worker never waits for rank 0.
+constexpr int kMpiQueueDepth = 4;
 std::vector<RunRecord> MpiMaster(const CampaignHeader& header, const std::vector<long>& todo, int size,
                                  const std::function<void(const RunRecord&)>& on_done) {
   std::vector<RunRecord> out;
   std::size_t next = 0;
   const long stop = -1;
-  for (int w = 1; w < size; ++w) {
-    const long* idx = next < todo.size() ? &todo[next++] : &stop;
-    MPI_Send(idx, 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
-  }
+  std::vector<int> outstanding(static_cast<std::size_t>(size), 0);
+  auto feed = [&](int w) {  // one more index for worker w, or its stop once it has none left
+    if (next < todo.size()) {
+      MPI_Send(&todo[next++], 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
+      ++outstanding[static_cast<std::size_t>(w)];
+    } else if (outstanding[static_cast<std::size_t>(w)] == 0) {
+      MPI_Send(&stop, 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
+      outstanding[static_cast<std::size_t>(w)] = -1;  // stopped
+    }
+  };
+  for (int k = 0; k < kMpiQueueDepth; ++k)
+    for (int w = 1; w < size; ++w)
+      if (outstanding[static_cast<std::size_t>(w)] >= 0) feed(w);
   while (out.size() < todo.size()) {
-    // MPI_Probe would spin on a core (OpenMPI polls); a run takes milliseconds, so a 0.2-ms poll
-    // leaves rank 0's core to the workers at a latency of < 2 % of a run.
+    // MPI_Probe would spin on a core (OpenMPI polls); a run takes milliseconds and every worker has
+    // its next indices queued, so a 1-ms poll costs the workers nothing and leaves rank 0's core free.
     MPI_Status st;
     for (int flag = 0;;) {
       MPI_Iprobe(MPI_ANY_SOURCE, kTagRow, MPI_COMM_WORLD, &flag, &st);
       if (flag) break;
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     int n = 0;
     MPI_Get_count(&st, MPI_CHAR, &n);
     std::string row(static_cast<std::size_t>(n), '\0');
     MPI_Recv(row.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagRow, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    --outstanding[static_cast<std::size_t>(st.MPI_SOURCE)];
+    feed(st.MPI_SOURCE);
     out.push_back(ParseCsvRowLine(header, row));  // the row reads back to the same values
     on_done(out.back());
-    const long* idx = next < todo.size() ? &todo[next++] : &stop;
-    MPI_Send(idx, 1, MPI_LONG, st.MPI_SOURCE, kTagIndex, MPI_COMM_WORLD);
   }
   return out;
 }
