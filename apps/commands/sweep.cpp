@@ -181,7 +181,10 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
     const RunRecord r = RunCampaignIndex(c, i, &result);
     WriteFileAtomic(dir / "runs.csv", [&](std::ostream& os) { os << CsvHeaderLine(header) << "\n" << CsvRowLine(header, r) << "\n"; });
     if (r.status != "error")
-      WriteScenarioOutputs(dir / fmt::format("run-{}", i), result, {{"campaign", c.name}, {"run", i}, {"seed", r.seed}});
+      WriteScenarioOutputs(dir / fmt::format("run-{}", i), result,
+                           {{"campaign", c.name}, {"run", i}, {"seed", r.seed},
+                            // the run's plant (CoM shifts move the hubs), drawn by `tiltrotor report`
+                            {"geometry", VehicleGeometryJson(MakeRunScenario(c, r.parameters, r.seed).vehicle)}});
     if (!a.quiet)
       std::cout << fmt::format("run {}: {}, {}{}\n", i, r.status, r.pass ? "pass" : "fail",
                                r.reason.empty() ? "" : " (" + r.reason + ")");

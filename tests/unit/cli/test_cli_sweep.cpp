@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -37,6 +38,15 @@ std::vector<std::string> Lines(const std::string& text) {
   std::stringstream ss(text);
   std::string line;
   while (std::getline(ss, line)) out.push_back(line);
+  return out;
+}
+
+/// The comma-separated fields of a runs.csv line (unquoted: good for the leading numeric columns).
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
   return out;
 }
 
@@ -74,6 +84,22 @@ TEST(CliSweep, OnlyReproducesOneRunBitForBit) {
   EXPECT_EQ(one[0], all[0]);
   EXPECT_EQ(one[1], all[8]);  // header + runs 0..6 before it
   EXPECT_TRUE(fs::exists(d / "one" / "run-7" / "trajectory.csv"));
+  // summary.json records run 7's plant layout for `tiltrotor report`: TT-1's hubs (configs/vehicles/tt1.yaml)
+  // moved by minus the sampled CoM offset along x (a runs.csv column), y and z untouched.
+  const auto header = Fields(one[0]), row = Fields(one[1]);
+  const auto col = std::find(header.begin(), header.end(), "vehicle.com_offset_m.x");
+  ASSERT_NE(col, header.end());
+  const double dx = std::stod(row[static_cast<std::size_t>(col - header.begin())]);
+  ASSERT_NE(dx, 0.0);
+  const nlohmann::json g = nlohmann::json::parse(Slurp(d / "one" / "run-7" / "summary.json"))["geometry"];
+  const double hubs[3][3] = {{0.12, -0.20, 0}, {0.12, 0.20, 0}, {-0.24, 0, 0}};
+  ASSERT_EQ(g["rotors"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const auto& p = g["rotors"][static_cast<std::size_t>(i)]["position_m"];
+    EXPECT_NEAR(p[0].get<double>(), hubs[i][0] - dx, 1e-12) << i;  // CSV has 17 digits; the shift is exact
+    EXPECT_EQ(p[1].get<double>(), hubs[i][1]) << i;
+    EXPECT_EQ(p[2].get<double>(), hubs[i][2]) << i;
+  }
   // Out of range.
   EXPECT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 12 --only 12 -q", kCampaign, (d / "bad").string())).code, 2);
 }
