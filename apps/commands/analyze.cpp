@@ -21,6 +21,7 @@
 #include "tiltrotor/io/analysis_json.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::cli {
 namespace {
@@ -142,7 +143,7 @@ int RunAnalyze(const AnalyzeArgs& a) {
     j["point"] = "state";
   } else {
     const double yaw_deg = a.yaw_deg.value_or(0.0);
-    const HoverTrim trim = SolveHoverTrim(model, yaw_deg * std::numbers::pi / 180);
+    const HoverTrim trim = SolveHoverTrim(model, yaw_deg * kDegToRad);
     x = trim.x;
     u = trim.u;
     j["point"] = "trim";

@@ -17,12 +17,10 @@
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::cli {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180;
-constexpr double kRpmToRadPerSecond = std::numbers::pi / 30;
 
 struct TrimArgs {
   std::string vehicle, position, wind, output;

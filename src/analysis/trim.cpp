@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
 namespace {
 
-constexpr double kRadToDeg = 180 / std::numbers::pi;
 /// The default objective searches the pitch in [−kPitchSearch, kPitchSearch] in kPitchStep steps,
 /// then bisects the feasibility boundary to kPitchBisectTol.
 constexpr double kPitchSearch = 60 / kRadToDeg, kPitchStep = 1 / kRadToDeg, kPitchBisectTol = 1e-9;

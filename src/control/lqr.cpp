@@ -237,37 +237,6 @@ std::string TrySchur(const Problem& p, double residual_tolerance, RiccatiSolutio
   return {};
 }
 
-RiccatiSolution SolveGeneralized(Problem& p, double residual_tolerance, RiccatiSolution sol);
-
-RiccatiSolution SolveRiccati(bool discrete, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                             const Eigen::MatrixXd& Q_in, const Eigen::MatrixXd& R_in, const Eigen::MatrixXd& N_in,
-                             double residual_tolerance, RiccatiSolver solver) {
-  Problem p;
-  p.discrete = discrete;
-  p.what = discrete ? "Dare" : "Care";
-  const char* what = p.what;
-  Prepare(p, A, B, Q_in, R_in, N_in);
-
-  if (solver == RiccatiSolver::kGeneralizedSchur) return SolveGeneralized(p, residual_tolerance, RiccatiSolution{});
-  RiccatiSolution fast;
-  bool valid = false;
-  std::string reason = TrySchur(p, residual_tolerance, fast, valid);
-  // Forced SB02MD: the rcond criterion only chooses between solvers, so a valid result is returned.
-  if (reason.empty() || (solver == RiccatiSolver::kHamiltonianSchur && valid)) return fast;
-  if (solver == RiccatiSolver::kHamiltonianSchur)
-    throw std::runtime_error(fmt::format("{}: the Hamiltonian Schur solution (SB02MD) is not accepted: {}", what, reason));
-  RiccatiSolution sol;
-  sol.fallback_reason = reason;
-  if (!valid) return SolveGeneralized(p, residual_tolerance, std::move(sol));
-  // Rejected on rcond only: SB02OD is given the chance, but if it fails the SB02MD result stands.
-  try {
-    return SolveGeneralized(p, residual_tolerance, std::move(sol));
-  } catch (const std::runtime_error& e) {
-    fast.fallback_reason = fmt::format("{}; SB02OD was tried and failed ({}), so the SB02MD result is kept", reason, e.what());
-    return fast;
-  }
-}
-
 /// SB02OD on the original data (never forms R⁻¹), then the same completion and checks.
 RiccatiSolution SolveGeneralized(Problem& p, double residual_tolerance, RiccatiSolution sol) {
   const char* what = p.what;
@@ -302,6 +271,35 @@ RiccatiSolution SolveGeneralized(Problem& p, double residual_tolerance, RiccatiS
                                          "{:.3g} (ill-conditioned problem; SB02OD rcond = {:.3g})",
                                          what, sol.residual, residual_tolerance, rcond));
   return sol;
+}
+
+RiccatiSolution SolveRiccati(bool discrete, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                             const Eigen::MatrixXd& Q_in, const Eigen::MatrixXd& R_in, const Eigen::MatrixXd& N_in,
+                             double residual_tolerance, RiccatiSolver solver) {
+  Problem p;
+  p.discrete = discrete;
+  p.what = discrete ? "Dare" : "Care";
+  const char* what = p.what;
+  Prepare(p, A, B, Q_in, R_in, N_in);
+
+  if (solver == RiccatiSolver::kGeneralizedSchur) return SolveGeneralized(p, residual_tolerance, RiccatiSolution{});
+  RiccatiSolution fast;
+  bool valid = false;
+  std::string reason = TrySchur(p, residual_tolerance, fast, valid);
+  // Forced SB02MD: the rcond criterion only chooses between solvers, so a valid result is returned.
+  if (reason.empty() || (solver == RiccatiSolver::kHamiltonianSchur && valid)) return fast;
+  if (solver == RiccatiSolver::kHamiltonianSchur)
+    throw std::runtime_error(fmt::format("{}: the Hamiltonian Schur solution (SB02MD) is not accepted: {}", what, reason));
+  RiccatiSolution sol;
+  sol.fallback_reason = reason;
+  if (!valid) return SolveGeneralized(p, residual_tolerance, std::move(sol));
+  // Rejected on rcond only: SB02OD is given the chance, but if it fails the SB02MD result stands.
+  try {
+    return SolveGeneralized(p, residual_tolerance, std::move(sol));
+  } catch (const std::runtime_error& e) {
+    fast.fallback_reason = fmt::format("{}; SB02OD was tried and failed ({}), so the SB02MD result is kept", reason, e.what());
+    return fast;
+  }
 }
 
 /// Orthonormal basis (n×m) of ker(U₁ᴴ(A − λI)), the eigenvectors x with (A − λI)x ∈ range(B).

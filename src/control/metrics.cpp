@@ -8,11 +8,10 @@
 #include <limits>
 
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
 namespace {
-
-constexpr double kRadToDeg = 57.29577951308232;
 
 /// The command normalised to [0, 1] per channel by the actuator ranges.
 Vector5<double> Normalised(const VehicleParams& v, const Vector5<double>& u) {

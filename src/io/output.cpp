@@ -11,6 +11,7 @@
 
 #include "tiltrotor/io/mat.hpp"
 #include "tiltrotor/model/model.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
 
@@ -145,8 +146,7 @@ nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle) {
                       {"position_m", {r.position_B.x(), r.position_B.y(), r.position_B.z()}},
                       {"spin", r.sigma > 0 ? "ccw" : "cw"}});
   }
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  return {{"rotors", rotors}, {"tilt_min_deg", vehicle.tilt.delta_min * kDeg}, {"tilt_max_deg", vehicle.tilt.delta_max * kDeg}};
+  return {{"rotors", rotors}, {"tilt_min_deg", vehicle.tilt.delta_min * kRadToDeg}, {"tilt_max_deg", vehicle.tilt.delta_max * kRadToDeg}};
 }
 
 void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {

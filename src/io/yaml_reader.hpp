@@ -22,6 +22,7 @@
 #include "tiltrotor/util/suggest.hpp"
 #include "tiltrotor/math/types.hpp"
 #include "tiltrotor/model/params.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
 
@@ -42,10 +43,6 @@ struct UnitKey {
   double to_si = 1.0;
   std::string_view unit;
 };
-
-/// Unit factors to SI.
-inline constexpr double kDegToRad = 0.017453292519943295;          ///< π/180
-inline constexpr double kRpmToRadPerSecond = 0.10471975511965977;  ///< 2π/60
 
 /// A parsed YAML file: its name as used in messages, a note appended to every message (e.g. which
 /// scenario referenced this vehicle file) and the root node.

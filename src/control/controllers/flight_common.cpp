@@ -8,19 +8,18 @@
 
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/actuators.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::controllers {
-
-constexpr double kDeg = std::numbers::pi / 180;
 
 FlightOptions ReadFlightOptions(const ControllerOptions& o, const std::string& forward_default) {
   FlightOptions f;
   const std::string mode = o.Choice("forward_force", {"tilt", "pitch", "blend"}, forward_default);
   f.forward = mode == "tilt" ? ForwardForce::kTilt : mode == "pitch" ? ForwardForce::kPitch : ForwardForce::kBlend;
   f.tilt_accel_max = o.Number("tilt_accel_max_m_s2", f.tilt_accel_max, 0, 20);
-  f.tilt_max = o.Number("tilt_max_deg", f.tilt_max / kDeg, 1, 80) * kDeg;
+  f.tilt_max = o.Number("tilt_max_deg", f.tilt_max / kDegToRad, 1, 80) * kDegToRad;
   f.thrust_min = o.Number("thrust_min_g", f.thrust_min, 0.01, 1);
-  f.rate_max = o.Number("rate_max_deg_s", f.rate_max / kDeg, 1, 2000) * kDeg;
+  f.rate_max = o.Number("rate_max_deg_s", f.rate_max / kDegToRad, 1, 2000) * kDegToRad;
   f.thrust_max_fraction = o.Number("thrust_max_fraction", f.thrust_max_fraction, 0.3, 1);
   return f;
 }

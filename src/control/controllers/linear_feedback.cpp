@@ -7,11 +7,10 @@
 
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::controllers {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180;
 
 Eigen::VectorXd InverseSquares(const std::vector<double>& max, double scale) {
   Eigen::VectorXd w(static_cast<Eigen::Index>(max.size()));
@@ -30,10 +29,10 @@ LqrWeights ReadLqrWeights(const ControllerOptions& o) {
   Eigen::VectorXd q(12), r(5);
   q << InverseSquares(o.Numbers("max_position_error_m", 3, {1.0, 1.0, 0.5}, 1e-6, 1e6), 1),
       InverseSquares(o.Numbers("max_velocity_error_m_s", 3, {1.0, 1.0, 0.5}, 1e-6, 1e6), 1),
-      InverseSquares(o.Numbers("max_attitude_error_deg", 3, {10.0, 10.0, 20.0}, 1e-6, 1e6), kDeg),
-      InverseSquares(o.Numbers("max_rate_error_deg_s", 3, {60.0, 60.0, 60.0}, 1e-6, 1e6), kDeg);
+      InverseSquares(o.Numbers("max_attitude_error_deg", 3, {10.0, 10.0, 20.0}, 1e-6, 1e6), kDegToRad),
+      InverseSquares(o.Numbers("max_rate_error_deg_s", 3, {60.0, 60.0, 60.0}, 1e-6, 1e6), kDegToRad);
   r << InverseSquares(o.Numbers("max_rotor_speed_change_rad_s", 3, {150.0, 150.0, 150.0}, 1e-6, 1e6), 1),
-      InverseSquares(o.Numbers("max_tilt_change_deg", 2, {15.0, 15.0}, 1e-6, 1e6), kDeg);
+      InverseSquares(o.Numbers("max_tilt_change_deg", 2, {15.0, 15.0}, 1e-6, 1e6), kDegToRad);
   const std::vector<double> n = o.Numbers("cross_weight", 60, std::vector<double>(60, 0.0));
   LqrWeights w{q.asDiagonal(), r.asDiagonal(), Eigen::MatrixXd(12, 5),
                o.Number("position_error_limit_m", 2.0, 1e-3, 1e6)};

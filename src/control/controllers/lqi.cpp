@@ -10,6 +10,7 @@
 
 #include "controllers.hpp"
 #include "linear_feedback.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::controllers {
 namespace {
@@ -50,7 +51,7 @@ ControllerType LqiType() {
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
             const LqrWeights w = ReadLqrWeights(options);
             const std::vector<double> pi = options.Numbers("max_position_integral_m_s", 3, {2.0, 2.0, 1.0}, 1e-6, 1e6);
-            const double yi = options.Number("max_yaw_integral_deg_s", 40.0, 1e-6, 1e6) * std::numbers::pi / 180;
+            const double yi = options.Number("max_yaw_integral_deg_s", 40.0, 1e-6, 1e6) * kDegToRad;
             const DesignPoint p = HoverDesignPoint(setup, options);
             Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 12);
             C(0, 0) = C(1, 1) = C(2, 2) = C(3, 8) = 1;

@@ -14,8 +14,6 @@
 namespace tiltrotor::controllers {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
-
 struct NdiOptions {
   FlightOptions flight;
   Eigen::Vector3d kp, kd, ki;          ///< outer loop, NED axes [1/s², 1/s, 1/s³]
