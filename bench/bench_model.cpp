@@ -87,7 +87,7 @@ Point Perturb(const VehicleParams& veh, const HoverTrim& trim) {
   p.u[2] *= 1.005;
   p.u[3] += 0.010;
   p.u[4] -= 0.012;
-  p.u_dot = ActuatorRates<double>(veh, p.u, p.cmd);
+  p.u_dot = ActuatorDynamics(veh).Rates<double>(p.u, p.cmd);
   p.wind_N << 1.5, -0.8, 0.2;
   return p;
 }
@@ -236,12 +236,12 @@ using State18 = Eigen::Matrix<double, 18, 1>;
 
 /// 18-state: the quaternion tricopter plus the 5 actuator states with first-order dynamics (the
 /// minimal model's physics as the simulator integrates it): the tilt sincos is in every stage.
-inline State18 TricopterActuatorRhs(const Tricopter& p, const VehicleParams& v, const State18& x,
+inline State18 TricopterActuatorRhs(const Tricopter& p, const ActuatorDynamics& act, const State18& x,
                                     const Vector5<double>& cmd) {
   const Vector5<double> u = x.tail<5>();
   State18 xd;
   xd.head<13>() = TricopterQuaternionRhs(p, x.head<13>(), MakeTricopterInput(u));
-  xd.tail<5>() = ActuatorRates<double>(v, u, cmd);
+  xd.tail<5>() = act.Rates<double>(u, cmd);
   return xd;
 }
 
@@ -269,7 +269,7 @@ bool BaselineAgrees(const Fixture& f, std::string* why) {
   State18 a_ref;
   a_ref.head<13>() = q_ref;
   a_ref.tail<5>() = pt.u_dot;
-  const double a_err = (TricopterActuatorRhs(tri, f.minimal_vehicle, s, pt.cmd) - a_ref).lpNorm<Eigen::Infinity>();
+  const double a_err = (TricopterActuatorRhs(tri, f.minimal->actuators(), s, pt.cmd) - a_ref).lpNorm<Eigen::Infinity>();
   if (e_err < 1e-10 && q_err < 1e-10 && a_err < 1e-10) return true;
   *why = "baseline disagrees with the minimal model: Euler " + std::to_string(e_err) + ", quaternion " +
          std::to_string(q_err) + ", with actuators " + std::to_string(a_err);
@@ -433,13 +433,13 @@ void BM_BaselineActuatorRk4Step(benchmark::State& state) {
   x0.head<13>() = p.s;
   x0.tail<5>() = p.u;
   Vector5<double> cmd = p.cmd;
-  const VehicleParams& v = f->minimal_vehicle;
+  const ActuatorDynamics& act = f->minimal->actuators();
   const double dt = 1e-3;
   for (auto _ : state) {
     State18 x = x0;
     benchmark::DoNotOptimize(x);
     benchmark::DoNotOptimize(cmd);
-    Rk4Step(x, dt, [&](const State18& xs) { return TricopterActuatorRhs(*tri, v, xs, cmd); });
+    Rk4Step(x, dt, [&](const State18& xs) { return TricopterActuatorRhs(*tri, act, xs, cmd); });
     benchmark::DoNotOptimize(x);
   }
   state.SetItemsProcessed(state.iterations());

@@ -273,7 +273,7 @@ LinearModel LinearizeActuator(const Model<AutoDiff22>& model, const Vector12<dou
           InputNames()[i], cmd0[i], i < 3 ? veh.rotors[i].omega_min : veh.tilt.delta_min,
           i < 3 ? veh.rotors[i].omega_max : veh.tilt.delta_max));
   const auto sets = ParseOutputSets(outputs);
-  // Directions: 0–11 x, 12–16 the actual positions u, 17–21 the command. ActuatorRates takes a
+  // Directions: 0–11 x, 12–16 the actual positions u, 17–21 the command. ActuatorDynamics::Rates takes a
   // double command and depends on (cmd − u) only, so evaluating it at u − (cmd − cmd0) with the
   // command's directions subtracted gives ∂u̇/∂cmd = −∂u̇/∂u exactly, in the same AD pass.
   using D = AutoDiff22::DerType;
@@ -281,7 +281,7 @@ LinearModel LinearizeActuator(const Model<AutoDiff22>& model, const Vector12<dou
   const Vector5<AutoDiff22> u = Seeded<AutoDiff22>(u0, 12);
   Vector5<AutoDiff22> u_minus_dcmd;
   for (int i = 0; i < 5; ++i) u_minus_dcmd[i] = AutoDiff22(u0[i], D::Unit(12 + i) - D::Unit(17 + i));
-  const Vector5<AutoDiff22> u_dot = ActuatorRates<AutoDiff22>(veh, u_minus_dcmd, cmd0);
+  const Vector5<AutoDiff22> u_dot = model.actuators().Rates<AutoDiff22>(u_minus_dcmd, cmd0);
   const Vector3<AutoDiff22> w = wind_N.cast<AutoDiff22>();
   const Vector12<AutoDiff22> xdot = model.EulerDerivative(x, u, u_dot, w);
   std::vector<AutoDiff22> f(xdot.data(), xdot.data() + 12);

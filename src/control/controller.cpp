@@ -58,6 +58,7 @@ ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const
   for (int i = 0; i < 12; ++i)
     if (!(sensor.noise_std[i] >= 0))
       throw ParameterError(fmt::format("noise_std[{}]", i), fmt::format("value {} must be >= 0", sensor.noise_std[i]));
+  pipeline_.resize(static_cast<std::size_t>(sensor.delay_steps) + 1);
 }
 
 Vector12<double> ClosedLoop::Measure(const Vector12<double>& x) {
@@ -65,9 +66,11 @@ Vector12<double> ClosedLoop::Measure(const Vector12<double>& x) {
   std::normal_distribution<double> n01(0.0, 1.0);
   for (int i = 0; i < 12; ++i)
     if (sensor_.noise_std[i] > 0) y[i] += sensor_.noise_std[i] * n01(rng_);
-  pipeline_.push_back(y);
-  while (static_cast<int>(pipeline_.size()) > sensor_.delay_steps + 1) pipeline_.pop_front();
-  return pipeline_.front();  // until the pipeline fills, the first measurement is repeated
+  // The measurement of delay_steps updates ago; until the ring fills, the first one is repeated.
+  const long n = static_cast<long>(pipeline_.size());
+  pipeline_[measured_ % n] = y;
+  ++measured_;
+  return pipeline_[measured_ < n ? 0 : measured_ % n];
 }
 
 Vector5<double> ClosedLoop::Command(double t, const Vector12<double>& x) {

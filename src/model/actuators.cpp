@@ -10,4 +10,12 @@ Vector5<double> SaturateCommand(const VehicleParams& v, const Vector5<double>& c
   return s;
 }
 
+ActuatorDynamics::ActuatorDynamics(const VehicleParams& v)
+    : inv_tau_tilt_(1.0 / v.tilt.tau), rate_max_(v.tilt.rate_max) {
+  for (int i = 0; i < 3; ++i) {
+    inv_tau_up_[i] = 1.0 / v.rotors[i].tau_up;
+    inv_tau_down_[i] = 1.0 / v.rotors[i].tau_down;
+  }
+}
+
 }  // namespace tiltrotor

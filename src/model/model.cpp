@@ -16,7 +16,7 @@ const std::array<const char*, 5>& InputNames() {
 }
 
 template <typename T>
-Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env) : vehicle_(vehicle), env_(env) {
+Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env) : vehicle_(vehicle), env_(env), actuators_(vehicle) {
   vehicle_.Validate();
   env_.Validate();
   components_ = MakeComponents<T>(vehicle_, env_);

@@ -32,7 +32,7 @@ using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, ode
 ///  * Ideal actuators: u is held, so this is the 12-state exponential Euler step of
 ///    analysis/discretize.hpp, x(t_k + τ) = x_k + Γ(A_k, τ) f(x_k, u_k) (one 13×13 exponential).
 ///  * Actuator dynamics: the 17-state form z = [x, u_act], ż = F(z) = [f(x, u_act, u̇_act), u̇_act],
-///    u̇_act = ActuatorRates(u_act, u_cmd) (so the gyroscopic u̇ terms are linearized too), with
+///    u̇_act = ActuatorDynamics::Rates(u_act, u_cmd) (so the gyroscopic u̇ terms are linearized too), with
 ///    A_k = ∂F/∂z exact (AutoDiff16 over x and u_act; the command is a constant) and
 ///    z(t_k + τ) = z_k + [expm([[A_k, F_k], [0, 0]] τ)]_{0:17, 17} (one 18×18 exponential). The
 ///    actuator laws are piecewise (τ_up / τ_down, rate limit): A_k is the active branch's.
@@ -51,7 +51,7 @@ class SuccessiveLinearization {
     Vector12<AutoDiff16> x;
     Vector5<AutoDiff16> u;
     SeedEulerJacobian(x_k_, u_k_, &x, &u);
-    const Vector5<AutoDiff16> ud = ActuatorRates<AutoDiff16>(model_.vehicle(), u, rhs.cmd);
+    const Vector5<AutoDiff16> ud = model_.actuators().Rates<AutoDiff16>(u, rhs.cmd);
     const Vector12<AutoDiff16> f = model_.EulerDerivative(x, u, ud, wind_k_.cast<AutoDiff16>());
     M_.setZero();  // [[A_k, F_k], [0, 0]]
     for (int r = 0; r < 12; ++r) {
@@ -111,19 +111,20 @@ std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState
                      fmt::format("ground impact at t = {:.6g} s: altitude {:.4g} m below the ground at {:.4g} m, "
                                  "speed {:.4g} m/s",
                                  t, altitude, *term.ground_altitude, s.segment<3>(3).norm())};
-  const double speed = s.segment<3>(3).norm(), rate = s.segment<3>(10).norm(), dist = s.head<3>().norm();
-  if (speed > term.max_speed)
+  // Squared norms against squared limits (checked after every step: no square roots unless one trips).
+  const auto exceeds = [](const auto& v, double limit) { return v.squaredNorm() > limit * limit; };
+  if (exceeds(s.segment<3>(3), term.max_speed))
     return std::pair{SimStatus::kStateLimitExceeded,
-                     fmt::format("speed {:.4g} m/s exceeds max_speed {:.4g} m/s at t = {:.6g} s", speed,
-                                 term.max_speed, t)};
-  if (rate > term.max_rate)
+                     fmt::format("speed {:.4g} m/s exceeds max_speed {:.4g} m/s at t = {:.6g} s",
+                                 s.segment<3>(3).norm(), term.max_speed, t)};
+  if (exceeds(s.segment<3>(10), term.max_rate))
     return std::pair{SimStatus::kStateLimitExceeded,
-                     fmt::format("body rate {:.4g} rad/s exceeds max_rate {:.4g} rad/s at t = {:.6g} s", rate,
-                                 term.max_rate, t)};
-  if (dist > term.max_distance)
+                     fmt::format("body rate {:.4g} rad/s exceeds max_rate {:.4g} rad/s at t = {:.6g} s",
+                                 s.segment<3>(10).norm(), term.max_rate, t)};
+  if (exceeds(s.head<3>(), term.max_distance))
     return std::pair{SimStatus::kStateLimitExceeded,
                      fmt::format("distance {:.4g} m from the origin exceeds max_distance {:.4g} m at t = {:.6g} s",
-                                 dist, term.max_distance, t)};
+                                 s.head<3>().norm(), term.max_distance, t)};
   return std::nullopt;
 }
 

@@ -7,7 +7,7 @@
 ///  * the thesis's 12-state Euler form x = [x y z u v w φ θ ψ p q r] with inputs u = the actual
 ///    actuator positions [ω_l ω_r ω_b δ_l δ_r] and u̇ = 0 (the default);
 ///  * the 17-state actuator form [x; ω_l ω_r ω_b δ_l δ_r] with inputs = the commanded positions
-///    (MODEL_SPEC §2 option (a)), whose u̇ = ActuatorRates(u, cmd) feeds the gyroscopic terms.
+///    (MODEL_SPEC §2 option (a)), whose u̇ = ActuatorDynamics::Rates(u, cmd) feeds the gyroscopic terms.
 /// Any point may be used, an equilibrium or not: the affine term f0 = f(x0, u0) is reported, so
 /// ẋ ≈ f0 + A (x − x0) + B (u − u0) and y ≈ y0 + C (x − x0) + D (u − u0). ψ is not wrapped.
 #include <string>
@@ -78,7 +78,7 @@ LinearModel LinearizeEuler(const Model<AutoDiff16>& model, const Vector12<double
                            const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
 
 /// The 17-state actuator form at state [x0; u0] (u0: actual actuator positions) and command cmd0,
-/// one AD pass over 22 directions of f17 = [f(x, u, u̇); u̇], u̇ = ActuatorRates(vehicle, u, cmd).
+/// one AD pass over 22 directions of f17 = [f(x, u, u̇); u̇], u̇ = ActuatorDynamics::Rates(u, cmd).
 /// The gyroscopic spin-up and tilt-rate terms (R4) enter through u̇, so B ≠ 0 in the rigid-body rows.
 /// Non-smooth actuator laws: the Jacobian is that of the branch active at the point. At cmd = u
 /// (every equilibrium) that is the small-signal branch: the tilt rate limit is inactive, and the

@@ -5,7 +5,6 @@
 /// loop: a CommandSource that runs a controller at the simulator's input (ZOH) rate, from a
 /// measured state (true state, optionally with noise and delay) and a reference.
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <random>
@@ -98,7 +97,8 @@ class ClosedLoop final : public CommandSource {
   const Reference& reference_;
   SensorParams sensor_;
   std::mt19937_64 rng_;
-  std::deque<Vector12<double>> pipeline_;
+  std::vector<Vector12<double>> pipeline_;  ///< ring of the last delay_steps + 1 measurements
+  long measured_ = 0;                        ///< measurements taken so far
   bool started_ = false;
 };
 

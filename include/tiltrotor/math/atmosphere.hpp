@@ -29,20 +29,23 @@ template <typename T> struct AirData {
   T viscosity;      ///< dynamic viscosity mu [Pa s] (Sutherland)
 };
 
-/// ISA at geopotential altitude H [m].
+/// ISA at geopotential altitude H [m]. The density is computed directly, ρ = ρ0 (T/T0)^(g0/(R L) − 1)
+/// (ρ11 e^(−g0 (H − H11)/(R T11)) above the tropopause), and p = ρ R T from it: the same ISA as
+/// p = p0 (T/T0)^(g0/(R L)), ρ = p/(R T), with one division fewer on the path to ρ (every RHS needs it).
 template <typename T> AirData<T> IsaAtGeopotential(const T& H) {
   using std::exp;
   using std::pow;
   using std::sqrt;
+  constexpr double kRho0 = Isa::kP0 / (Isa::kR * Isa::kT0), kRho11 = Isa::kP11 / (Isa::kR * Isa::kT11);
   AirData<T> a;
   if (H <= Isa::kH11) {
     a.temperature = Isa::kT0 - Isa::kLapse * H;
-    a.pressure = Isa::kP0 * pow(a.temperature / Isa::kT0, Isa::kG0 / (Isa::kR * Isa::kLapse));
+    a.density = kRho0 * pow(a.temperature * (1.0 / Isa::kT0), Isa::kG0 / (Isa::kR * Isa::kLapse) - 1.0);
   } else {
     a.temperature = T(Isa::kT11);
-    a.pressure = Isa::kP11 * exp(-Isa::kG0 * (H - Isa::kH11) / (Isa::kR * Isa::kT11));
+    a.density = kRho11 * exp(-Isa::kG0 * (H - Isa::kH11) / (Isa::kR * Isa::kT11));
   }
-  a.density = a.pressure / (Isa::kR * a.temperature);
+  a.pressure = (Isa::kR * a.temperature) * a.density;
   a.speed_of_sound = sqrt(Isa::kGamma * Isa::kR * a.temperature);
   a.viscosity = 1.458e-6 * a.temperature * sqrt(a.temperature) / (a.temperature + 110.4);
   return a;

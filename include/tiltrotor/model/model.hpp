@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "tiltrotor/model/actuators.hpp"
 #include "tiltrotor/model/component.hpp"
 
 namespace tiltrotor {
@@ -61,6 +62,8 @@ template <typename T> class Model {
   /// Net rotor spin angular momentum Σ h_i(u) in B; zero if the gyroscopic component is off
   /// (then rotor angular momentum is not modelled). Used by the ZOH jump rule (MODEL_SPEC §2).
   Vector3<T> RotorMomentum(const Vector5<T>& u) const;
+  /// The vehicle's actuator laws (u̇ of the actual positions under a saturated command).
+  const ActuatorDynamics& actuators() const { return actuators_; }
   /// J⁻¹ (constant, B).
   const Matrix3<T>& inertia_inverse() const { return J_inv_; }
 
@@ -71,6 +74,7 @@ template <typename T> class Model {
 
   VehicleParams vehicle_;
   EnvironmentParams env_;
+  ActuatorDynamics actuators_;
   std::vector<std::unique_ptr<ForceMomentComponent<T>>> components_;
   bool needs_air_ = false;
   bool has_gyro_ = false;

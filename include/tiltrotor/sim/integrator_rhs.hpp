@@ -2,7 +2,6 @@
 #pragma once
 /// @file
 /// The simulator's integrator state and right-hand side (used by Simulate() and by the benchmarks).
-#include "tiltrotor/model/actuators.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/model/wind.hpp"
 
@@ -21,7 +20,7 @@ struct IntegratorRhs {
 
   /// u̇ of the actuators (zero with ideal actuators).
   Vector5<double> ActuatorRate(const IntegratorState& s) const {
-    return ideal ? Vector5<double>::Zero() : ActuatorRates<double>(model.vehicle(), s.tail<5>(), cmd);
+    return ideal ? Vector5<double>::Zero() : model.actuators().Rates<double>(s.tail<5>(), cmd);
   }
   void operator()(const IntegratorState& s, IntegratorState& ds, double t) const {
     const Vector5<double> ud = ActuatorRate(s);

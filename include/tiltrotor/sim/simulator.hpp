@@ -22,7 +22,7 @@ namespace tiltrotor {
 ///  * kDopri5: adaptive Dormand–Prince 5(4) with dense output.
 ///  * kSuccessiveLinearization: the thesis's discrete simulator ([72], corrected as MODEL_SPEC §8):
 ///    every period T = 1/linearization_rate the 17-state Euler model z = [x (12), u_act (5)],
-///    ż = F(z) = [f(x, u_act, u̇_act), u̇_act] with u̇_act = ActuatorRates(u_act, u_cmd), is linearized
+///    ż = F(z) = [f(x, u_act, u̇_act), u̇_act] with u̇_act = ActuatorDynamics::Rates(u_act, u_cmd), is linearized
 ///    exactly (forward-mode AD) at z_k, and the local affine model ż ≈ F_k + A_k (z − z_k) is
 ///    integrated exactly: z_{k+1} = z_k + Γ_k F_k, Γ_k = ∫₀ᵀ e^{A_k τ} dτ, from one 18×18 exponential
 ///    expm([[A_k, F_k], [0, 0]] T). With ideal actuators u̇ = 0 and the actuator rows are zero: this

@@ -74,7 +74,7 @@ void ActuatorEstimate::Advance(const Vector5<double>& cmd_in, double dt) {
     u_ = cmd;
     first_ = false;
   }
-  u_dot_ = ActuatorRates<double>(v_, u_, cmd);
+  u_dot_ = dynamics_.Rates<double>(u_, cmd);
   for (int i = 0; i < 3; ++i) {
     const double tau = cmd[i] > u_[i] ? v_.rotors[i].tau_up : v_.rotors[i].tau_down;
     u_[i] += (1 - std::exp(-dt / tau)) * (cmd[i] - u_[i]);

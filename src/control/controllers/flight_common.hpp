@@ -69,7 +69,7 @@ Eigen::Vector3d HeadingRateFeedForward(const Eigen::Matrix3d& R_NB, const Thrust
 /// motor lags, rate-limited servos of its vehicle model, exact discretisation over one period).
 class ActuatorEstimate {
  public:
-  explicit ActuatorEstimate(const VehicleParams& v) : v_(v) {}
+  explicit ActuatorEstimate(const VehicleParams& v) : v_(v), dynamics_(v) {}
   /// Start from u0 (the hover trim), with u̇ = 0; the first Advance() sets u to the first command
   /// (the simulator starts the actuators at the first command).
   void Reset(const Vector5<double>& u0);
@@ -80,6 +80,7 @@ class ActuatorEstimate {
 
  private:
   VehicleParams v_;
+  ActuatorDynamics dynamics_;
   Vector5<double> u_ = Vector5<double>::Zero(), u_dot_ = Vector5<double>::Zero();
   bool first_ = true;
 };

@@ -65,7 +65,8 @@ Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r,
   const double h = dp.head<2>().norm();
   if (h > position_limit) dp.head<2>() *= position_limit / h;
   dp.z() = std::clamp(dp.z(), -position_limit, position_limit);
-  const Eigen::Vector3d v_B = RotationFromEuler(phi_trim, theta_trim, r.psi).transpose() * r.v_N;
+  const Eigen::Vector3d v_B = r.v_N.isZero(0) ? Eigen::Vector3d::Zero()  // a setpoint: no rotation needed
+                                              : Eigen::Vector3d(RotationFromEuler(phi_trim, theta_trim, r.psi).transpose() * r.v_N);
   Vector12<double> e;
   e << c * dp.x() + s * dp.y(), -s * dp.x() + c * dp.y(), dp.z(), x.segment<3>(3) - v_B, x[6] - phi_trim,
       x[7] - theta_trim, WrapAngle(x[8] - r.psi), x.tail<3>();

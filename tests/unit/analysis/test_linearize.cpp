@@ -236,7 +236,7 @@ TEST(LinearizeActuator, JacobiansMatchCentralDifferencesAtRandomPoints) {
     auto fy = [&](const Eigen::VectorXd& z) {  // z = [x; u; cmd] → [f; u̇; y], with the simulator's actuator law
       const Vector12<double> x = z.head<12>();
       const Vector5<double> u = z.segment<5>(12), cmd = z.tail<5>();
-      const Vector5<double> ud = ActuatorRates<double>(v, u, cmd);
+      const Vector5<double> ud = md.actuators().Rates<double>(u, cmd);
       Eigen::VectorXd out(17 + lm.C.rows());
       out << md.EulerDerivative(x, u, ud, p.wind), ud, EvaluateOutputs(md, LinearForm::kActuator, x, u, ud, sets, p.wind);
       return out;

@@ -211,7 +211,7 @@ TEST(Actuators, MotorLagAsymmetricAndServoRateLimited) {
   const VehicleParams v = SpecVehicle();
   const Vector5<double> u = (Vector5<double>() << 500, 500, 500, 0, 0).finished();
   Vector5<double> cmd = (Vector5<double>() << 600, 400, 500, 0.01, 1.5).finished();
-  const Vector5<double> ud = ActuatorRates<double>(v, u, SaturateCommand(v, cmd));
+  const Vector5<double> ud = ActuatorDynamics(v).Rates<double>(u, SaturateCommand(v, cmd));
   EXPECT_DOUBLE_EQ(ud[0], 100 / v.rotors[0].tau_up);
   EXPECT_DOUBLE_EQ(ud[1], -100 / v.rotors[1].tau_down);
   EXPECT_DOUBLE_EQ(ud[2], 0);

@@ -11,14 +11,20 @@
 
 namespace tiltrotor {
 
-/// Flat-plate skin-friction coefficient (MODEL_SPEC §3.5): laminar Blasius below Re = 5e5,
-/// Prandtl–Schlichting with the transition correction above (continuous at 5e5).
-template <typename T> T SkinFrictionCoefficient(const T& Re) {
+/// C_f(Re) |t| for the tangential speed |t| = `t` and Re = |t| / ν_L, with ν_L = μ/(ρ L_ref): the
+/// flat-plate skin-friction coefficient (MODEL_SPEC §3.5; laminar Blasius below Re = 5e5,
+/// Prandtl–Schlichting with the transition correction above, continuous at 5e5) times the speed.
+/// The laminar branch is written 1.328 √(|t| ν_L) (= 1.328 |t| / √Re), which needs no division.
+template <typename T> T SkinFrictionTimesSpeed(const T& t, const T& nu_L) {
   using std::pow;
   using std::sqrt;
-  if (Re < 5e5) return 1.328 / sqrt(Re);
-  return 0.074 / pow(Re, 0.2) - 1742.0 / Re;
+  if (t < 5e5 * nu_L) return 1.328 * sqrt(t * nu_L);
+  const T Re = t / nu_L;
+  return (0.074 / pow(Re, 0.2) - 1742.0 / Re) * t;
 }
+
+/// The skin-friction coefficient C_f(Re) itself.
+template <typename T> T SkinFrictionCoefficient(const T& Re) { return SkinFrictionTimesSpeed<T>(Re, T(1)) / Re; }
 
 template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
  public:
@@ -34,7 +40,7 @@ template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
     using std::sqrt;
     const Vector3<T>& va = in.v_WB_B;
     const T half_rho = T(0.5) * in.air.density;
-    const T rho_L_over_mu = in.air.density * p_.reference_length / in.air.viscosity;
+    const T nu_L = in.air.viscosity / (in.air.density * p_.reference_length);  // |t|/Re [m/s]
     const T va2 = va.squaredNorm();
     Vector3<T> F = Vector3<T>::Zero();
     for (int j = 0; j < 3; ++j) {
@@ -44,7 +50,7 @@ template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
         const T t2 = va2 - uj * uj;  // |t_j|²: the flow tangential to plane j
         if (ValueOf(t2) > 0) {
           const T t_norm = sqrt(t2);
-          const T k = half_rho * SkinFrictionCoefficient<T>(rho_L_over_mu * t_norm) * p_.wetted_area[j] * t_norm;
+          const T k = half_rho * p_.wetted_area[j] * SkinFrictionTimesSpeed<T>(t_norm, nu_L);
           for (int i = 0; i < 3; ++i)
             if (i != j) F[i] -= k * va[i];
         }
