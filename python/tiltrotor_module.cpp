@@ -336,8 +336,10 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
          std::optional<Eigen::VectorXd> wind) {
         const Vector5<double> ud = u_dot ? Vec5(*u_dot, "u_dot") : Vector5<double>::Zero().eval();
         py::dict d;
-        for (const auto& [name, w] : MakeModel(v).ComponentWrenches(Vec12(x, "x"), Vec5(u, "u"), ud, Vec3(wind, "wind")))
-          d[py::str(name)] = py::make_tuple(Eigen::Vector3d(w.F_B), Eigen::Vector3d(w.M_B));
+        const Model<double> model = MakeModel(v);
+        const std::vector<Wrench<double>> ws = model.ComponentWrenches(Vec12(x, "x"), Vec5(u, "u"), ud, Vec3(wind, "wind"));
+        for (std::size_t i = 0; i < ws.size(); ++i)
+          d[py::str(model.components()[i]->name())] = py::make_tuple(Eigen::Vector3d(ws[i].F_B), Eigen::Vector3d(ws[i].M_B));
         return d;
       },
       "vehicle"_a, "x"_a, "u"_a, "u_dot"_a = py::none(), "wind"_a = py::none(),

@@ -39,9 +39,12 @@ int RunRhs(const RhsArgs& a) {
   nlohmann::json j;
   j["xdot"] = std::vector<double>(xd.data(), xd.data() + 12);
   j["wrenches"] = nlohmann::json::object();
-  for (const auto& [name, wr] : model.ComponentWrenches(x, u, ud, w))
-    j["wrenches"][name] = {{"force_B", {wr.F_B.x(), wr.F_B.y(), wr.F_B.z()}},
-                           {"moment_B", {wr.M_B.x(), wr.M_B.y(), wr.M_B.z()}}};
+  const std::vector<Wrench<double>> wrenches = model.ComponentWrenches(x, u, ud, w);
+  for (std::size_t i = 0; i < wrenches.size(); ++i) {
+    const Wrench<double>& wr = wrenches[i];
+    j["wrenches"][model.components()[i]->name()] = {{"force_B", {wr.F_B.x(), wr.F_B.y(), wr.F_B.z()}},
+                                                    {"moment_B", {wr.M_B.x(), wr.M_B.y(), wr.M_B.z()}}};
+  }
   std::cout << j.dump(2) << "\n";
   return 0;
 }

@@ -105,16 +105,14 @@ Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const Vector5<T
 }
 
 template <typename T>
-std::vector<std::pair<std::string, Wrench<T>>> Model<T>::ComponentWrenches(const Vector12<T>& x,
-                                                                           const Vector5<T>& u,
-                                                                           const Vector5<T>& u_dot,
-                                                                           const Vector3<T>& wind_N) const {
+std::vector<Wrench<T>> Model<T>::ComponentWrenches(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+                                                   const Vector3<T>& wind_N) const {
   const Matrix3<T> R = RotationFromEuler(x[6], x[7], x[8]);
   const ComponentInput<T> in = MakeInput(R, x.template segment<3>(StateIndex::kVel),
                                          x.template segment<3>(StateIndex::kRate), x[2], u, u_dot, wind_N);
-  std::vector<std::pair<std::string, Wrench<T>>> out;
+  std::vector<Wrench<T>> out;
   out.reserve(components_.size());
-  for (const auto& c : components_) out.emplace_back(c->name(), c->Calc(in));
+  for (const auto& c : components_) out.push_back(c->Calc(in));
   return out;
 }
 

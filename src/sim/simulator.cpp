@@ -288,8 +288,7 @@ class Runner {
     smp.u_actual = s.tail<5>();
     smp.u_cmd = cmd_;
     smp.wind_N = rhs_.wind.At(t);
-    for (auto& [name, w] : model_.ComponentWrenches(smp.x, smp.u_actual, rhs_.ActuatorRate(s), smp.wind_N))
-      smp.wrenches.push_back(w);
+    smp.wrenches = model_.ComponentWrenches(smp.x, smp.u_actual, rhs_.ActuatorRate(s), smp.wind_N);
     result_.samples.push_back(std::move(smp));
   }
 

@@ -55,10 +55,10 @@ template <typename T> class Model {
   BodyDerivatives<T> Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
                           const T& z_N, const Vector5<T>& u, const Vector5<T>& u_dot,
                           const Vector3<T>& wind_N) const;
-  /// Each enabled component's wrench at a 12-state point (for logging, plots, `tiltrotor rhs`).
-  std::vector<std::pair<std::string, Wrench<T>>> ComponentWrenches(const Vector12<T>& x, const Vector5<T>& u,
-                                                                   const Vector5<T>& u_dot,
-                                                                   const Vector3<T>& wind_N) const;
+  /// Each enabled component's wrench at a 12-state point, in components() order (for logging, plots,
+  /// `tiltrotor rhs`; the names are components()[i]->name()).
+  std::vector<Wrench<T>> ComponentWrenches(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+                                           const Vector3<T>& wind_N) const;
   /// Net rotor spin angular momentum Σ h_i(u) in B; zero if the gyroscopic component is off
   /// (then rotor angular momentum is not modelled). Used by the ZOH jump rule (MODEL_SPEC §2).
   Vector3<T> RotorMomentum(const Vector5<T>& u) const;

@@ -88,8 +88,11 @@ void ActuatorEstimate::Advance(const Vector5<double>& cmd_in, double dt) {
 Wrench<double> ModelWrench(const Model<double>& model, const Vector12<double>& x, const Vector5<double>& u,
                            const Vector5<double>& u_dot) {
   Wrench<double> w;
-  for (const auto& [name, wr] : model.ComponentWrenches(x, u, u_dot, Eigen::Vector3d::Zero()))
-    if (name == "rotor_gyroscopic" || name == "aero_drag" || name == "rotor_h_force") w += wr;
+  const std::vector<Wrench<double>> ws = model.ComponentWrenches(x, u, u_dot, Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const std::string& name = model.components()[i]->name();
+    if (name == "rotor_gyroscopic" || name == "aero_drag" || name == "rotor_h_force") w += ws[i];
+  }
   return w;
 }
 

@@ -6,6 +6,7 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "../test_support.hpp"
 #include "tiltrotor/analysis/controllability.hpp"
@@ -33,8 +34,18 @@ void ExpectNear(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double 
 Wrench<double> TotalWrench(const Model<double>& m, const Vector12<double>& x, const Vector5<double>& u,
                            const Vector5<double>& ud = Vector5<double>::Zero(), const Eigen::Vector3d& wind = kNoWind) {
   Wrench<double> t;
-  for (const auto& [name, w] : m.ComponentWrenches(x, u, ud, wind)) t += w;
+  for (const Wrench<double>& w : m.ComponentWrenches(x, u, ud, wind)) t += w;
   return t;
+}
+
+/// The wrench of the component named `name` (a test failure if the model has no such component).
+Wrench<double> NamedWrench(const Model<double>& m, std::string_view name, const Vector12<double>& x,
+                           const Vector5<double>& u, const Vector5<double>& ud, const Eigen::Vector3d& wind) {
+  const std::vector<Wrench<double>> ws = m.ComponentWrenches(x, u, ud, wind);
+  for (std::size_t i = 0; i < ws.size(); ++i)
+    if (m.components()[i]->name() == name) return ws[i];
+  ADD_FAILURE() << "no " << name << " component";
+  return {};
 }
 
 // ---------------------------------------------------------------- AT-1, AT-2: free fall
@@ -287,10 +298,7 @@ TEST(AcceptanceAT9, ReactionTorqueTurnsAirframeAgainstRotor) {
 TEST(AcceptanceAT10, GyroscopicMomentsOfSingleRotors) {
   const Model<double> m(RotorsAtCom(), {});
   auto gyro = [&](const Vector12<double>& x, const Vector5<double>& u, const Vector5<double>& ud) {
-    for (const auto& [name, w] : m.ComponentWrenches(x, u, ud, kNoWind))
-      if (name == "rotor_gyroscopic") return w.M_B;
-    ADD_FAILURE() << "no rotor_gyroscopic component";
-    return Eigen::Vector3d(Eigen::Vector3d::Zero());
+    return Eigen::Vector3d(NamedWrench(m, "rotor_gyroscopic", x, u, ud, kNoWind).M_B);
   };
   const Vector12<double> x0 = Vector12<double>::Zero();
   const Vector5<double> tilt_rate = (Vector5<double>() << 0, 0, 0, 1, 0).finished();
@@ -514,9 +522,8 @@ TEST(AcceptanceAT12, HeadwindDragAndSkinFrictionContinuity) {
   VehicleParams v = SpecVehicle();
   v.components.aero_drag = true;
   const Model<double> m(v, {});
-  Eigen::Vector3d F = Eigen::Vector3d::Zero();
-  for (const auto& [name, w] : m.ComponentWrenches(Vector12<double>::Zero(), kZero5, kZero5, Eigen::Vector3d(-10, 0, 0)))
-    if (name == "aero_drag") F = w.F_B;
+  const Eigen::Vector3d F =
+      NamedWrench(m, "aero_drag", Vector12<double>::Zero(), kZero5, kZero5, Eigen::Vector3d(-10, 0, 0)).F_B;
   ExpectNear(F, Eigen::Vector3d(-2.513457371259, 0, 0), 1e-11, "F_aero");
   EXPECT_NEAR(SkinFrictionCoefficient(5e5 * (1 - 1e-12)), SkinFrictionCoefficient(5e5), 2e-6);
 }

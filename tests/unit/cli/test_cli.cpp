@@ -104,7 +104,11 @@ TEST(Cli, RhsMatchesTheLibraryAndReportsEachComponent) {
   const Vector12<double> f = m.EulerDerivative(x, u, ud, wind);
   ASSERT_EQ(j["xdot"].size(), 12u);
   for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(j["xdot"][i].get<double>(), f[i]) << i;
-  for (const auto& [name, w] : m.ComponentWrenches(x, u, ud, wind)) {
+  const std::vector<Wrench<double>> ws = m.ComponentWrenches(x, u, ud, wind);
+  ASSERT_EQ(ws.size(), m.components().size());
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const std::string& name = m.components()[i]->name();
+    const Wrench<double>& w = ws[i];
     ASSERT_TRUE(j["wrenches"].contains(name)) << name;
     for (int k = 0; k < 3; ++k) {
       EXPECT_DOUBLE_EQ(j["wrenches"][name]["force_B"][k].get<double>(), w.F_B[k]);

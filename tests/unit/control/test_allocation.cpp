@@ -44,8 +44,8 @@ TEST(Allocation, ExactForAnyFeasibleWrench) {
   for (std::string_view n : ComponentNames()) ComponentSwitch(thrust_only.components, n) = n == "rotor_thrust" || n == "rotor_reaction";
   const Model<double> m(thrust_only, {});
   Wrench<double> total;
-  for (const auto& [name, w] : m.ComponentWrenches(Vector12<double>::Zero(), a.u, Vector5<double>::Zero(),
-                                                   Eigen::Vector3d::Zero()))
+  for (const Wrench<double>& w : m.ComponentWrenches(Vector12<double>::Zero(), a.u, Vector5<double>::Zero(),
+                                                     Eigen::Vector3d::Zero()))
     total += w;
   const Vector5<double> got = (Vector5<double>() << total.F_B.x(), total.F_B.z(), total.M_B.x(), total.M_B.y(),
                                total.M_B.z()).finished();

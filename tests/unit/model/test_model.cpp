@@ -124,10 +124,8 @@ TEST(ModelComponents, WrenchesSumToTheDerivative) {
   const RandomPoint p = MakeRandomPoint(rng);
   Wrench<double> total;
   std::vector<std::string> names;
-  for (const auto& [name, w] : m.ComponentWrenches(p.x, p.u, p.ud, p.wind)) {
-    total += w;
-    names.push_back(name);
-  }
+  for (const Wrench<double>& w : m.ComponentWrenches(p.x, p.u, p.ud, p.wind)) total += w;
+  for (const auto& c : m.components()) names.push_back(c->name());
   EXPECT_EQ(names, (std::vector<std::string>{"gravity", "rotor_thrust", "rotor_reaction", "rotor_gyroscopic",
                                              "aero_drag", "rotor_h_force"}));
   const Vector12<double> f = m.EulerDerivative(p.x, p.u, p.ud, p.wind);
@@ -158,7 +156,7 @@ TEST(ModelComponents, HForceOpposesInPlaneAirflowOnly) {
   x[3] = 2.0;  // forward at 2 m/s, axes vertical: all of it is in-plane
   x[5] = 3.0;  // axial flow: no H-force
   const Vector5<double> u = (Vector5<double>() << 500, 400, 300, 0, 0).finished();
-  const auto w = m.ComponentWrenches(x, u, Vector5<double>::Zero(), Eigen::Vector3d::Zero()).front().second;
+  const auto w = m.ComponentWrenches(x, u, Vector5<double>::Zero(), Eigen::Vector3d::Zero()).front();
   EXPECT_NEAR(w.F_B.x(), -1e-4 * (500 + 400 + 300) * 2.0, 1e-15);
   EXPECT_NEAR(w.F_B.z(), 0.0, 1e-15);
 }
