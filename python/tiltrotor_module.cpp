@@ -122,9 +122,11 @@ class PyCommandSource final : public CommandSource {
 struct Result {
   ScenarioResult run;
   TrajectoryTable table;
+  nlohmann::json description;  ///< ScenarioDescriptionJson of the scenario flown (summary.json, as the CLI's)
 
-  explicit Result(ScenarioResult r) : run(std::move(r)), table(MakeTrajectoryTable(run)) {}
-  explicit Result(SimulationResult r) : Result(ScenarioResult{std::move(r), std::nullopt}) {}
+  Result(ScenarioResult r, const Scenario& sc)
+      : run(std::move(r)), table(MakeTrajectoryTable(run)), description(ScenarioDescriptionJson(sc)) {}
+  Result(SimulationResult r, const Scenario& sc) : Result(ScenarioResult{std::move(r), std::nullopt}, sc) {}
   const SimulationResult& sim() const { return run.simulation; }
   Eigen::MatrixXd Block(Eigen::Index first, Eigen::Index n) const { return table.data.middleCols(first, n); }
   Eigen::VectorXd Column(const std::string& name) const {
@@ -144,14 +146,14 @@ Result RunSimulation(Scenario sc, const py::object& commands) {
   sc.options.Validate();
   if (commands.is_none()) {
     py::gil_scoped_release release;  // no Python inside: other Python threads may run meanwhile
-    return Result(RunScenario(sc));  // open loop, or the scenario's closed loop (control: section)
+    return Result(RunScenario(sc), sc);  // open loop, or the scenario's closed loop (control: section)
   }
   if (!py::hasattr(commands, "__call__"))
     throw py::type_error("simulate: commands must be a callable commands(t, x) -> 5 numbers");
   const Model<double> model(sc.vehicle, sc.environment);
   const WindField wind(sc.wind, sc.options.duration);
   PyCommandSource source(commands.cast<py::function>());
-  return Result(Simulate(model, sc.initial, source, wind, sc.options));
+  return Result(Simulate(model, sc.initial, source, wind, sc.options), sc);
 }
 
 Vector12<double> Vec12(const Eigen::VectorXd& v, const char* what) {
@@ -385,11 +387,14 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
       .def(
           "write",
           [](const Result& r, const py::object& dir, const py::dict& extra) {
-            WriteScenarioOutputs(PathString(dir), r.run,
-                                   nlohmann::json::parse(py::module_::import("json").attr("dumps")(extra).cast<std::string>()));
+            nlohmann::json summary = r.description;
+            summary.update(nlohmann::json::parse(py::module_::import("json").attr("dumps")(extra).cast<std::string>()));
+            WriteScenarioOutputs(PathString(dir), r.run, summary);
           },
           "dir"_a, "extra"_a = py::dict(),
-          "Write DIR/trajectory.csv, trajectory.mat and summary.json (as `tiltrotor simulate`); `extra` is merged into the summary")
+          "Write DIR/trajectory.csv, trajectory.mat and summary.json (as `tiltrotor simulate`: with the scenario and "
+          "vehicle names, the vehicle geometry for `tiltrotor report` and the integrator); `extra` is merged into the "
+          "summary")
       .def("__repr__", [](const Result& r) {
         return fmt::format("<tiltrotor.Result {}, {} samples, t_final = {} s>", ToString(r.sim().status), r.table.data.rows(), r.sim().t_final);
       });

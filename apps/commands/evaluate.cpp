@@ -88,8 +88,7 @@ int RunEvaluate(const EvaluateArgs& a) {
       ScenarioResult result;
       rows.push_back(EvaluateScenario(s, c, a.runs ? &result : nullptr));
       if (a.runs && rows.back().status != "error")
-        WriteScenarioOutputs(fs::path(a.output_dir) / "runs" / c.name / s.name, result,
-                             {{"scenario", s.name}, {"vehicle", s.vehicle.name}, {"geometry", VehicleGeometryJson(s.vehicle)}});
+        WriteScenarioOutputs(fs::path(a.output_dir) / "runs" / c.name / s.name, result, ScenarioDescriptionJson(s));
       progress.Step(fmt::format("{} / {}: {}", c.name, s.name, rows.back().metrics.stable ? "stable" : "not stable"));
     }
   progress.Finish();

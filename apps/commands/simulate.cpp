@@ -58,11 +58,7 @@ int RunSimulate(const SimulateArgs& a) {
                      "command rate)");
   const ScenarioResult result = RunScenario(sc);
   const SimulationResult& r = result.simulation;
-  WriteScenarioOutputs(a.output_dir, result,
-                       {{"scenario", sc.name},
-                        {"vehicle", sc.vehicle.name},
-                        {"geometry", VehicleGeometryJson(sc.vehicle)},
-                        {"integrator", ToString(o.integrator.type)}});
+  WriteScenarioOutputs(a.output_dir, result, ScenarioDescriptionJson(sc));
   if (!a.quiet) {
     std::cout << fmt::format("{}: {}\n", ToString(r.status), r.reason);
     if (const auto& c = result.closed_loop) {

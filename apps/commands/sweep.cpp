@@ -180,11 +180,12 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
     ScenarioResult result;
     const RunRecord r = RunCampaignIndex(c, i, &result);
     WriteFileAtomic(dir / "runs.csv", [&](std::ostream& os) { os << CsvHeaderLine(header) << "\n" << CsvRowLine(header, r) << "\n"; });
-    if (r.status != "error")
-      WriteScenarioOutputs(dir / fmt::format("run-{}", i), result,
-                           {{"campaign", c.name}, {"run", i}, {"seed", r.seed},
-                            // the run's plant (CoM shifts move the hubs), drawn by `tiltrotor report`
-                            {"geometry", VehicleGeometryJson(MakeRunScenario(c, r.parameters, r.seed).vehicle)}});
+    if (r.status != "error") {
+      // The run's scenario: its plant's geometry (CoM shifts move the hubs) is drawn by `tiltrotor report`.
+      nlohmann::json extra = ScenarioDescriptionJson(MakeRunScenario(c, r.parameters, r.seed));
+      extra.update({{"campaign", c.name}, {"run", i}, {"seed", r.seed}});
+      WriteScenarioOutputs(dir / fmt::format("run-{}", i), result, extra);
+    }
     if (!a.quiet)
       std::cout << fmt::format("run {}: {}, {}{}\n", i, r.status, r.pass ? "pass" : "fail",
                                r.reason.empty() ? "" : " (" + r.reason + ")");

@@ -126,6 +126,25 @@ def test_vehicle_option_and_missing_geometry(run, tmp_path):
     assert run_data((d / "report.html").read_text(encoding="utf-8"))["geometry"] is None
 
 
+def test_python_written_run_records_what_the_cli_does(run, tmp_path):
+    # Result.write from Python: the same trajectory and the same scenario description (names,
+    # geometry, integrator) in summary.json as `tiltrotor simulate`, so the report draws the vehicle.
+    import tiltrotor
+
+    sc = tiltrotor.load_scenario(str(SCENARIO))
+    sc.duration = DURATION_S
+    d = tmp_path / "py"
+    tiltrotor.simulate(sc).write(str(d), {"note": "from python"})
+    cli, py = (json.loads((x / "summary.json").read_text()) for x in (run, d))
+    for key in ("scenario", "vehicle", "geometry", "integrator", "metrics"):
+        assert py[key] == cli[key], key
+    assert py["note"] == "from python"
+    assert (d / "trajectory.csv").read_text() == (run / "trajectory.csv").read_text()
+    run_cli("report", d, "-q")
+    g = run_data((d / "report.html").read_text(encoding="utf-8"))["geometry"]
+    assert g["source"] == "summary.json" and g["rotors"] == cli["geometry"]["rotors"]
+
+
 def test_bad_input(run, tmp_path):
     p = run_cli("report", tmp_path / "nope", check=False)
     assert p.returncode == 2 and "is not a directory" in p.stderr and "nope" in p.stderr

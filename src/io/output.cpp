@@ -149,6 +149,13 @@ nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle) {
   return {{"rotors", rotors}, {"tilt_min_deg", vehicle.tilt.delta_min * kRadToDeg}, {"tilt_max_deg", vehicle.tilt.delta_max * kRadToDeg}};
 }
 
+nlohmann::json ScenarioDescriptionJson(const Scenario& scenario) {
+  return {{"scenario", scenario.name},
+          {"vehicle", scenario.vehicle.name},
+          {"geometry", VehicleGeometryJson(scenario.vehicle)},
+          {"integrator", ToString(scenario.options.integrator.type)}};
+}
+
 void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {
   std::filesystem::create_directories(dir);
   const TrajectoryTable table = MakeTrajectoryTable(result);

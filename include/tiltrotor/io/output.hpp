@@ -40,8 +40,12 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result);
 
 /// The vehicle's layout for drawing it (`tiltrotor report`): {"rotors": [{"name", "position_m" (body FRD),
 /// "spin" ("ccw"/"cw" seen from above)} for left, right, back], "tilt_min_deg", "tilt_max_deg"}.
-/// `tiltrotor simulate` and `evaluate` record it as summary.json's "geometry".
 nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle);
+
+/// What summary.json records about the scenario a run came from: "scenario" and "vehicle" (names),
+/// "geometry" (VehicleGeometryJson of the vehicle flown) and "integrator". Added by `tiltrotor simulate`,
+/// `evaluate --runs`, `sweep --only` and Python's Result.write.
+nlohmann::json ScenarioDescriptionJson(const Scenario& scenario);
 
 /// Create `dir` if needed and write DIR/trajectory.csv, DIR/trajectory.mat (MAT v5: one n×1
 /// variable per CSV column, `data` = the whole table, `columns` = the names as a cell) and
