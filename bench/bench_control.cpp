@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Google Benchmarks of the linear-optimal controllers on TT-1 (configs/vehicles/tt1.yaml):
-//  * BM_ClosedLoopLqr10s: a 10-s closed-loop flight (recovery from 30° roll and 3 m/s), lqr at
-//    500 Hz, full model (actuator lag, gyroscopics, drag), RK4 at 1 kHz, log at 10 Hz;
+//  * BM_ClosedLoopLqr10s/rk4, /heun: a 10-s closed-loop flight (recovery from 30° roll and 3 m/s),
+//    lqr at 500 Hz, full model (actuator lag, gyroscopics, drag), physics at 1 kHz with RK4 (4 RHS
+//    per step) or Heun (2 RHS per step), log at 10 Hz; the counter max_position_difference_m is the
+//    largest distance between the logged positions and those of the same flight with RK4 at 0.1 ms;
 //  * BM_CareHover12x5: one Care() (input checks, SB02MD or its SB02OD fallback, residual and
 //    eig(A − BK) included) on the exact hover model; the label names the solver that ran;
 //  * BM_CareHover12x5Sb02od: the same with the SB02OD solver forced (the former path);
@@ -15,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -59,7 +62,7 @@ const HoverProblem& Problem() {
   return p;
 }
 
-void BM_ClosedLoopLqr10s(benchmark::State& state) {
+void BM_ClosedLoopLqr10s(benchmark::State& state, IntegratorType integrator) {
   const VehicleParams v = Tt1();
   const Model<double> model(v, {});
   const std::unique_ptr<Controller> lqr = MakeController("lqr", ControllerSetup{v, {}, 500}, ControllerOptions{});
@@ -74,18 +77,28 @@ void BM_ClosedLoopLqr10s(benchmark::State& state) {
   o.input_rate = 500;
   o.output_rate = 10;
   o.integrator.type = IntegratorType::kRk4;
+  o.integrator.dt = 1e-4;
+  const SimulationResult reference = [&] {
+    ClosedLoop loop(*lqr, ref);
+    return Simulate(model, init, loop, WindField(), o);
+  }();
+  o.integrator.type = integrator;
   o.integrator.dt = 1e-3;
-  double final_error = 0;
+  SimulationResult r;
   for (auto _ : state) {
     ClosedLoop loop(*lqr, ref);
-    const SimulationResult r = Simulate(model, init, loop, WindField(), o);
-    final_error = (r.final_state.head<3>() - Eigen::Vector3d(0, 0, -10)).norm();
+    r = Simulate(model, init, loop, WindField(), o);
     benchmark::DoNotOptimize(r.final_state.data());
   }
-  state.counters["final_position_error_m"] = final_error;
-  state.SetLabel("10 s, lqr 500 Hz, RK4 1 kHz, full model");
+  double max_difference = 0;
+  for (std::size_t i = 0; i < r.samples.size() && i < reference.samples.size(); ++i)
+    max_difference = std::max(max_difference, (r.samples[i].x.head<3>() - reference.samples[i].x.head<3>()).norm());
+  state.counters["final_position_error_m"] = (r.final_state.head<3>() - Eigen::Vector3d(0, 0, -10)).norm();
+  state.counters["max_position_difference_m"] = max_difference;
+  state.SetLabel(fmt::format("10 s, lqr 500 Hz, {} 1 kHz, full model", ToString(integrator)));
 }
-BENCHMARK(BM_ClosedLoopLqr10s)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopLqr10s, rk4, IntegratorType::kRk4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopLqr10s, heun, IntegratorType::kHeun)->Unit(benchmark::kMillisecond);
 
 void RunCare(benchmark::State& state, RiccatiSolver solver) {
   const HoverProblem& p = Problem();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Campaign throughput: 10-s closed-loop hover runs of configs/campaigns/pid-hover-robustness.yaml
-// and of lqr-hover-robustness.yaml (LQR), one campaign run per iteration
+// and of lqr-hover-robustness.yaml (LQR; also with the Heun integrator instead of the files' RK4), one campaign run per iteration
 // (sampling, scenario, model, controller, simulation, metrics), on 1 thread and on a TBB arena of
 // 2 threads (items_per_second = runs per second). Shared CPUs: compare medians of repetitions.
 #include <benchmark/benchmark.h>
@@ -14,14 +14,16 @@
 namespace tiltrotor {
 namespace {
 
-Campaign TenSecondCampaign(const char* name) {
+/// The shipped campaign `name` with 10-s runs and the base scenario's integrator replaced by `integrator`.
+Campaign TenSecondCampaign(const char* name, IntegratorType integrator = IntegratorType::kRk4) {
   Campaign c = LoadCampaign(std::string(TILTROTOR_SOURCE_DIR "/configs/campaigns/") + name + "-hover-robustness.yaml");
   c.base.options.duration = 10;
+  c.base.options.integrator.type = integrator;
   return c;
 }
 
-void BM_CampaignRun(benchmark::State& state, const char* name) {
-  const Campaign c = TenSecondCampaign(name);
+void BM_CampaignRun(benchmark::State& state, const char* name, IntegratorType integrator = IntegratorType::kRk4) {
+  const Campaign c = TenSecondCampaign(name, integrator);
   long i = 0;
   for (auto _ : state) {
     RunRecord r = RunCampaignIndex(c, i++ % c.runs);
@@ -31,6 +33,7 @@ void BM_CampaignRun(benchmark::State& state, const char* name) {
 }
 BENCHMARK_CAPTURE(BM_CampaignRun, pid, "pid")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CampaignRun, lqr, "lqr")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CampaignRun, lqr_heun, "lqr", IntegratorType::kHeun)->Unit(benchmark::kMillisecond);
 
 void BM_CampaignThreads(benchmark::State& state, const char* name) {
   const Campaign c = TenSecondCampaign(name);

@@ -201,7 +201,8 @@ the 12-state x (numpy); its command is held (zero-order hold) until the next cal
 discrete controller. Commands are saturated to the actuator limits by the simulator; the result's
 u_cmd column keeps them as given.
 
-Integrators: 'rk4' (fixed step dt), 'dopri5' (adaptive, rtol/atol), 'successive-linearization'
+Integrators: 'rk4' (fixed step dt), 'heun' (fixed step dt, 2nd order, half the cost of rk4),
+'dopri5' (adaptive, rtol/atol), 'successive-linearization'
 (the thesis's discrete simulator, linearization_rate in Hz). The wind is constant, NED [m/s]. A run
 that ends early (ground impact below ground_altitude [m], NaN, state limit) still returns its data:
 check Result.status and Result.reason.)doc";
@@ -287,7 +288,7 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
       .def_property(
           "integrator", [](const Scenario& s) { return std::string(ToString(s.options.integrator.type)); },
           [](Scenario& s, const std::string& t) { s.options.integrator.type = IntegratorTypeFromName(t); },
-          "'rk4', 'dopri5' or 'successive-linearization'")
+          "'rk4', 'heun', 'dopri5' or 'successive-linearization'")
       .def_property(
           "dt", [](const Scenario& s) { return s.options.integrator.dt; }, [](Scenario& s, double v) { s.options.integrator.dt = v; },
           "RK4 step / DOPRI initial step [s]")

@@ -87,9 +87,10 @@ Command RegisterSimulate(CLI::App& parent) {
   sim->add_option("--input", a->input, "Constant input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
   sim->add_option("--duration", a->duration, "Duration [s]");
   sim->add_option("--integrator", a->integrator,
-                  "rk4 (fixed step, the default), dopri5 (adaptive) or successive-linearization (exponential Euler)")
-      ->check(CLI::IsMember({"rk4", "dopri5", "successive-linearization"}));
-  sim->add_option("--dt", a->dt, "RK4 step / DOPRI initial step [s]");
+                  "rk4 (fixed step, the default), heun (fixed step, 2nd order, half the cost), dopri5 (adaptive) or "
+                  "successive-linearization (exponential Euler)")
+      ->check(CLI::IsMember(std::vector<std::string>(IntegratorTypeNames().begin(), IntegratorTypeNames().end())));
+  sim->add_option("--dt", a->dt, "RK4/Heun step / DOPRI initial step [s]");
   sim->add_option("--rtol", a->rtol, "DOPRI relative tolerance");
   sim->add_option("--atol", a->atol, "DOPRI absolute tolerance");
   sim->add_option("--linearization-rate", a->linearization_rate, "Successive-linearization rate 1/T [Hz]");

@@ -229,7 +229,6 @@ constexpr std::string_view kTerminationKeys[] = {"ground_altitude_m", "max_speed
 constexpr UnitKey kMaxRate[] = {{"max_rate_rad_s", 1.0, "rad/s"}, {"max_rate_deg_s", kDegToRad, "deg/s"}};
 constexpr std::string_view kActuatorsKeys[] = {"ideal"};
 constexpr std::string_view kIntegratorKeys[] = {"type", "dt_s", "rtol", "atol", "dt_min_s", "linearization_rate_hz"};
-constexpr std::string_view kIntegratorNames[] = {"rk4", "dopri5", "successive-linearization"};  // IntegratorType order
 constexpr std::string_view kOutputKeys[] = {"rate_hz"};
 
 /// The five input channels [omega_l omega_r omega_b delta_l delta_r], each with its two spellings.
@@ -520,7 +519,7 @@ IntegratorOptions ReadIntegrator(const YamlValue& value) {
   const YamlMap m = value.Map(kIntegratorKeys);
   IntegratorOptions o;
   if (const auto type = m.Find("type"))
-    o.type = static_cast<IntegratorType>(type->Choice(kIntegratorNames, "integrator type"));
+    o.type = static_cast<IntegratorType>(type->Choice(IntegratorTypeNames(), "integrator type"));
   ReadNumber(m, "dt_s", {Sign::kPositive, "a time step > 0 s"}, &o.dt);
   ReadNumber(m, "rtol", {Sign::kPositive, "a relative tolerance > 0"}, &o.rtol);
   ReadNumber(m, "atol", {Sign::kPositive, "an absolute tolerance > 0"}, &o.atol);

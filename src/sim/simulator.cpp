@@ -25,6 +25,19 @@ namespace odeint = boost::numeric::odeint;
 using SimState = IntegratorState;
 using Rhs = IntegratorRhs;
 using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
+/// Heun's method (explicit trapezoidal rule, Simulink's ode2): Butcher tableau c = [0, 1], a21 = 1,
+/// b = [½, ½]; second order, two RHS evaluations per step.
+class Heun : public odeint::explicit_generic_rk<2, 2, SimState, double, SimState, double, odeint::vector_space_algebra> {
+ public:
+  Heun() : explicit_generic_rk(boost::fusion::make_vector(Array<1>({1.0})), Array<2>({0.5, 0.5}), Array<2>({0.0, 1.0})) {}
+
+ private:
+  template <std::size_t N> static boost::array<double, N> Array(const std::array<double, N>& v) {
+    boost::array<double, N> a;
+    std::copy(v.begin(), v.end(), a.begin());
+    return a;
+  }
+};
 using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, odeint::vector_space_algebra>;
 
 /// Successive linearization (IntegratorType::kSuccessiveLinearization, MODEL_SPEC §8): the local
@@ -137,6 +150,7 @@ class Runner {
     const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
     for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
     if (opt.duration - out_times_.back() > 1e-12) out_times_.push_back(opt.duration);
+    result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
   }
 
   SimulationResult Run(const InitialConditions& init) {
@@ -165,7 +179,8 @@ class Runner {
       RecordDue(t, s);  // a sample at an update instant shows the new command (and post-jump state)
       const double t_end = std::min(static_cast<double>(k + 1) / opt_.input_rate, opt_.duration);
       switch (opt_.integrator.type) {
-        case IntegratorType::kRk4: stopped = IntegrateRk4(s, t, t_end); break;
+        case IntegratorType::kRk4: stopped = IntegrateFixedStep(rk4_, s, t, t_end); break;
+        case IntegratorType::kHeun: stopped = IntegrateFixedStep(heun_, s, t, t_end); break;
         case IntegratorType::kDopri5: stopped = IntegrateDopri(s, t, t_end); break;
         case IntegratorType::kSuccessiveLinearization: stopped = IntegrateSuccessiveLinearization(s, t, t_end); break;
       }
@@ -198,14 +213,15 @@ class Runner {
     return false;
   }
 
-  bool IntegrateRk4(SimState& s, double& t, double t_end) {
+  /// A fixed-step method (RK4, Heun): equal steps no longer than dt up to each output time.
+  template <typename Stepper> bool IntegrateFixedStep(Stepper& stepper, SimState& s, double& t, double t_end) {
     while (t < t_end - 1e-12) {
       // Sub-interval up to the next output time or the end of the hold interval.
       double b = t_end;
       if (next_out_ < out_times_.size() && out_times_[next_out_] < b - 1e-12) b = out_times_[next_out_];
       const EqualSteps steps(t, b, opt_.integrator.dt);
       for (long i = 0; i < steps.n; ++i) {
-        rk4_.do_step(rhs_, s, t, steps.h);
+        stepper.do_step(rhs_, s, t, steps.h);
         t = steps.End(i);
         if (AfterStep(s, t)) return true;
       }
@@ -235,7 +251,12 @@ class Runner {
   bool IsFinal(double t_end) const { return t_end >= opt_.duration - 1e-12; }
 
   bool IntegrateDopri(SimState& s, double& t, double t_end) {
+    // make_dense_output copies the fresh stepper, whose (fixed-size Eigen) work vectors are not yet
+    // set: GCC 12 warns about the copy, depending on inlining; the values are written before use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
     auto stepper = odeint::make_dense_output(opt_.integrator.atol, opt_.integrator.rtol, t_end - t, Dopri());
+#pragma GCC diagnostic pop
     stepper.initialize(s, t, std::min(dopri_dt_, t_end - t));
     try {
       while (stepper.current_time() < t_end - 1e-12) {
@@ -297,6 +318,7 @@ class Runner {
   const SimulationOptions& opt_;
   Rhs rhs_;
   Rk4 rk4_;
+  Heun heun_;
   std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization
   double dopri_dt_ = 1e-3;
   Vector5<double> cmd_ = Vector5<double>::Zero();
@@ -318,15 +340,18 @@ const char* ToString(SimStatus s) {
   return "unknown";
 }
 
-constexpr std::array<const char*, 3> kIntegratorTypeNames{"rk4", "dopri5", "successive-linearization"};
+const std::vector<std::string_view>& IntegratorTypeNames() {
+  static const std::vector<std::string_view> names{"rk4", "heun", "dopri5", "successive-linearization"};
+  return names;
+}
 
-const char* ToString(IntegratorType type) { return kIntegratorTypeNames.at(static_cast<std::size_t>(type)); }
+const char* ToString(IntegratorType type) { return IntegratorTypeNames().at(static_cast<std::size_t>(type)).data(); }
 
 IntegratorType IntegratorTypeFromName(std::string_view name) {
-  for (std::size_t i = 0; i < kIntegratorTypeNames.size(); ++i)
-    if (name == kIntegratorTypeNames[i]) return static_cast<IntegratorType>(i);
-  throw std::invalid_argument(
-      fmt::format("integrator type: '{}' is not one of {}", name, fmt::join(kIntegratorTypeNames, ", ")));
+  const std::vector<std::string_view>& names = IntegratorTypeNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (name == names[i]) return static_cast<IntegratorType>(i);
+  throw std::invalid_argument(fmt::format("integrator type: '{}' is not one of {}", name, fmt::join(names, ", ")));
 }
 
 void SimulationOptions::Validate() const {

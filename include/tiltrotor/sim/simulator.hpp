@@ -18,7 +18,10 @@
 namespace tiltrotor {
 
 /// The plant integrator.
-///  * kRk4: classical Runge–Kutta 4 with a fixed step ≤ IntegratorOptions::dt.
+///  * kRk4: classical Runge–Kutta 4 with a fixed step ≤ IntegratorOptions::dt (4 RHS per step).
+///  * kHeun: Heun's method (explicit trapezoidal, Simulink's ode2), second order, the same fixed
+///    steps with 2 RHS per step: half the cost of kRk4 for a larger truncation error
+///    (docs/simulate.md "Integrators" measures both against a tight dopri5 reference).
 ///  * kDopri5: adaptive Dormand–Prince 5(4) with dense output.
 ///  * kSuccessiveLinearization: the thesis's discrete simulator ([72], corrected as MODEL_SPEC §8):
 ///    every period T = 1/linearization_rate the 17-state Euler model z = [x (12), u_act (5)],
@@ -34,10 +37,11 @@ namespace tiltrotor {
 ///    samples inside a step are the local affine model's solution; they do not split steps. The
 ///    wind is taken at the step's midpoint and held (keeps second order for a time-varying wind).
 ///    Euler angles: singular at θ = ±90° (MODEL_SPEC §3.1), as in the thesis's model.
-enum class IntegratorType { kRk4, kDopri5, kSuccessiveLinearization };
+enum class IntegratorType { kRk4, kHeun, kDopri5, kSuccessiveLinearization };
 
-/// The integrator's name in scenario files (`integrator.type`), on the CLI (`--integrator`) and in
-/// summary.json: "rk4", "dopri5", "successive-linearization".
+/// The integrators' names in IntegratorType order, as in scenario files (`integrator.type`), on the
+/// CLI (`--integrator`) and in summary.json: "rk4", "heun", "dopri5", "successive-linearization".
+const std::vector<std::string_view>& IntegratorTypeNames();
 const char* ToString(IntegratorType type);
 /// Inverse of ToString(IntegratorType); throws std::invalid_argument naming the value and the
 /// valid names.
@@ -45,7 +49,7 @@ IntegratorType IntegratorTypeFromName(std::string_view name);
 
 struct IntegratorOptions {
   IntegratorType type = IntegratorType::kRk4;
-  double dt = 1e-3;      ///< RK4 step; DOPRI initial step [s]
+  double dt = 1e-3;      ///< RK4 and Heun step; DOPRI initial step [s]
   double rtol = 1e-8;    ///< DOPRI relative tolerance
   double atol = 1e-10;   ///< DOPRI absolute tolerance
   double dt_min = 1e-12; ///< DOPRI: a step shorter than this ends the run (step-size underflow) [s]

@@ -775,7 +775,7 @@ TEST_F(ConfigTest, ErrorUnknownEnumValues) {
                     {"value clockwise is not a valid spin sense", "expected one of ccw, cw"});
   const fs::path b = WriteScenario("integrator: {type: rk5}\n");
   ExpectConfigError([&] { LoadScenario(b); }, b, 3, "integrator.type",
-                    {"value rk5 is not a valid integrator type (did you mean 'rk4'?)", "one of rk4, dopri5"});
+                    {"value rk5 is not a valid integrator type (did you mean 'rk4'?)", "one of rk4, heun, dopri5"});
   const fs::path c = WriteScenario("wind:\n  turbulence: {intensity: strong}\n");
   ExpectConfigError([&] { LoadScenario(c); }, c, 4, "wind.turbulence.intensity",
                     {"value strong is not a valid turbulence intensity", "one of light, moderate, severe"});

@@ -34,20 +34,42 @@ struct Manoeuvre {
   }
 };
 
-SimulationOptions Rk4(double dt) {
+SimulationOptions FixedStep(IntegratorType type, double dt, bool ideal_actuators = true) {
   SimulationOptions o = test::TightOptions(1.0, 10);
-  o.integrator.type = IntegratorType::kRk4;
+  o.integrator.type = type;
   o.integrator.dt = dt;
+  o.ideal_actuators = ideal_actuators;
   return o;
+}
+
+/// The observed order log2(e(2h)/e(h)) of a fixed-step method against the tight DOPRI reference.
+double ObservedOrder(const Manoeuvre& m, IntegratorType type, double h, bool ideal_actuators) {
+  SimulationOptions tight = test::TightOptions(1.0, 10);
+  tight.ideal_actuators = ideal_actuators;
+  const Vector12<double> ref = m.Run(tight);
+  const double e1 = (m.Run(FixedStep(type, 2 * h, ideal_actuators)) - ref).norm();
+  const double e2 = (m.Run(FixedStep(type, h, ideal_actuators)) - ref).norm();
+  return std::log2(e1 / e2);
 }
 
 TEST(SimulatorRk4, FourthOrderConvergence) {
   const Manoeuvre m;
-  const Vector12<double> ref = m.Run(test::TightOptions(1.0, 10));
-  const double e1 = (m.Run(Rk4(0.02)) - ref).norm(), e2 = (m.Run(Rk4(0.01)) - ref).norm();
-  const double order = std::log2(e1 / e2);
-  EXPECT_GT(order, 3.7) << e1 << " " << e2;
-  EXPECT_LT(order, 4.3) << e1 << " " << e2;
+  const double order = ObservedOrder(m, IntegratorType::kRk4, 0.01, true);
+  EXPECT_GT(order, 3.7);
+  EXPECT_LT(order, 4.3);
+}
+
+// Heun (explicit trapezoidal): second order, with the actuator states integrated too (motor lag,
+// servo lag and rate limit: the manoeuvre's +0.1 rad tilt step is rate-limited for 23 ms).
+TEST(SimulatorHeun, SecondOrderConvergenceWithAndWithoutActuatorDynamics) {
+  const Manoeuvre m;
+  for (bool ideal : {true, false}) {
+    const double order = ObservedOrder(m, IntegratorType::kHeun, 0.005, ideal);
+    EXPECT_GT(order, 1.8) << "ideal actuators " << ideal;
+    EXPECT_LT(order, 2.3) << "ideal actuators " << ideal;
+  }
+  EXPECT_STREQ(ToString(IntegratorType::kHeun), "heun");
+  EXPECT_EQ(IntegratorTypeFromName("heun"), IntegratorType::kHeun);
 }
 
 TEST(SimulatorDopri, ErrorFollowsTolerance) {
@@ -85,7 +107,7 @@ TEST(SimulatorActuators, MotorFirstOrderLagUpAndDown) {
   InitialConditions init;
   init.actuators = (Vector5<double>() << 500, 500, 500, 0, 0).finished();
   InputSchedule in = InputSchedule::Constant((Vector5<double>() << 600, 400, 500, 0, 0).finished());
-  SimulationOptions o = Rk4(1e-4);
+  SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-4);
   o.ideal_actuators = false;
   o.duration = 0.1;
   o.output_rate = 1000;
@@ -104,7 +126,7 @@ TEST(SimulatorActuators, ServoRateLimitThenLagAndRange) {
   InitialConditions init;
   init.actuators = Vector5<double>::Zero();
   InputSchedule in = InputSchedule::Constant((Vector5<double>() << 0, 0, 0, 1.0, 3.0).finished());
-  SimulationOptions o = Rk4(1e-4);
+  SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-4);
   o.ideal_actuators = false;
   o.duration = 1.5;
   o.output_rate = 1000;
@@ -127,7 +149,7 @@ TEST(SimulatorTermination, GroundImpactNanAndLimits) {
   InitialConditions init;
   init.x0[2] = -10;
   InputSchedule off = InputSchedule::Constant(Vector5<double>::Zero());
-  SimulationOptions o = Rk4(1e-3);
+  SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-3);
   o.duration = 3;
   o.input_rate = 100;
   o.termination.ground_altitude = 0.0;
@@ -176,7 +198,7 @@ TEST(SimulatorOutput, SampleGridAndCommandHold) {
   ramp.to = 100;
   ch[0].push_back(ramp);
   InputSchedule in(ch);
-  SimulationOptions o = Rk4(1e-3);
+  SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-3);
   o.duration = 1.0;
   o.input_rate = 4;  // command updates at 0, 0.25, 0.5, 0.75
   o.output_rate = 20;

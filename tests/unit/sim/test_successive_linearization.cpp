@@ -253,7 +253,8 @@ TEST(SuccessiveLinearization, OptionsAndNames) {
         << e.what();
   }
   EXPECT_STREQ(ToString(IntegratorType::kSuccessiveLinearization), "successive-linearization");
-  for (IntegratorType t : {IntegratorType::kRk4, IntegratorType::kDopri5, IntegratorType::kSuccessiveLinearization})
+  for (IntegratorType t : {IntegratorType::kRk4, IntegratorType::kHeun, IntegratorType::kDopri5,
+                           IntegratorType::kSuccessiveLinearization})
     EXPECT_EQ(IntegratorTypeFromName(ToString(t)), t);
   EXPECT_THROW(IntegratorTypeFromName("euler"), std::invalid_argument);
 }
