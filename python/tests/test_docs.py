@@ -185,6 +185,18 @@ def check_simulate(run):
     assert len(z) == 201
     near(z[-1] - z[0], run.stated(r"it has dropped ([\d.]+) m"), 2, "drop")
     assert z[-1] - z[0] < run.stated(r"g t²/2 = ([\d.]+) m") == pytest.approx(9.80665 * 2**2 / 2, abs=0.005)
+    # Integrators: the largest logged-position difference to 0.1-ms RK4 of 1-ms RK4 and 1-ms Heun.
+    runs = {k: np.genfromtxt(run.dir / "results" / f"roll30-{k}" / "trajectory.csv", delimiter=",", names=True)
+            for k in ("rk4", "heun", "fine")}
+    def max_difference(k):
+        return max(np.sqrt(sum((runs[k][c] - runs["fine"][c]) ** 2 for c in "xyz")))
+    near(max_difference("rk4") * 1e9, run.stated(r"differ by at most\s+([\d.]+) nm"), 1, "rk4 difference")
+    near(max_difference("heun") * 1e6, run.stated(r"Heun run by at most ([\d.]+) µm"), 1, "heun difference")
+    summaries = {k: json.loads((run.dir / "results" / f"roll30-{k}" / "summary.json").read_text()) for k in runs}
+    assert summaries["heun"]["integrator"] == "heun" and summaries["rk4"]["integrator"] == "rk4"
+    assert summaries["heun"]["metrics"]["stable"] and summaries["rk4"]["metrics"]["stable"]
+    for k in ("rk4", "heun"):
+        near(summaries[k]["metrics"]["settle_time_s"], run.stated(r"both settle after the same ([\d.]+) s"), 2, k)
     p = run.proc("tiltrotor simulate configs/scenarios/does-not-exist.yaml -o results/nothing")
     assert p.returncode == 2 and "does not exist" in p.stderr
     assert not (run.dir / "results" / "nothing").exists()
