@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <thread>
@@ -104,19 +106,54 @@ void MpiWorker(const Campaign& c, const CampaignHeader& header) {
   }
 }
 
-/// Rank 0: hand out run indices to whichever worker finishes first (dynamic balancing). Each worker
+/// Rank 0: hand out run indices to whichever rank finishes first (dynamic balancing). Each worker
 /// holds up to kMpiQueueDepth indices, and a finished run's next index is sent before rank 0
-/// parses and journals (fdatasync) its row, so a worker never waits for rank 0.
+/// parses and journals (fdatasync) its row, so a worker never waits for rank 0. Rank 0 runs
+/// campaign runs too, on one thread of its own that takes indices from the same list (only the
+/// main thread calls MPI), so N ranks on N cores keep N cores computing.
 constexpr int kMpiQueueDepth = 4;
-std::vector<RunRecord> MpiMaster(const CampaignHeader& header, const std::vector<long>& todo, int size,
-                                 const std::function<void(const RunRecord&)>& on_done) {
+std::vector<RunRecord> MpiMaster(const Campaign& c, const CampaignHeader& header, const std::vector<long>& todo,
+                                 int size, const std::function<void(const RunRecord&)>& on_done) {
   std::vector<RunRecord> out;
+  std::mutex mutex;  // guards next, local_done and local_error
   std::size_t next = 0;
+  std::vector<RunRecord> local_done;
+  std::exception_ptr local_error;
+  auto take = [&]() -> std::optional<long> {
+    const std::lock_guard lock(mutex);
+    if (next < todo.size()) return todo[next++];
+    return std::nullopt;
+  };
+  std::thread local([&] {
+    try {
+      while (const std::optional<long> index = take()) {
+        RunRecord r = RunCampaignIndex(c, *index);
+        const std::lock_guard lock(mutex);
+        local_done.push_back(std::move(r));
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      local_error = std::current_exception();
+    }
+  });
+  struct Join {  // on any exit (an exception too) the list is closed: the local thread ends after its run
+    std::thread& t;
+    std::mutex& m;
+    std::size_t& next;
+    std::size_t end;
+    ~Join() {
+      {
+        const std::lock_guard lock(m);
+        next = end;
+      }
+      t.join();
+    }
+  } join{local, mutex, next, todo.size()};
   const long stop = -1;
   std::vector<int> outstanding(static_cast<std::size_t>(size), 0);
   auto feed = [&](int w) {  // one more index for worker w, or its stop once it has none left
-    if (next < todo.size()) {
-      MPI_Send(&todo[next++], 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
+    if (const std::optional<long> index = take()) {
+      MPI_Send(&*index, 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
       ++outstanding[static_cast<std::size_t>(w)];
     } else if (outstanding[static_cast<std::size_t>(w)] == 0) {
       MPI_Send(&stop, 1, MPI_LONG, w, kTagIndex, MPI_COMM_WORLD);
@@ -128,21 +165,33 @@ std::vector<RunRecord> MpiMaster(const CampaignHeader& header, const std::vector
       if (outstanding[static_cast<std::size_t>(w)] >= 0) feed(w);
   while (out.size() < todo.size()) {
     // MPI_Probe would spin on a core (OpenMPI polls); a run takes milliseconds and every worker has
-    // its next indices queued, so a 1-ms poll costs the workers nothing and leaves rank 0's core free.
+    // its next indices queued, so a 1-ms poll costs the workers nothing and leaves the core to the
+    // local thread.
     MPI_Status st;
-    for (int flag = 0;;) {
-      MPI_Iprobe(MPI_ANY_SOURCE, kTagRow, MPI_COMM_WORLD, &flag, &st);
-      if (flag) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    int flag = 0;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagRow, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      int n = 0;
+      MPI_Get_count(&st, MPI_CHAR, &n);
+      std::string row(static_cast<std::size_t>(n), '\0');
+      MPI_Recv(row.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagRow, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      --outstanding[static_cast<std::size_t>(st.MPI_SOURCE)];
+      feed(st.MPI_SOURCE);
+      out.push_back(ParseCsvRowLine(header, row));  // the row reads back to the same values
+      on_done(out.back());
+      continue;
     }
-    int n = 0;
-    MPI_Get_count(&st, MPI_CHAR, &n);
-    std::string row(static_cast<std::size_t>(n), '\0');
-    MPI_Recv(row.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagRow, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    --outstanding[static_cast<std::size_t>(st.MPI_SOURCE)];
-    feed(st.MPI_SOURCE);
-    out.push_back(ParseCsvRowLine(header, row));  // the row reads back to the same values
-    on_done(out.back());
+    std::vector<RunRecord> mine;
+    {
+      const std::lock_guard lock(mutex);
+      if (local_error) std::rethrow_exception(local_error);
+      mine.swap(local_done);
+    }
+    for (RunRecord& r : mine) {
+      out.push_back(std::move(r));
+      on_done(out.back());
+    }
+    if (mine.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   return out;
 }
@@ -232,7 +281,7 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
 #ifdef TILTROTOR_HAVE_MPI
   if (distributed) {
     stop_on_error.armed = false;  // MpiMaster stops every worker itself
-    fresh = MpiMaster(header, todo, mpi.size, on_done);
+    fresh = MpiMaster(c, header, todo, mpi.size, on_done);
   }
 #endif
   if (!distributed) fresh = RunCampaignIndices(c, todo, a.threads, on_done);

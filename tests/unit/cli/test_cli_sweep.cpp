@@ -202,7 +202,7 @@ TEST(CliSweep, MpiRanksGiveTheSingleRunsResults) {
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path d = Scratch();
   ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 13 --threads 1 -q", kCampaign, (d / "single").string())).code, 0);
-  // 2 ranks (rank 0 distributes, rank 1 runs) and 3 ranks (two workers, dynamic balancing); as
+  // 2 ranks (rank 0 distributes and runs on a thread of its own, rank 1 runs) and 3 ranks (dynamic balancing); as
   // root, OpenMPI needs the OMPI_ALLOW_RUN_AS_ROOT* variables (docs/sweep.md).
   for (const int np : {2, 3}) {
     const fs::path out = d / fmt::format("mpi{}", np);
