@@ -5,9 +5,9 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
-#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
