@@ -127,6 +127,12 @@ struct Result {
   Result(ScenarioResult r, const Scenario& sc)
       : run(std::move(r)), table(MakeTrajectoryTable(run)), description(ScenarioDescriptionJson(sc)) {}
   Result(SimulationResult r, const Scenario& sc) : Result(ScenarioResult{std::move(r), std::nullopt}, sc) {}
+  /// summary.json's content: the run's summary and the scenario description, as `tiltrotor simulate` writes it.
+  nlohmann::json Summary() const {
+    nlohmann::json j = ScenarioSummary(run);
+    j.update(description);
+    return j;
+  }
   const SimulationResult& sim() const { return run.simulation; }
   Eigen::MatrixXd Block(Eigen::Index first, Eigen::Index n) const { return table.data.middleCols(first, n); }
   Eigen::VectorXd Column(const std::string& name) const {
@@ -367,8 +373,9 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
       .def_property_readonly("final_state", [](const Result& r) { return Vector12<double>(r.sim().final_state); })
       .def_property_readonly("steps", [](const Result& r) { return r.sim().steps; })
       .def_property_readonly("components", [](const Result& r) { return r.sim().component_names; })
-      .def_property_readonly("summary", [](const Result& r) { return JsonToPython(ScenarioSummary(r.run)); },
-                             "the content of summary.json as a dict (a closed loop adds controller, metrics)")
+      .def_property_readonly("summary", [](const Result& r) { return JsonToPython(r.Summary()); },
+                             "the content of summary.json as a dict, as Result.write writes it (a closed loop adds "
+                             "controller, metrics)")
       .def("column", &Result::Column, "name"_a, "One column by name (n,)")
       .def("__getitem__", &Result::Column, "name"_a)
       .def("__len__", [](const Result& r) { return r.table.data.rows(); })
@@ -390,7 +397,7 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
           [](const Result& r, const py::object& dir, const py::dict& extra) {
             nlohmann::json summary = r.description;
             summary.update(nlohmann::json::parse(py::module_::import("json").attr("dumps")(extra).cast<std::string>()));
-            WriteScenarioOutputs(PathString(dir), r.run, summary);
+            WriteScenarioOutputs(PathString(dir), r.run, summary);  // adds ScenarioSummary(r.run)
           },
           "dir"_a, "extra"_a = py::dict(),
           "Write DIR/trajectory.csv, trajectory.mat and summary.json (as `tiltrotor simulate`: with the scenario and "

@@ -158,14 +158,16 @@ def test_simulate_vehicle_with_callback_equals_constant_input(tt1):
     np.testing.assert_array_equal(r2.u_cmd[-1], u)
 
 
-def test_simulate_vehicle_matches_cli(tt1, tmp_path):
+@pytest.mark.parametrize("integrator", ["dopri5", "heun"])
+def test_simulate_vehicle_matches_cli(tt1, tmp_path, integrator):
     x0 = [0, 0, -10, 1, 0, 0, 0, 0, 0, 0, 0, 0]
     u = [690, 690, 650, 0.02, -0.02]
     run_cli("simulate", "--vehicle", TT1, f"--state={csv_list(x0)}", f"--input={csv_list(u)}", "--duration", 0.3,
-            "--integrator", "dopri5", "-o", tmp_path, "-q")
+            "--integrator", integrator, "-o", tmp_path, "-q")
     table = np.loadtxt(tmp_path / "trajectory.csv", delimiter=",", skiprows=1)
-    r = tiltrotor.simulate(tt1, x0, u=u, duration=0.3, integrator="dopri5")
+    r = tiltrotor.simulate(tt1, x0, u=u, duration=0.3, integrator=integrator)
     np.testing.assert_array_equal(r.to_numpy(), table)
+    assert r.summary["integrator"] == json.loads((tmp_path / "summary.json").read_text())["integrator"] == integrator
 
 
 def test_to_dataframe(tt1):
