@@ -297,7 +297,7 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
           "'rk4', 'heun', 'dopri5' or 'successive-linearization'")
       .def_property(
           "dt", [](const Scenario& s) { return s.options.integrator.dt; }, [](Scenario& s, double v) { s.options.integrator.dt = v; },
-          "RK4 step / DOPRI initial step [s]")
+          "RK4 and Heun step / DOPRI initial step [s]")
       .def_property(
           "output_rate", [](const Scenario& s) { return s.options.output_rate; }, [](Scenario& s, double v) { s.options.output_rate = v; },
           "[Hz]")

@@ -98,11 +98,13 @@ void WriteEvaluation(const std::filesystem::path& dir, const std::vector<Evaluat
   };
   text(columns[0], [](const EvaluationRow& r) { return r.controller; });
   text(columns[1], [](const EvaluationRow& r) { return r.scenario; });
-  for (std::size_t j = 0; j < kNumbers; ++j) {
-    Eigen::MatrixXd column(static_cast<Eigen::Index>(rows.size()), 1);
-    for (std::size_t i = 0; i < rows.size(); ++i) column(static_cast<Eigen::Index>(i), 0) = Numbers(rows[i])[j];
-    vars.push_back({columns[2 + j], std::move(column)});
+  Eigen::MatrixXd numbers(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(kNumbers));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::array<double, kNumbers> n = Numbers(rows[i]);
+    numbers.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXd>(n.data(), kNumbers);
   }
+  for (std::size_t j = 0; j < kNumbers; ++j)
+    vars.push_back({columns[2 + j], Eigen::MatrixXd(numbers.col(static_cast<Eigen::Index>(j)))});
   text(columns[2 + kNumbers], [](const EvaluationRow& r) { return r.status; });
   text(columns[3 + kNumbers], Reason);
   vars.push_back({"columns", columns});

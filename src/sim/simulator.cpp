@@ -29,14 +29,9 @@ using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vec
 /// b = [½, ½]; second order, two RHS evaluations per step.
 class Heun : public odeint::explicit_generic_rk<2, 2, SimState, double, SimState, double, odeint::vector_space_algebra> {
  public:
-  Heun() : explicit_generic_rk(boost::fusion::make_vector(Array<1>({1.0})), Array<2>({0.5, 0.5}), Array<2>({0.0, 1.0})) {}
-
- private:
-  template <std::size_t N> static boost::array<double, N> Array(const std::array<double, N>& v) {
-    boost::array<double, N> a;
-    std::copy(v.begin(), v.end(), a.begin());
-    return a;
-  }
+  Heun()
+      : explicit_generic_rk(boost::fusion::make_vector(boost::array<double, 1>{{1.0}}), boost::array<double, 2>{{0.5, 0.5}},
+                            boost::array<double, 2>{{0.0, 1.0}}) {}
 };
 using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, odeint::vector_space_algebra>;
 
