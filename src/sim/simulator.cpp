@@ -8,7 +8,6 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
