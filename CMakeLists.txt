@@ -37,7 +37,11 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_library(tiltrotor_warnings INTERFACE)
 target_compile_options(tiltrotor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion)
+                       -Wno-sign-conversion
+                       # GCC turns the copy and zero loops of the runtime-sized input vectors (≤ 8
+                       # doubles, InputVector) into memcpy/memset calls, which cost more than the loops:
+                       # 7 % of an RK4 step (docs/PERFORMANCE.md). The project's own targets only.
+                       -fno-tree-loop-distribute-patterns)
 if(TILTROTOR_NATIVE)
   # GCC 12 reports spurious -Wmaybe-uninitialized inside its own avx512fintrin.h with -march=native.
   target_compile_options(tiltrotor_warnings INTERFACE -Wno-maybe-uninitialized)

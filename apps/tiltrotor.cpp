@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "tiltrotor 0.1.0");
   const std::vector<cli::Command> commands{cli::RegisterSimulate(app), cli::RegisterRhs(app), cli::RegisterLinearize(app),
-                                          cli::RegisterAnalyze(app), cli::RegisterTrim(app), cli::RegisterEvaluate(app),
+                                          cli::RegisterAnalyze(app), cli::RegisterTrim(app), cli::RegisterCorridor(app),
+                                          cli::RegisterEvaluate(app),
                                           cli::RegisterPlot(app), cli::RegisterReport(app), cli::RegisterSweep(app),
                                           cli::RegisterSweepMerge(app)};
   try {

@@ -37,6 +37,7 @@ namespace {
 
 using namespace tiltrotor;  // NOLINT(google-build-using-namespace): benchmark file
 namespace odeint = boost::numeric::odeint;
+using Vector5d = Eigen::Matrix<double, 5, 1>;  // the hand-written baseline's fixed five inputs
 
 // ---------------------------------------------------------------------------------------------
 // Fixture: TT-1 from configs/vehicles/tt1.yaml, full and minimal component sets, hover trims and
@@ -47,9 +48,9 @@ namespace odeint = boost::numeric::odeint;
 struct Point {
   Vector12<double> x;      ///< 12-state Euler interface
   Vector13<double> s;      ///< the same state in the integrator's quaternion form
-  Vector5<double> u;       ///< actual actuator positions
-  Vector5<double> cmd;     ///< held command (the trim input)
-  Vector5<double> u_dot;   ///< actuator rates from the actuator dynamics (nonzero)
+  InputVector<double> u;      ///< actual actuator positions
+  InputVector<double> cmd;    ///< held command (the trim input)
+  InputVector<double> u_dot;  ///< actuator rates from the actuator dynamics (nonzero)
   Eigen::Vector3d wind_N;  ///< constant wind [m/s], NED
 };
 
@@ -80,14 +81,15 @@ Point Perturb(const VehicleParams& veh, const HoverTrim& trim) {
       0.05, -0.04, 0.03;     // body rates [rad/s]
   p.x = trim.x + dx;
   p.s = QuaternionStateFromEulerState(p.x);
-  p.cmd = SaturateCommand(veh, trim.u);
+  const ActuatorLayout layout(veh);
+  p.cmd = layout.Saturate(trim.u);
   p.u = trim.u;
   p.u[0] *= 1.010;
   p.u[1] *= 0.992;
   p.u[2] *= 1.005;
   p.u[3] += 0.010;
   p.u[4] -= 0.012;
-  p.u_dot = ActuatorDynamics(veh).Rates<double>(p.u, p.cmd);
+  p.u_dot = ActuatorDynamics(layout).Rates<double>(p.u, p.cmd);
   p.wind_N << 1.5, -0.8, 0.2;
   return p;
 }
@@ -96,9 +98,10 @@ Fixture MakeFixture() {
   Fixture f;
   const VehicleParams tt1 = LoadVehicle(std::string(TILTROTOR_SOURCE_DIR) + "/configs/vehicles/tt1.yaml");
   f.full_vehicle = tt1;
-  f.full_vehicle.components = ComponentSwitches{true, true, true, true, true, true};  // all six, k_drag from the file
+  for (std::string_view name : {"aero_drag", "rotor_h_force"}) f.full_vehicle.components.Set(name, true);  // all six, k_drag from the file
   f.minimal_vehicle = tt1;
-  f.minimal_vehicle.components = ComponentSwitches{true, true, false, false, false, false};
+  for (std::string_view name : {"rotor_reaction", "rotor_gyroscopic", "aero_drag", "rotor_h_force"})
+    f.minimal_vehicle.components.Set(name, false);
   f.env_const.constant_atmosphere = true;
   f.full = std::make_unique<Model<double>>(f.full_vehicle, f.env);
   f.minimal = std::make_unique<Model<double>>(f.minimal_vehicle, f.env);
@@ -153,14 +156,28 @@ struct Tricopter {
   double inv_mass = 1, mg = 0;
   Eigen::Matrix3d J, J_inv;
   std::array<Eigen::Vector3d, 3> r;
-  std::array<double, 3> k_T{};
+  std::array<double, 3> k_T{}, inv_tau_up{}, inv_tau_down{};
+  double inv_tau_tilt = 0, tilt_rate_max = 0;
 
   explicit Tricopter(const VehicleParams& v, const EnvironmentParams& env)
-      : inv_mass(1 / v.mass), mg(v.mass * env.gravity), J(v.inertia), J_inv(v.inertia.inverse()) {
+      : inv_mass(1 / v.mass), mg(v.mass * env.gravity), J(v.inertia), J_inv(v.inertia.inverse()),
+        inv_tau_tilt(1 / v.tilt.tau), tilt_rate_max(v.tilt.rate_max) {
     for (int i = 0; i < 3; ++i) {
       r[i] = v.rotors[i].position_B;
       k_T[i] = v.rotors[i].k_T;
+      inv_tau_up[i] = 1 / v.rotors[i].tau_up;
+      inv_tau_down[i] = 1 / v.rotors[i].tau_down;
     }
+  }
+  /// The actuator laws of ActuatorDynamics, fixed size: motor lags and rate-limited tilt servos.
+  Vector5d ActuatorRates(const Vector5d& u, const Vector5d& cmd) const {
+    Vector5d ud;
+    for (int i = 0; i < 3; ++i) {
+      const double e = cmd[i] - u[i];
+      ud[i] = e * (e > 0 ? inv_tau_up[i] : inv_tau_down[i]);
+    }
+    for (int j = 3; j < 5; ++j) ud[j] = std::clamp((cmd[j] - u[j]) * inv_tau_tilt, -tilt_rate_max, tilt_rate_max);
+    return ud;
   }
 };
 
@@ -170,7 +187,7 @@ struct TricopterInput {
   std::array<Eigen::Vector3d, 3> n;
 };
 
-inline TricopterInput MakeTricopterInput(const Vector5<double>& u) {
+inline TricopterInput MakeTricopterInput(const Vector5d& u) {
   TricopterInput in;
   in.omega = u.head<3>();
   for (int j = 0; j < 2; ++j) in.n[j] << std::sin(u[3 + j]), 0.0, -std::cos(u[3 + j]);
@@ -236,12 +253,11 @@ using State18 = Eigen::Matrix<double, 18, 1>;
 
 /// 18-state: the quaternion tricopter plus the 5 actuator states with first-order dynamics (the
 /// minimal model's physics as the simulator integrates it): the tilt sincos is in every stage.
-inline State18 TricopterActuatorRhs(const Tricopter& p, const ActuatorDynamics& act, const State18& x,
-                                    const Vector5<double>& cmd) {
-  const Vector5<double> u = x.tail<5>();
+inline State18 TricopterActuatorRhs(const Tricopter& p, const State18& x, const Vector5d& cmd) {
+  const Vector5d u = x.tail<5>();
   State18 xd;
   xd.head<13>() = TricopterQuaternionRhs(p, x.head<13>(), MakeTricopterInput(u));
-  xd.tail<5>() = act.Rates<double>(u, cmd);
+  xd.tail<5>() = p.ActuatorRates(u, cmd);
   return xd;
 }
 
@@ -269,7 +285,7 @@ bool BaselineAgrees(const Fixture& f, std::string* why) {
   State18 a_ref;
   a_ref.head<13>() = q_ref;
   a_ref.tail<5>() = pt.u_dot;
-  const double a_err = (TricopterActuatorRhs(tri, f.minimal->actuators(), s, pt.cmd) - a_ref).lpNorm<Eigen::Infinity>();
+  const double a_err = (TricopterActuatorRhs(tri, s, pt.cmd) - a_ref).lpNorm<Eigen::Infinity>();
   if (e_err < 1e-10 && q_err < 1e-10 && a_err < 1e-10) return true;
   *why = "baseline disagrees with the minimal model: Euler " + std::to_string(e_err) + ", quaternion " +
          std::to_string(q_err) + ", with actuators " + std::to_string(a_err);
@@ -332,9 +348,9 @@ void BM_Rk4Step(benchmark::State& state, Variant variant) {
   const WindField wind = ConstantWind(p.wind_N, 10);
   const IntegratorRhs rhs{f->model(variant), wind, false, p.cmd};
   Rk4 rk4;
-  SimState s0;
+  SimState s0 = SimState::Zero();
   s0.head<13>() = p.s;
-  s0.tail<5>() = p.u;
+  s0.segment(13, p.u.size()) = p.u;
   double t = 0.5;
   const double dt = 1e-3;
   for (auto _ : state) {
@@ -390,7 +406,7 @@ void BM_BaselineEulerRk4Step(benchmark::State& state) {
   const Tricopter* tri = GetTricopter(state, *f);
   if (!tri) return;
   const State12 x0 = f->minimal_point.x;
-  Vector5<double> u = f->minimal_point.u;
+  Vector5d u = f->minimal_point.u;
   const double dt = 1e-3;
   for (auto _ : state) {
     State12 x = x0;
@@ -409,7 +425,7 @@ void BM_BaselineQuaternionRk4Step(benchmark::State& state) {
   const Tricopter* tri = GetTricopter(state, *f);
   if (!tri) return;
   const State13 x0 = f->minimal_point.s;
-  Vector5<double> u = f->minimal_point.u;
+  Vector5d u = f->minimal_point.u;
   const double dt = 1e-3;
   for (auto _ : state) {
     State13 x = x0;
@@ -432,14 +448,13 @@ void BM_BaselineActuatorRk4Step(benchmark::State& state) {
   State18 x0;
   x0.head<13>() = p.s;
   x0.tail<5>() = p.u;
-  Vector5<double> cmd = p.cmd;
-  const ActuatorDynamics& act = f->minimal->actuators();
+  Vector5d cmd = p.cmd;
   const double dt = 1e-3;
   for (auto _ : state) {
     State18 x = x0;
     benchmark::DoNotOptimize(x);
     benchmark::DoNotOptimize(cmd);
-    Rk4Step(x, dt, [&](const State18& xs) { return TricopterActuatorRhs(*tri, act, xs, cmd); });
+    Rk4Step(x, dt, [&](const State18& xs) { return TricopterActuatorRhs(*tri, xs, cmd); });
     benchmark::DoNotOptimize(x);
   }
   state.SetItemsProcessed(state.iterations());

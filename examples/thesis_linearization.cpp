@@ -125,10 +125,10 @@ double MaxSampleError(const SimulationResult& r, const SimulationResult& ref) {
 
 void WriteDroneStudy(const fs::path& dir, const fs::path& vehicle_file) {
   VehicleParams vehicle = LoadVehicle(vehicle_file);
-  vehicle.components.aero_drag = false;  // MODEL_SPEC §11: aero off unless stated
+  vehicle.components.Set("aero_drag", false);  // MODEL_SPEC §11: aero off unless stated
   const Model<double> model(vehicle, {});
   const HoverTrim trim = SolveHoverTrim(model);
-  Vector5<double> u = trim.u;  // ω_l × 1.02, δ_l + 0.1, Ω₀ = [0.3, −0.2, 0.5], 1 s
+  InputVector<double> u = trim.u;  // ω_l × 1.02, δ_l + 0.1, Ω₀ = [0.3, −0.2, 0.5], 1 s
   u[0] *= 1.02;
   u[3] += 0.1;
   InitialConditions init;

@@ -20,12 +20,16 @@
 #include <vector>
 
 #include "tiltrotor/analysis/controllability.hpp"
+#include "tiltrotor/analysis/corridor.hpp"
+#include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/discretize.hpp"
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/analysis_json.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/corridor_output.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/control/lqr.hpp"
 #include "tiltrotor/control/scenario.hpp"
@@ -98,22 +102,23 @@ Scenario LoadScenarioObject(const py::object& source, const py::object& base_dir
 
 // ---- commands from Python -------------------------------------------------------------------------------
 
-/// A CommandSource that calls a Python callable commands(t, x) -> 5 numbers.
+/// A CommandSource that calls a Python callable commands(t, x) -> one number per actuator channel.
 class PyCommandSource final : public CommandSource {
  public:
-  explicit PyCommandSource(py::function f) : f_(std::move(f)) {}
-  Vector5<double> Command(double t, const Vector12<double>& x) override {
+  PyCommandSource(py::function f, const ActuatorLayout& layout) : f_(std::move(f)), layout_(layout) {}
+  InputVector<double> Command(double t, const Vector12<double>& x) override {
     const py::object r = f_(t, py::array_t<double>(12, x.data()));
     const py::array_t<double, py::array::c_style | py::array::forcecast> a(r);
-    if (a.size() != 5)
-      throw py::value_error(fmt::format("commands(t, x) must return 5 numbers [omega_l, omega_r, omega_b, delta_l, "
-                                        "delta_r] (rad/s, rad), got {} at t = {}",
+    if (a.size() != layout_.size())
+      throw py::value_error(fmt::format("commands(t, x) must return {} numbers [{}] (rad/s, rad), got {} at t = {}",
+                                        layout_.size(), fmt::join(layout_.names(), ", "),
                                         py::repr(r).cast<std::string>(), t));
-    return Eigen::Map<const Vector5<double>>(a.data());
+    return Eigen::Map<const Eigen::VectorXd>(a.data(), layout_.size());
   }
 
  private:
   py::function f_;
+  const ActuatorLayout& layout_;
 };
 
 // ---- results ----------------------------------------------------------------------------------------
@@ -134,6 +139,7 @@ struct Result {
     return j;
   }
   const SimulationResult& sim() const { return run.simulation; }
+  Eigen::Index num_inputs() const { return static_cast<Eigen::Index>(run.simulation.input_names.size()); }
   Eigen::MatrixXd Block(Eigen::Index first, Eigen::Index n) const { return table.data.middleCols(first, n); }
   Eigen::VectorXd Column(const std::string& name) const {
     const auto& columns = table.columns;
@@ -155,10 +161,10 @@ Result RunSimulation(Scenario sc, const py::object& commands) {
     return Result(RunScenario(sc), sc);  // open loop, or the scenario's closed loop (control: section)
   }
   if (!py::hasattr(commands, "__call__"))
-    throw py::type_error("simulate: commands must be a callable commands(t, x) -> 5 numbers");
+    throw py::type_error("simulate: commands must be a callable commands(t, x) -> one number per actuator channel");
   const Model<double> model(sc.vehicle, sc.environment);
   const WindField wind(sc.wind, sc.options.duration);
-  PyCommandSource source(commands.cast<py::function>());
+  PyCommandSource source(commands.cast<py::function>(), model.layout());
   return Result(Simulate(model, sc.initial, source, wind, sc.options), sc);
 }
 
@@ -166,9 +172,12 @@ Vector12<double> Vec12(const Eigen::VectorXd& v, const char* what) {
   if (v.size() != 12) throw py::value_error(fmt::format("{} must have 12 elements [x y z u v w phi theta psi p q r], got {}", what, v.size()));
   return v;
 }
-Vector5<double> Vec5(const Eigen::VectorXd& v, const char* what) {
-  if (v.size() != 5)
-    throw py::value_error(fmt::format("{} must have 5 elements [omega_l omega_r omega_b delta_l delta_r], got {}", what, v.size()));
+/// One value per actuator channel of the vehicle (ValueError naming the channels otherwise).
+InputVector<double> Inputs(const VehicleParams& vehicle, const Eigen::VectorXd& v, const char* what) {
+  const ActuatorLayout layout(vehicle);
+  if (v.size() != layout.size())
+    throw py::value_error(fmt::format("{} must have {} elements [{}] (this vehicle's actuator channels), got {}", what,
+                                      layout.size(), fmt::join(layout.names(), " "), v.size()));
   return v;
 }
 Eigen::Vector3d Vec3(const std::optional<Eigen::VectorXd>& v, const char* what) {
@@ -178,10 +187,10 @@ Eigen::Vector3d Vec3(const std::optional<Eigen::VectorXd>& v, const char* what) 
 }
 
 /// The linearization point: (x, u) if given, else the level hover trim at heading `yaw`.
-std::pair<Vector12<double>, Vector5<double>> Point(const VehicleParams& v, const std::optional<Eigen::VectorXd>& x,
-                                                   const std::optional<Eigen::VectorXd>& u, double yaw, const char* fn) {
+std::pair<Vector12<double>, InputVector<double>> Point(const VehicleParams& v, const std::optional<Eigen::VectorXd>& x,
+                                                       const std::optional<Eigen::VectorXd>& u, double yaw, const char* fn) {
   if (x.has_value() != u.has_value()) throw py::value_error(fmt::format("{}: x and u go together (or neither: hover trim)", fn));
-  if (x) return {Vec12(*x, "x"), Vec5(*u, "u")};
+  if (x) return {Vec12(*x, "x"), Inputs(v, *u, "u")};
   const HoverTrim t = SolveHoverTrim(MakeModel(v), yaw);
   return {t.x, t.u};
 }
@@ -230,7 +239,6 @@ analyze, zoh, lqr, dlqr. Errors: ConfigError (bad YAML or dict, with file:line:c
 parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
   m.attr("__version__") = "0.1.0";
   m.attr("STATE_NAMES") = std::vector<std::string>(StateNames().begin(), StateNames().end());
-  m.attr("INPUT_NAMES") = std::vector<std::string>(InputNames().begin(), InputNames().end());
   std::vector<std::string> sets;
   for (auto s : OutputSetNames()) sets.emplace_back(s);
   m.attr("OUTPUT_SETS") = sets;
@@ -267,15 +275,18 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
           "components",
           [](const VehicleParams& v) {
             py::dict d;
-            ComponentSwitches s = v.components;
-            for (auto name : ComponentNames()) d[py::str(std::string(name))] = ComponentSwitch(s, name);
+            for (auto name : ComponentNames()) d[py::str(std::string(name))] = v.components.On(name);
             return d;
           },
           "Which force/moment components are on: {name: bool}")
       .def(
           "set_component",
-          [](VehicleParams& v, const std::string& name, bool on) { ComponentSwitch(v.components, name) = on; },
+          [](VehicleParams& v, const std::string& name, bool on) { v.components.Set(name, on); },
           "name"_a, "on"_a, "Switch a component on or off (ParameterError for an unknown name)")
+      .def_property_readonly(
+          "input_names", [](const VehicleParams& v) { return ActuatorLayout(v).names(); },
+          "The actuator channels, the order of every input vector u: omega_l, omega_r, omega_b, delta_l, delta_r "
+          "and, with elevons, eta_l, eta_r")
       .def("__copy__", [](const VehicleParams& v) { return v; })
       .def("__deepcopy__", [](const VehicleParams& v, py::dict) { return v; }, "memo"_a)
       .def("__repr__", [](const VehicleParams& v) { return fmt::format("<tiltrotor.Vehicle '{}', {} kg>", v.name, v.mass); });
@@ -330,23 +341,25 @@ may also be a dict. Trims in the inputs (`trim`) are resolved at load time. Rais
       "rhs",
       [](const VehicleParams& v, const Eigen::VectorXd& x, const Eigen::VectorXd& u, std::optional<Eigen::VectorXd> u_dot,
          std::optional<Eigen::VectorXd> wind) {
-        const Vector5<double> ud = u_dot ? Vec5(*u_dot, "u_dot") : Vector5<double>::Zero().eval();
-        return Vector12<double>(MakeModel(v).EulerDerivative(Vec12(x, "x"), Vec5(u, "u"), ud, Vec3(wind, "wind")));
+        const Model<double> model = MakeModel(v);
+        const InputVector<double> ud = u_dot ? Inputs(v, *u_dot, "u_dot") : model.layout().Zero();
+        return Vector12<double>(model.EulerDerivative(Vec12(x, "x"), Inputs(v, u, "u"), ud, Vec3(wind, "wind")));
       },
       "vehicle"_a, "x"_a, "u"_a, "u_dot"_a = py::none(), "wind"_a = py::none(),
       R"doc(The 12-state derivative xdot = f(x, u, u_dot) (MODEL_SPEC §3.7), as `tiltrotor rhs`.
 
-x: [x y z u v w phi theta psi p q r] (SI, rad); u: actual actuator positions [omega_l omega_r
-omega_b delta_l delta_r] (rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic
-terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)doc");
+x: [x y z u v w phi theta psi p q r] (SI, rad); u: actual actuator positions, one per channel of
+vehicle.input_names ([omega_l omega_r omega_b delta_l delta_r], with elevons also [eta_l eta_r];
+rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic terms); wind: constant wind NED
+[m/s]. Standard environment (g = 9.80665, ISA).)doc");
   m.def(
       "wrenches",
       [](const VehicleParams& v, const Eigen::VectorXd& x, const Eigen::VectorXd& u, std::optional<Eigen::VectorXd> u_dot,
          std::optional<Eigen::VectorXd> wind) {
-        const Vector5<double> ud = u_dot ? Vec5(*u_dot, "u_dot") : Vector5<double>::Zero().eval();
         py::dict d;
         const Model<double> model = MakeModel(v);
-        const std::vector<Wrench<double>> ws = model.ComponentWrenches(Vec12(x, "x"), Vec5(u, "u"), ud, Vec3(wind, "wind"));
+        const InputVector<double> ud = u_dot ? Inputs(v, *u_dot, "u_dot") : model.layout().Zero();
+        const std::vector<Wrench<double>> ws = model.ComponentWrenches(Vec12(x, "x"), Inputs(v, u, "u"), ud, Vec3(wind, "wind"));
         for (std::size_t i = 0; i < ws.size(); ++i)
           d[py::str(model.components()[i]->name())] = py::make_tuple(Eigen::Vector3d(ws[i].F_B), Eigen::Vector3d(ws[i].M_B));
         return d;
@@ -359,11 +372,16 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
                      "A simulation result: arrays over the logged samples (rows) with named columns, as trajectory.csv.")
       .def_property_readonly("t", [](const Result& r) { return Eigen::VectorXd(r.table.data.col(0)); }, "time [s] (n,)")
       .def_property_readonly("x", [](const Result& r) { return r.Block(1, 12); }, "12-state (n, 12), columns STATE_NAMES")
-      .def_property_readonly("u_actual", [](const Result& r) { return r.Block(13, 5); },
-                             "actual actuator positions (n, 5), columns INPUT_NAMES")
-      .def_property_readonly("u_cmd", [](const Result& r) { return r.Block(18, 5); }, "held commands (n, 5), as given")
-      .def_property_readonly("q_NB", [](const Result& r) { return r.Block(23, 4); }, "attitude quaternion qw qx qy qz (n, 4)")
-      .def_property_readonly("wind_N", [](const Result& r) { return r.Block(27, 3); }, "wind NED [m/s] (n, 3)")
+      .def_property_readonly("u_actual", [](const Result& r) { return r.Block(13, r.num_inputs()); },
+                             "actual actuator positions (n, m), columns input_names")
+      .def_property_readonly("u_cmd", [](const Result& r) { return r.Block(13 + r.num_inputs(), r.num_inputs()); },
+                             "held commands (n, m), as given")
+      .def_property_readonly("q_NB", [](const Result& r) { return r.Block(13 + 2 * r.num_inputs(), 4); },
+                             "attitude quaternion qw qx qy qz (n, 4)")
+      .def_property_readonly("wind_N", [](const Result& r) { return r.Block(17 + 2 * r.num_inputs(), 3); },
+                             "wind NED [m/s] (n, 3)")
+      .def_property_readonly("input_names", [](const Result& r) { return r.sim().input_names; },
+                             "the actuator channels of u_actual and u_cmd (the vehicle's input_names)")
       .def_property_readonly("columns", [](const Result& r) { return r.table.columns; },
                              "column names of to_numpy(), as in trajectory.csv (a closed loop adds ref_x_N ... ref_psi)")
       .def_property_readonly("status", [](const Result& r) { return std::string(ToString(r.sim().status)); },
@@ -422,8 +440,8 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
         sc.name = "python";
         sc.vehicle = v;
         sc.initial.x0 = Vec12(x0, "x0");
-        if (initial_actuators) sc.initial.actuators = Vec5(*initial_actuators, "initial_actuators");
-        if (u) sc.inputs = InputSchedule::Constant(Vec5(*u, "u"));
+        if (initial_actuators) sc.initial.actuators = Inputs(v, *initial_actuators, "initial_actuators");
+        if (u) sc.inputs = InputSchedule::Constant(Inputs(v, *u, "u"));
         SimulationOptions& o = sc.options;
         o.duration = duration;
         o.integrator.type = IntegratorTypeFromName(integrator);
@@ -446,31 +464,90 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
   // ---- trim ----
   py::class_<TrimResult>(m, "Trim", "A steady-flight trim (x*, u*) with f(x*, u*) = x_dot* (docs/trim.md).")
       .def_readonly("x", &TrimResult::x, "trim state (12, SI, rad)")
-      .def_readonly("u", &TrimResult::u, "trim input [omega_l omega_r omega_b delta_l delta_r] (rad/s, rad)")
+      .def_readonly("u", &TrimResult::u, "trim input, one per actuator channel (vehicle.input_names; rad/s, rad)")
       .def_readonly("v", &TrimResult::v, "virtual input [X_l Z_l X_r Z_r T_b] [N]")
       .def_readonly("x_dot", &TrimResult::x_dot, "the steady derivative (zero at hover)")
       .def_readonly("residual", &TrimResult::residual, "||f(x*, u*) - x_dot*||_inf")
       .def_readonly("fixed", &TrimResult::fixed, "the trim variables held (name: SI value)")
       .def_readonly("objective", &TrimResult::objective)
+      .def_readonly("input_names", &TrimResult::input_names, "the actuator channels of u")
       .def_readonly("iterations", &TrimResult::iterations)
       .def_property_readonly(
           "margins",
           [](const TrimResult& t) {
             py::dict d;
-            for (int i = 0; i < 5; ++i)
-              d[py::str(InputNames()[static_cast<std::size_t>(i)])] =
-                  py::make_tuple(t.margins[static_cast<std::size_t>(i)].to_min, t.margins[static_cast<std::size_t>(i)].to_max);
+            for (std::size_t i = 0; i < t.margins.size(); ++i)
+              d[py::str(t.input_names[i])] = py::make_tuple(t.margins[i].to_min, t.margins[i].to_max);
             return d;
           },
           "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
       .def("__repr__", [](const TrimResult& t) {
         return fmt::format("<tiltrotor.Trim u = [{:.6g}], residual {:.3g}>", fmt::join(t.u, ", "), t.residual);
       });
+  py::class_<ForwardTrim>(m, "ForwardTrim",
+                          "A forward-flight trim of a winged vehicle (VTOL_SPEC §5): airplane, min-power or corridor; "
+                          "docs/airplane.md.")
+      .def_property_readonly("mode", [](const ForwardTrim& t) { return std::string(ToString(t.mode)); })
+      .def_readonly("feasible", &ForwardTrim::feasible, "every rule of VTOL_SPEC §5 met")
+      .def_readonly("converged", &ForwardTrim::converged, "the equations are solved (residual <= 1e-9)")
+      .def_readonly("violations", &ForwardTrim::violations, "each broken rule, with its numbers")
+      .def_readonly("x", &ForwardTrim::x, "trim state (12, SI, rad)")
+      .def_readonly("u", &ForwardTrim::u, "trim input, one per actuator channel (input_names; rad/s, rad)")
+      .def_readonly("input_names", &ForwardTrim::input_names)
+      .def_readonly("residual", &ForwardTrim::residual, "||[V_dot, Omega_dot]||_inf")
+      .def_readonly("alpha", &ForwardTrim::alpha, "angle of attack [rad]")
+      .def_readonly("beta", &ForwardTrim::beta, "sideslip [rad]")
+      .def_readonly("airspeed", &ForwardTrim::airspeed, "V_a [m/s]")
+      .def_readonly("thrust", &ForwardTrim::thrust, "T_i [N] (left, right, back)")
+      .def_readonly("shaft_power", &ForwardTrim::shaft_power, "P = sum Q_i omega_i [W]")
+      .def_readonly("theta_margin", &ForwardTrim::theta_margin, "theta_max - |theta| [rad]")
+      .def_readonly("phi_margin", &ForwardTrim::phi_margin, "phi_max - |phi| [rad]")
+      .def_readonly("stall_margin", &ForwardTrim::stall_margin, "alpha_0 - 3 deg - alpha [rad]")
+      .def_readonly("wing_matters", &ForwardTrim::wing_matters)
+      .def_readonly("solver", &ForwardTrim::solver)
+      .def_readonly("iterations", &ForwardTrim::iterations)
+      .def_property_readonly(
+          "margins",
+          [](const ForwardTrim& t) {
+            py::dict d;
+            for (std::size_t i = 0; i < t.margins.size(); ++i)
+              d[py::str(t.input_names[i])] = py::make_tuple(t.margins[i].to_min, t.margins[i].to_max);
+            return d;
+          },
+          "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
+      .def("__repr__", [](const ForwardTrim& t) {
+        return fmt::format("<tiltrotor.ForwardTrim {} {}, P = {:.4g} W, alpha = {:.3g} deg>", ToString(t.mode),
+                           t.feasible ? "feasible" : "infeasible", t.shaft_power, t.alpha * kRadToDeg);
+      });
   m.def(
       "trim",
       [](const VehicleParams& v, double airspeed, double climb_rate, double yaw, double turn_rate,
          std::optional<Eigen::VectorXd> position, std::optional<Eigen::VectorXd> wind, std::map<std::string, double> fix,
-         double tolerance, int max_evaluations) {
+         double tolerance, int max_evaluations, std::optional<std::string> mode,
+         std::optional<double> tilt) -> py::object {
+        const Model<double> model = MakeModel(v);
+        const bool winged = v.wing && v.components.On("wing") && model.layout().num_surfaces() == 2;
+        const std::string how = mode.value_or(winged && fix.empty() ? "min-power" : "level");
+        if (how != "level") {
+          if (!fix.empty() || turn_rate != 0 || wind)
+            throw py::value_error(fmt::format("trim: fix, turn_rate and wind are for mode='level' (not '{}')", how));
+          ForwardTrimSpec spec;
+          spec.mode = ForwardTrimModeFromName(how);
+          if ((spec.mode == ForwardTrimMode::kCorridor) != tilt.has_value())
+            throw py::value_error("trim: mode='corridor' takes tilt (the collective tilt [rad]); other modes do not");
+          spec.airspeed = airspeed;
+          spec.climb_rate = climb_rate;
+          spec.psi = yaw;
+          spec.p_NB_N = Vec3(position, "position");
+          spec.collective_tilt = tilt.value_or(0.0);
+          ForwardTrim t;
+          {
+            py::gil_scoped_release release;  // no Python inside
+            t = SolveForwardTrim(model, spec);
+          }
+          return py::cast(std::move(t));
+        }
+        if (tilt) throw py::value_error("trim: tilt is for mode='corridor'");
         TrimSpec spec;
         spec.speed = airspeed;
         spec.climb_rate = climb_rate;
@@ -481,11 +558,16 @@ terms); wind: constant wind NED [m/s]. Standard environment (g = 9.80665, ISA).)
         spec.fixed = std::move(fix);
         spec.tolerance = tolerance;
         spec.max_evaluations = max_evaluations;
-        return SolveTrim(MakeModel(v), spec);
+        return py::cast(SolveTrim(model, spec));
       },
       "vehicle"_a, "airspeed"_a = 0.0, "climb_rate"_a = 0.0, "yaw"_a = 0.0, "turn_rate"_a = 0.0, "position"_a = py::none(),
       "wind"_a = py::none(), "fix"_a = std::map<std::string, double>{}, "tolerance"_a = 1e-10, "max_evaluations"_a = 400,
+      "mode"_a = py::none(), "tilt"_a = py::none(),
       R"doc(Solve a steady-flight trim (hover, forward flight, climb, coordinated turn), as `tiltrotor trim`.
+
+mode: 'level' (returns a Trim: the multicopter-style trim, with `fix`), or for a vehicle with a wing and
+elevons 'airplane', 'min-power' (its default) or 'corridor' with tilt = the collective tilt [rad]
+(VTOL_SPEC §5; returns a ForwardTrim with alpha, beta, thrust, shaft_power, feasible, violations).
 
 airspeed: horizontal speed along the heading [m/s] (over the ground; the airspeed in still air);
 climb_rate: up positive [m/s]; yaw: heading psi [rad]; turn_rate: heading rate [rad/s], > 0 turns
@@ -493,6 +575,27 @@ right; position: NED [m] (z sets the ISA density); wind: constant, NED [m/s] (st
 fix: {name: SI value} for trim variables phi, theta, omega_l, omega_r, omega_b, delta_l, delta_r
 (default: level fuselage theta = 0 if feasible). Raises TrimError when no trim exists (the message
 says which limit), ValueError for a bad request.)doc");
+  m.def(
+      "corridor",
+      [](const VehicleParams& v, std::optional<std::vector<double>> airspeeds, std::optional<std::vector<double>> tilts,
+         bool scan_all, const py::object& output) {
+        CorridorSpec spec = CorridorSpec::Default();
+        if (airspeeds) spec.airspeeds = *airspeeds;
+        if (tilts) spec.tilts = *tilts;
+        spec.scan_all = scan_all;
+        Corridor c;
+        {
+          py::gil_scoped_release release;
+          c = ComputeCorridor(MakeModel(v), spec);
+        }
+        if (!output.is_none()) WriteCorridorOutputs(PathString(output), c);
+        return JsonToPython(CorridorJson(c));
+      },
+      "vehicle"_a, "airspeeds"_a = py::none(), "tilts"_a = py::none(), "scan_all"_a = false, "output"_a = py::none(),
+      R"doc(The conversion corridor (VTOL_SPEC §6), as `tiltrotor corridor`: a dict with the keys of
+corridor.json (docs/corridor.md). airspeeds [m/s] and tilts [rad] default to 0:1:25 m/s and 0:1:95 deg;
+output: a directory to write corridor.json and corridor.csv into (optional).)doc");
+
   py::class_<HoverTrim>(m, "HoverTrim", "The hover trim of MODEL_SPEC §5 (virtual-input solve).")
       .def_readonly("x", &HoverTrim::x)
       .def_readonly("u", &HoverTrim::u)
@@ -540,10 +643,11 @@ says which limit), ValueError for a bad request.)doc");
         if (wind && !x) throw py::value_error("linearize: wind needs x and u (the hover trim assumes still air)");
         const auto [x0, u0] = Point(v, x, u, 0.0, "linearize");
         const EnvironmentParams env;
+        const Model<AutoDiff16> model(v, env);
         if (form == "actuator")
-          return LinearizeActuator(Model<AutoDiff22>(v, env), x0, u0, cmd ? Vec5(*cmd, "cmd") : u0, outputs, Vec3(wind, "wind"));
+          return LinearizeActuator(model, x0, u0, cmd ? Inputs(v, *cmd, "cmd") : u0, outputs, Vec3(wind, "wind"));
         if (cmd) throw py::value_error("linearize: cmd is for form='actuator'");
-        return LinearizeEuler(Model<AutoDiff16>(v, env), x0, u0, outputs, Vec3(wind, "wind"));
+        return LinearizeEuler(model, x0, u0, outputs, Vec3(wind, "wind"));
       },
       "vehicle"_a, "x"_a = py::none(), "u"_a = py::none(), "form"_a = "euler", "outputs"_a = std::vector<std::string>{"state"},
       "wind"_a = py::none(), "cmd"_a = py::none(),
@@ -552,7 +656,7 @@ as `tiltrotor linearize` (docs/linearize.md). Returns a LinearModel (A, B, C, D,
 `A, B, C, D = linearize(v)` unpacks).
 
 form='euler': 12 states, inputs = actual actuator positions (u_dot = 0).
-form='actuator': 17 states [x; actuator positions], inputs = commands; cmd defaults to u.
+form='actuator': 12 + m states [x; actuator positions], inputs = commands; cmd defaults to u.
 outputs: output sets stacked in C, D (OUTPUT_SETS: state, altitude, velocity_N, airspeed_B,
 euler, rates, specific_force_B). wind: constant, NED [m/s].)doc");
 
@@ -578,7 +682,7 @@ euler, rates, specific_force_B). wind: constant, NED [m/s].)doc");
         }
         nlohmann::json j = StructuralAnalysisJson(AnalyzeStructure(lin.A, lin.B, C));
         j["state"] = std::vector<double>(x0.data(), x0.data() + 12);
-        j["input"] = std::vector<double>(u0.data(), u0.data() + 5);
+        j["input"] = std::vector<double>(u0.data(), u0.data() + u0.size());
         j["f0"] = std::vector<double>(lin.f0.data(), lin.f0.data() + 12);
         j["f0_inf_norm"] = lin.f0.lpNorm<Eigen::Infinity>();
         j["outputs"] = chosen;

@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libslicot-dev liblapack-dev libblas-dev gfortran libmatio-dev libtbb-dev
+  coinor-libipopt-dev  # constrained optimisation (min-power trims, the conversion corridor)
   libopenmpi-dev openmpi-bin
   octave octave-control
   python3-numpy python3-matplotlib python3-scipy python3-pandas

@@ -1,12 +1,22 @@
 file(GLOB_RECURSE TILTROTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tiltrotor ${TILTROTOR_SOURCES})
+# Constrained optimisation: Ipopt from Debian's coinor-libipopt-dev (3.11, MUMPS), for
+# analysis/nlp.cpp only (no public header includes it). Link libipopt.so alone, not pkg-config's
+# static-link list: that list puts libdmumps_seq on every executable's link line, and its MPI stubs
+# (MPI_Init, MPI_Comm_rank, ...) then shadowed OpenMPI's in `tiltrotor sweep` under mpirun.
+# libipopt.so.1 loads MUMPS itself, after the executable's own libraries.
+pkg_check_modules(IPOPT REQUIRED ipopt)
+find_library(IPOPT_LIBRARY NAMES ipopt HINTS ${IPOPT_LIBRARY_DIRS} REQUIRED)
+list(TRANSFORM IPOPT_INCLUDE_DIRS PREPEND "-isystem" OUTPUT_VARIABLE _ipopt_includes)  # joined: one token each
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/analysis/nlp.cpp PROPERTIES
+  COMPILE_OPTIONS "${_ipopt_includes};${IPOPT_CFLAGS_OTHER}")
 add_library(tiltrotor::tiltrotor ALIAS tiltrotor)
 target_include_directories(tiltrotor PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Third-party headers are SYSTEM includes (Eigen triggers spurious GCC 12 warnings otherwise).
 target_link_libraries(tiltrotor PUBLIC Eigen3::Eigen Boost::headers yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK TBB::tbb PkgConfig::MATIO $<BUILD_INTERFACE:tiltrotor_warnings>)
+                      PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK TBB::tbb PkgConfig::MATIO ${IPOPT_LIBRARY} $<BUILD_INTERFACE:tiltrotor_warnings>)
 set_target_properties(tiltrotor PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Eigen's fixed-size types change layout with the SIMD level, so everything that includes tiltrotor
 # headers must be compiled with the same -march: the flag is PUBLIC and exported to consumers.

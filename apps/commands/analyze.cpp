@@ -31,23 +31,24 @@ constexpr double kEquilibriumTolerance = 1e-9;
 
 struct AnalyzeArgs {
   std::string vehicle, at, state, input, outputs, inputs, format = "json", output;
-  std::optional<double> yaw_deg;
+  std::optional<double> yaw_deg, tilt_deg;
+  double airspeed = 0;
   bool no_kinematics = false;
 };
 
 /// Indices of the comma-separated `names` in `all` (all of them when `names` is empty); an unknown
 /// or repeated name is a UsageError naming `flag`.
-template <std::size_t N>
+template <typename Names>
 std::vector<int> SelectNames(const char* flag, const char* what, const std::string& names,
-                             const std::array<const char*, N>& all) {
+                             const Names& all) {
   std::vector<int> picked;
   if (names.empty()) {
-    for (int i = 0; i < static_cast<int>(N); ++i) picked.push_back(i);
+    for (int i = 0; i < static_cast<int>(all.size()); ++i) picked.push_back(i);
     return picked;
   }
   std::stringstream ss(names);
   for (std::string name; std::getline(ss, name, ',');) {
-    const auto it = std::find_if(all.begin(), all.end(), [&](const char* s) { return name == s; });
+    const auto it = std::find_if(all.begin(), all.end(), [&](const auto& s) { return name == s; });
     if (it == all.end())
       throw UsageError(fmt::format("{}: '{}' is not {}; expected some of {}", flag, name, what, fmt::join(all, ",")));
     const int i = static_cast<int>(it - all.begin());
@@ -128,7 +129,8 @@ std::string ToText(const StructuralAnalysis& s, const nlohmann::json& point) {
 int RunAnalyze(const AnalyzeArgs& a) {
   const bool given = !a.state.empty() || !a.input.empty();
   if (given && (a.state.empty() || a.input.empty())) throw UsageError("analyze: --state and --input go together");
-  if (given && (!a.at.empty() || a.yaw_deg)) throw UsageError("analyze: give either --at trim [--yaw-deg] or --state/--input, not both");
+  if (given && (!a.at.empty() || a.yaw_deg || a.airspeed != 0 || a.tilt_deg))
+    throw UsageError("analyze: give either --at TRIM [--yaw-deg, --airspeed, --tilt-deg] or --state/--input, not both");
   const VehicleParams vehicle = LoadVehicle(a.vehicle);
   const Model<double> model(vehicle, EnvironmentParams{});
   const Model<AutoDiff16> model_ad(vehicle, EnvironmentParams{});
@@ -136,28 +138,32 @@ int RunAnalyze(const AnalyzeArgs& a) {
   nlohmann::json j;
   j["vehicle"] = vehicle.name;
   Vector12<double> x;
-  Vector5<double> u;
+  InputVector<double> u;
+  std::string point_text;
   if (given) {
     x = ParseVector("--state", a.state, 12);
-    u = ParseVector("--input", a.input, 5);
+    u = ParseInputs("--input", a.input, model.layout());
     j["point"] = "state";
   } else {
     const double yaw_deg = a.yaw_deg.value_or(0.0);
-    const HoverTrim trim = SolveHoverTrim(model, yaw_deg * kDegToRad);
-    x = trim.x;
-    u = trim.u;
-    j["point"] = "trim";
+    const std::string at = a.at.empty() ? "trim" : a.at;
+    const TrimPoint p = ResolveTrimPoint(model, at, a.airspeed, a.tilt_deg, yaw_deg);
+    x = p.x;
+    u = p.u;
+    j["point"] = at;
     j["yaw_deg"] = yaw_deg;
+    if (at != "trim") j["airspeed_m_s"] = a.airspeed;
+    point_text = p.description;
   }
   std::vector<std::string> outputs;
   const Eigen::MatrixXd C = OutputMatrix(a.outputs, outputs);
-  const std::vector<int> inputs = SelectNames("--inputs", "an input name", a.inputs, InputNames());
+  const std::vector<int> inputs = SelectNames("--inputs", "an input name", a.inputs, model.layout().names());
   const Linearization lin = Linearize(model_ad, x, u);
   Eigen::MatrixXd A = lin.A, B(12, static_cast<Eigen::Index>(inputs.size()));
   std::vector<std::string> input_names;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     B.col(static_cast<Eigen::Index>(k)) = lin.B.col(inputs[k]);
-    input_names.emplace_back(InputNames()[static_cast<std::size_t>(inputs[k])]);
+    input_names.push_back(model.layout().names()[static_cast<std::size_t>(inputs[k])]);
   }
   if (a.no_kinematics)
     for (int row : kKinematicRows) A.row(row).setZero();
@@ -172,10 +178,9 @@ int RunAnalyze(const AnalyzeArgs& a) {
   j["inputs"] = input_names;
   j["kinematic_rows"] = a.no_kinematics ? "zeroed" : "kept";
   std::string modified;
-  if (inputs.size() < 5) modified += fmt::format("; inputs {} only", fmt::join(input_names, ","));
+  if (static_cast<int>(inputs.size()) < model.num_inputs()) modified += fmt::format("; inputs {} only", fmt::join(input_names, ","));
   if (a.no_kinematics) modified += "; kinematic rows of A zeroed (thesis [95])";
-  j["description"] = fmt::format("{}: {} (‖f0‖∞ = {:.3g}){}",
-                                 given ? "the given point" : fmt::format("hover trim at yaw {} deg", j["yaw_deg"].get<double>()),
+  j["description"] = fmt::format("{}: {} (‖f0‖∞ = {:.3g}){}", given ? "the given point" : point_text,
                                  equilibrium ? "equilibrium" : "not an equilibrium, the analysis is of the tangent model",
                                  f0_norm, modified);
 
@@ -197,13 +202,19 @@ Command RegisterAnalyze(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "analyze", "Controllability, observability, modes and Gramian of the linearization (see docs/analyze.md)");
   cmd->add_option("--vehicle", a->vehicle, "Vehicle YAML file")->required();
-  cmd->add_option("--at", a->at, "Linearization point: trim (level hover, the default)")->check(CLI::IsMember({"trim"}));
+  cmd->add_option("--at", a->at,
+                  "Linearization point: trim (level hover, the default), or for a vehicle with a wing and elevons "
+                  "airplane, min-power or corridor at --airspeed (VTOL_SPEC §5)")
+      ->check(CLI::IsMember(kTrimPointNames));
+  cmd->add_option("--airspeed", a->airspeed, "Airspeed of a forward-flight trim (--at airplane|min-power|corridor) [m/s]");
+  cmd->add_option("--tilt-deg", a->tilt_deg, "Collective tilt of --at corridor [deg]");
   cmd->add_option("--yaw-deg", a->yaw_deg, "Heading of the hover trim [deg] (default 0)");
   cmd->add_option("--state", a->state, "State: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
-  cmd->add_option("--input", a->input, "Input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
+  cmd->add_option("--input", a->input,
+                  "Input: one value per actuator channel, omega_l,omega_r,omega_b,delta_l,delta_r[,eta_l,eta_r] (rad/s, rad)");
   cmd->add_option("--outputs", a->outputs, "Measured states for observability, comma-separated names (default: all)");
   cmd->add_option("--inputs", a->inputs,
-                  "Analyze only these input columns of B, comma-separated names (default: all 5), e.g. omega_l,omega_r,omega_b");
+                  "Analyze only these input columns of B, comma-separated names (default: all), e.g. omega_l,omega_r,omega_b");
   cmd->add_flag("--no-kinematics", a->no_kinematics,
                 "Zero the kinematic rows (x, y, z, phi, theta, psi) of A, as if P and the Euler angles were integrated "
                 "outside f (thesis [95])");

@@ -2,11 +2,17 @@
 #include "common.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
 #include <vector>
+
+#include "tiltrotor/analysis/forward_trim.hpp"
+#include "tiltrotor/analysis/trim.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor::cli {
 
@@ -31,6 +37,39 @@ Eigen::VectorXd ParseVector(const std::string& flag, const std::string& text, in
   if (static_cast<int>(values.size()) != n)
     throw UsageError(fmt::format("{}: expected {} comma-separated numbers, got {} in '{}'", flag, n, values.size(), text));
   return Eigen::Map<Eigen::VectorXd>(values.data(), n);
+}
+
+TrimPoint ResolveTrimPoint(const Model<double>& model, const std::string& at, double airspeed,
+                           const std::optional<double>& tilt_deg, double yaw_deg) {
+  if (at == "trim") {
+    if (airspeed != 0) throw UsageError("--airspeed: the hover trim (--at trim) is at 0 m/s; use --at airplane, min-power or corridor");
+    if (tilt_deg) throw UsageError("--tilt-deg: only with --at corridor");
+    const HoverTrim t = SolveHoverTrim(model, yaw_deg * kDegToRad);
+    return {t.x, t.u, fmt::format("hover trim at yaw {} deg", yaw_deg)};
+  }
+  ForwardTrimSpec spec;
+  spec.mode = ForwardTrimModeFromName(at);
+  if ((spec.mode == ForwardTrimMode::kCorridor) != tilt_deg.has_value())
+    throw UsageError(spec.mode == ForwardTrimMode::kCorridor ? "--at corridor needs --tilt-deg" : "--tilt-deg: only with --at corridor");
+  if (airspeed < 0) throw UsageError(fmt::format("--airspeed: {} m/s must be >= 0", airspeed));
+  spec.airspeed = airspeed;
+  spec.psi = yaw_deg * kDegToRad;
+  spec.collective_tilt = tilt_deg.value_or(0.0) * kDegToRad;
+  const ForwardTrim t = SolveForwardTrim(model, spec);
+  if (!t.feasible)
+    throw std::runtime_error(fmt::format("no feasible {} trim at {} m/s: {}", at, airspeed, fmt::join(t.violations, "; ")));
+  return {t.x, t.u,
+          tilt_deg ? fmt::format("{} trim at {} m/s, collective tilt {} deg", at, airspeed, *tilt_deg)
+                   : fmt::format("{} trim at {} m/s", at, airspeed)};
+}
+
+InputVector<double> ParseInputs(const std::string& flag, const std::string& text, const ActuatorLayout& layout) {
+  const std::size_t n = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+  if (n != static_cast<std::size_t>(layout.size()))
+    throw UsageError(fmt::format("{}: expected {} comma-separated numbers ({}: this vehicle's actuator channels, "
+                                 "rad/s and rad), got {} in '{}'",
+                                 flag, layout.size(), fmt::join(layout.names(), ","), n, text));
+  return ParseVector(flag, text, layout.size());
 }
 
 }  // namespace tiltrotor::cli

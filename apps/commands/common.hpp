@@ -4,10 +4,14 @@
 // and registers itself with Register<Name>(CLI::App&), returning the function that runs it.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Core>
+
+#include "tiltrotor/model/model.hpp"
 
 namespace tiltrotor::cli {
 
@@ -18,6 +22,22 @@ struct UsageError : std::runtime_error {
 
 /// Parse "a,b,c" into exactly n finite numbers; `flag` names the option in the message.
 Eigen::VectorXd ParseVector(const std::string& flag, const std::string& text, int n);
+/// Parse one value per actuator channel of `layout` (SI: rad/s, rad); a wrong count names the channels.
+InputVector<double> ParseInputs(const std::string& flag, const std::string& text, const ActuatorLayout& layout);
+
+/// A linearization point named on the command line (`--at`): the level hover trim ("trim") or a
+/// forward-flight trim of a winged vehicle ("airplane", "min-power", "corridor"; VTOL_SPEC §5) at
+/// `airspeed` [m/s] (and the collective tilt `tilt_deg` for "corridor").
+struct TrimPoint {
+  Vector12<double> x;
+  InputVector<double> u;
+  std::string description;  ///< e.g. "airplane trim at 16 m/s"
+};
+/// Throws UsageError for an inconsistent request and std::runtime_error if the trim is not feasible.
+TrimPoint ResolveTrimPoint(const Model<double>& model, const std::string& at, double airspeed,
+                           const std::optional<double>& tilt_deg, double yaw_deg);
+/// The `--at` names ResolveTrimPoint takes.
+inline const std::vector<std::string> kTrimPointNames{"trim", "airplane", "min-power", "corridor"};
 
 /// A registered subcommand: the CLI11 app and the function that runs it (returns the exit code).
 struct Command {
@@ -30,6 +50,7 @@ Command RegisterRhs(CLI::App& parent);
 Command RegisterLinearize(CLI::App& parent);
 Command RegisterAnalyze(CLI::App& parent);
 Command RegisterTrim(CLI::App& parent);
+Command RegisterCorridor(CLI::App& parent);
 Command RegisterEvaluate(CLI::App& parent);
 Command RegisterPlot(CLI::App& parent);
 Command RegisterReport(CLI::App& parent);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "common.hpp"
@@ -21,6 +22,8 @@ namespace {
 
 struct LinearizeArgs {
   std::string vehicle, at, state, input, wind, form = "euler", outputs = "state", output;
+  double airspeed = 0;
+  std::optional<double> tilt_deg;
   bool quiet = false;
 };
 
@@ -84,7 +87,9 @@ int RunLinearize(const LinearizeArgs& a) {
   if (given && (a.state.empty() || a.input.empty()))
     throw UsageError("linearize: --state and --input must be given together");
   if (!given && !a.wind.empty())
-    throw UsageError("linearize: --wind needs --state/--input (the hover trim assumes still air)");
+    throw UsageError("linearize: --wind needs --state/--input (the trims assume still air)");
+  if (given && (a.airspeed != 0 || a.tilt_deg))
+    throw UsageError("linearize: --airspeed and --tilt-deg choose a trim (--at); not with --state/--input");
   const std::filesystem::path out(a.output);
   const std::string ext = out.extension().string();
   if (!a.output.empty() && ext != ".json" && ext != ".mat")
@@ -94,21 +99,23 @@ int RunLinearize(const LinearizeArgs& a) {
   const VehicleParams vehicle = LoadVehicle(a.vehicle);
   const EnvironmentParams env;
   Vector12<double> x;
-  Vector5<double> u;
+  InputVector<double> u;
   Eigen::Vector3d wind = Eigen::Vector3d::Zero();
   if (given) {
     x = ParseVector("--state", a.state, 12);
-    u = ParseVector("--input", a.input, 5);
+    u = ParseInputs("--input", a.input, ActuatorLayout(vehicle));
     if (!a.wind.empty()) wind = ParseVector("--wind", a.wind, 3);
   } else {
-    const HoverTrim trim = SolveHoverTrim(Model<double>(vehicle, env));
-    x = trim.x;
-    u = trim.u;
+    const TrimPoint p = ResolveTrimPoint(Model<double>(vehicle, env), a.at.empty() ? "trim" : a.at, a.airspeed,
+                                         a.tilt_deg, 0.0);
+    x = p.x;
+    u = p.u;
   }
   // Actuator form: the actual positions equal the command (settled actuators, u̇ = 0).
-  const LinearModel lm = a.form == "actuator" ? LinearizeActuator(Model<AutoDiff22>(vehicle, env), x, u, u, outputs, wind)
-                                              : LinearizeEuler(Model<AutoDiff16>(vehicle, env), x, u, outputs, wind);
-  const std::string point = given ? "given" : "trim";
+  const Model<AutoDiff16> model(vehicle, env);
+  const LinearModel lm = a.form == "actuator" ? LinearizeActuator(model, x, u, u, outputs, wind)
+                                              : LinearizeEuler(model, x, u, outputs, wind);
+  const std::string point = given ? "given" : a.at.empty() ? "trim" : a.at;
   if (a.output.empty()) {
     std::cout << ToJson(lm, vehicle.name, point).dump(2) << "\n";
     return 0;
@@ -130,12 +137,17 @@ Command RegisterLinearize(CLI::App& parent) {
   auto a = std::make_shared<LinearizeArgs>();
   CLI::App* lin = parent.add_subcommand("linearize", "Exact A, B, C, D at the hover trim or a given point (JSON or .mat)");
   lin->add_option("--vehicle", a->vehicle, "Vehicle YAML file")->required();
-  lin->add_option("--at", a->at, "Linearization point: trim (the level hover trim; the default)")
-      ->check(CLI::IsMember({"trim"}));
+  lin->add_option("--at", a->at,
+                  "Linearization point: trim (the level hover trim; the default), or for a vehicle with a wing and "
+                  "elevons airplane, min-power or corridor at --airspeed (VTOL_SPEC §5)")
+      ->check(CLI::IsMember(kTrimPointNames));
+  lin->add_option("--airspeed", a->airspeed, "Airspeed of a forward-flight trim (--at airplane|min-power|corridor) [m/s]");
+  lin->add_option("--tilt-deg", a->tilt_deg, "Collective tilt of --at corridor [deg]");
   lin->add_option("--state", a->state, "State: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
-  lin->add_option("--input", a->input, "Input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
+  lin->add_option("--input", a->input,
+                  "Input: one value per actuator channel, omega_l,omega_r,omega_b,delta_l,delta_r[,eta_l,eta_r] (rad/s, rad)");
   lin->add_option("--wind", a->wind, "Constant wind wx,wy,wz in NED [m/s] (with --state/--input)");
-  lin->add_option("--form", a->form, "euler (12 states, the default) or actuator (17 states, commanded inputs)")
+  lin->add_option("--form", a->form, "euler (12 states, the default) or actuator (12 + m states, commanded inputs)")
       ->check(CLI::IsMember({"euler", "actuator"}));
   lin->add_option("--outputs", a->outputs,
                   fmt::format("Output sets for C, D, comma-separated (default state): {}", fmt::join(OutputSetNames(), ", ")));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `tiltrotor plot DIR`: PNG and SVG figures of a run directory (trajectory.csv), drawn by the
-// matplotlib script tiltrotor_plot.py (scripts/ in the source tree, share/tiltrotor/ when
+// `tiltrotor plot DIR`: PNG and SVG figures of a run directory (trajectory.csv) or of a conversion
+// corridor (corridor.json, from `tiltrotor corridor -o DIR`), drawn by the matplotlib script tiltrotor_plot.py (scripts/ in the source tree, share/tiltrotor/ when
 // installed) run with /usr/bin/python3. Exit codes as the other commands: 2 bad input, 1 failure.
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -40,10 +40,13 @@ std::filesystem::path PlotScript() {
 
 int RunPlot(const PlotArgs& a) {
   std::error_code ec;
+  constexpr const char* kExpected =
+      "expected a run directory from `tiltrotor simulate -o DIR` or `tiltrotor corridor -o DIR`";
   if (!std::filesystem::is_directory(a.dir, ec))
-    throw UsageError(fmt::format("plot: '{}' is not a directory (expected a run directory from `tiltrotor simulate -o DIR`)", a.dir));
-  if (!std::filesystem::is_regular_file(std::filesystem::path(a.dir) / "trajectory.csv", ec))
-    throw UsageError(fmt::format("plot: '{}' has no trajectory.csv (expected a run directory from `tiltrotor simulate -o DIR`)", a.dir));
+    throw UsageError(fmt::format("plot: '{}' is not a directory ({})", a.dir, kExpected));
+  const std::filesystem::path dir(a.dir);
+  if (!std::filesystem::is_regular_file(dir / "trajectory.csv", ec) && !std::filesystem::is_regular_file(dir / "corridor.json", ec))
+    throw UsageError(fmt::format("plot: '{}' has no trajectory.csv and no corridor.json ({})", a.dir, kExpected));
   const char* env_python = std::getenv("TILTROTOR_PYTHON");
   const std::string python = env_python ? env_python : "/usr/bin/python3";
   const std::filesystem::path script = PlotScript();
@@ -78,8 +81,12 @@ int RunPlot(const PlotArgs& a) {
 Command RegisterPlot(CLI::App& parent) {
   auto a = std::make_shared<PlotArgs>();
   CLI::App* plot = parent.add_subcommand(
-      "plot", "PNG and SVG figures of a run directory: position, velocity, attitude, rates, actuators, moments, 3D path");
-  plot->add_option("dir", a->dir, "Run directory with trajectory.csv (from `tiltrotor simulate -o DIR`)")->required();
+      "plot", "PNG and SVG figures of a run directory (position, velocity, attitude, rates, actuators, air data, "
+              "moments, 3D path) or of a conversion corridor");
+  plot->add_option("dir", a->dir,
+                   "Run directory with trajectory.csv (from `tiltrotor simulate -o DIR`) and/or corridor.json (from "
+                   "`tiltrotor corridor -o DIR`)")
+      ->required();
   plot->add_option("-o,--output", a->output, "Directory for the figures (default DIR/plots)");
   plot->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
   return {plot, [a] { return RunPlot(*a); }};

@@ -25,6 +25,7 @@
 #include "common.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/math/units.hpp"
 #include "report_bundle.hpp"
 
 namespace tiltrotor::cli {
@@ -100,11 +101,13 @@ Table ReadTrajectoryCsv(const fs::path& path) {
 }
 
 /// The columns the page shows: everything but the attitude quaternion, the wind and the per-component
-/// forces (the page plots the moments), which would only make the file larger.
-bool Shown(const std::string& name) {
+/// forces (the page plots the moments), which would only make the file larger. A run with a `wing`
+/// component keeps the wind: the page computes its air data (airspeed, α, β; VTOL_SPEC §2) from it.
+bool Shown(const std::string& name, bool keep_wind) {
   static const std::set<std::string> kDropped{"qw", "qx", "qy", "qz"};
   const auto ends = [&](std::string_view s) { return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0; };
-  return !kDropped.count(name) && name.rfind("wind_", 0) != 0 && !ends("_Fx_B") && !ends("_Fy_B") && !ends("_Fz_B");
+  return !kDropped.count(name) && (keep_wind || name.rfind("wind_", 0) != 0) && !ends("_Fx_B") && !ends("_Fy_B") &&
+         !ends("_Fz_B");
 }
 
 /// At most `max_points` sample indices, evenly spread, always with the first and the last sample.
@@ -124,8 +127,9 @@ std::vector<std::size_t> KeptSamples(std::size_t rows, std::size_t max_points) {
 std::string ColumnsJson(const Table& t, const std::vector<std::size_t>& idx) {
   std::string s = "{";
   bool first = true;
+  const bool winged = std::find(t.names.begin(), t.names.end(), "wing_Mx_B") != t.names.end();
   for (std::size_t c = 0; c < t.names.size(); ++c) {
-    if (!Shown(t.names[c])) continue;
+    if (!Shown(t.names[c], winged)) continue;
     const std::vector<double>& col = t.cols[c];
     const bool time = t.names[c] == "t";
     auto num = [&](double v) { return !std::isfinite(v) ? std::string("null") : time ? fmt::format("{:.7g}", v) : fmt::format("{:.6g}", v); };
@@ -201,7 +205,15 @@ int RunReport(const ReportArgs& a) {
   // Vehicle geometry for the 3D model: --vehicle, else what `simulate` recorded, else the page's default.
   nlohmann::json geometry;
   if (!a.vehicle.empty()) {
-    geometry = VehicleGeometryJson(LoadVehicle(a.vehicle));
+    const VehicleParams vehicle = LoadVehicle(a.vehicle);
+    geometry = VehicleGeometryJson(vehicle);
+    if (vehicle.wing && !geometry.contains("wing")) {  // the wing the 3D model draws (VTOL_SPEC §7)
+      const WingParams& w = *vehicle.wing;
+      geometry["wing"] = {{"span_m", w.span}, {"area_m2", w.area}, {"chord_m", w.chord()},
+                          {"aerodynamic_center_m", {w.r_ac_B.x(), w.r_ac_B.y(), w.r_ac_B.z()}}};
+    }
+    if (vehicle.elevons && !geometry.contains("elevons"))
+      geometry["elevons"] = {{"max_deg", vehicle.elevons->eta_max * kRadToDeg}};
     geometry["source"] = fmt::format("--vehicle {}", a.vehicle);
   } else if (summary.contains("geometry") && summary["geometry"].is_object()) {
     geometry = summary["geometry"];

@@ -34,7 +34,7 @@ int RunSimulate(const SimulateArgs& a) {
     sc.name = "cli";
     sc.vehicle = LoadVehicle(a.vehicle);
     sc.initial.x0 = ParseVector("--state", a.state, 12);
-    sc.inputs = InputSchedule::Constant(ParseVector("--input", a.input, 5));
+    sc.inputs = InputSchedule::Constant(ParseInputs("--input", a.input, ActuatorLayout(sc.vehicle)));
   }
   SimulationOptions& o = sc.options;
   if (a.duration) o.duration = *a.duration;
@@ -84,7 +84,7 @@ Command RegisterSimulate(CLI::App& parent) {
   sim->add_option("--vehicle", a->vehicle, "Vehicle YAML file (quick run without a scenario)");
   sim->add_option("--state", a->state,
                   "Initial state: 12 comma-separated numbers x,y,z,u,v,w,phi,theta,psi,p,q,r (SI, rad)");
-  sim->add_option("--input", a->input, "Constant input: omega_l,omega_r,omega_b,delta_l,delta_r (rad/s, rad)");
+  sim->add_option("--input", a->input, "Constant input, one value per actuator channel: omega_l,omega_r,omega_b,delta_l,delta_r[,eta_l,eta_r] (rad/s, rad)");
   sim->add_option("--duration", a->duration, "Duration [s]");
   sim->add_option("--integrator", a->integrator,
                   "rk4 (fixed step, the default), heun (fixed step, 2nd order, half the cost), dopri5 (adaptive) or "

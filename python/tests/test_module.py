@@ -20,7 +20,8 @@ def csv_list(v):
 
 def test_names_and_docstrings():
     assert tiltrotor.STATE_NAMES == ["x", "y", "z", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r"]
-    assert tiltrotor.INPUT_NAMES == ["omega_l", "omega_r", "omega_b", "delta_l", "delta_r"]
+    assert tiltrotor.load_vehicle(TT1).input_names == [
+        "omega_l", "omega_r", "omega_b", "delta_l", "delta_r"]
     assert "commands(t, x)" in tiltrotor.simulate.__doc__
     assert "hover trim" in tiltrotor.linearize.__doc__
     assert issubclass(tiltrotor.ConfigError, ValueError)

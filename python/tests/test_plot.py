@@ -68,3 +68,229 @@ def test_plot_with_reference_columns(run, tmp_path):
         assert (d / "plots" / f"{name}.png").stat().st_size > 10000
     # The reference is drawn: position.svg has a path labelled "reference" in its legend.
     assert "reference" in (d / "plots" / "position.svg").read_text()
+
+
+# --- Winged vehicle (VTOL_SPEC): the conversion corridor and seven-input runs -------------------------
+import importlib.util
+import json
+import math
+import shutil
+
+import numpy as np
+
+from conftest import SOURCE_DIR
+
+VTOL = str(SOURCE_DIR / "configs" / "vehicles" / "tt1-vtol.yaml")
+SEVEN = FIGURES[:6] + ["elevons", "air_data"] + FIGURES[6:]
+
+
+def plot_module():
+    """scripts/tiltrotor_plot.py as a module (its helpers are tested directly below)."""
+    spec = importlib.util.spec_from_file_location("tiltrotor_plot", SOURCE_DIR / "scripts" / "tiltrotor_plot.py")
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    return m
+
+
+def assert_png(path, min_bytes=10000):
+    png = path.read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and png[12:16] == b"IHDR", path
+    width, height = struct.unpack(">II", png[16:24])
+    assert 600 <= width <= 2000 and 400 <= height <= 2000, (path, width, height)
+    assert len(png) > min_bytes, path
+
+
+@pytest.fixture(scope="module")
+def corridor(tmp_path_factory):
+    """One real corridor run of tt1-vtol (≈ 3 s) for the whole module."""
+    d = tmp_path_factory.mktemp("corridor")
+    run_cli("corridor", "--vehicle", VTOL, "-o", d, "-q")
+    return d
+
+
+def copy_corridor(corridor, dest):
+    dest.mkdir()
+    for f in ("corridor.json", "corridor.csv"):
+        shutil.copy(corridor / f, dest / f)
+    return dest
+
+
+def test_corridor_figure(corridor, tmp_path):
+    d = copy_corridor(corridor, tmp_path / "c")
+    p = run_cli("plot", d)
+    assert "wrote 2 figures" in p.stdout and "corridor (.png, .svg)" in p.stdout, p.stdout
+    assert sorted(f.name for f in (d / "plots").iterdir()) == ["corridor.png", "corridor.svg"]
+    assert_png(d / "plots" / "corridor.png", 40000)
+    c = json.loads((d / "corridor.json").read_text())
+    svg = (d / "plots" / "corridor.svg").read_text()
+    for text in (f"{c['vehicle']}: conversion corridor", "airspeed V [m/s]", "collective tilt δ_c", "[deg]",
+                 "feasible trim", "min-power schedule", "P / P_hover", "(δ = 90°)", "[W]"):
+        assert text in svg, text
+    # The speed limits are labelled with the values corridor.json gives.
+    for key in ("stall_speed_m_s", "top_speed_m_s"):
+        assert c[key] is not None, key
+        assert f"{c[key]:.2f} m/s" in svg, key
+    # Hover power (the schedule's first point) is named on the power panel.
+    assert f"hover {c['speeds'][0]['min_power']['shaft_power_W']:.1f} W" in svg
+
+
+def test_corridor_shading_is_the_feasible_grid(corridor):
+    # The outline drawn around the shaded cells encloses exactly the feasible grid points of corridor.json:
+    # its signed area (shoelace over the cell sides, oriented) is the feasible cells' area, and every side
+    # separates a feasible from an infeasible cell.
+    m = plot_module()
+    c = m.load_corridor(str(corridor / "corridor.json"))
+    F = c["F"]
+    assert F.any() and not F.all()
+    ve, te = m.cell_edges(c["V"]), m.cell_edges(c["T"])
+    segs = m.outline_segments(F, ve, te)
+    dv, dt = np.diff(ve), np.diff(te)
+    cells = sum(dv[i] * dt[j] for i, j in zip(*np.nonzero(F)))
+    def feasible_at(x, y):
+        i, j = np.searchsorted(ve, x) - 1, np.searchsorted(te, y) - 1
+        return bool(0 <= i < len(dv) and 0 <= j < len(dt) and F[i, j])
+
+    # Green's theorem, each side oriented with its feasible cell on the left.
+    area = 0.0
+    for (x0, y0), (x1, y1) in segs:
+        mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+        nx, ny = (y1 - y0) * 1e-6, -(x1 - x0) * 1e-6  # a short right-hand normal
+        left, right = feasible_at(mx - nx, my - ny), feasible_at(mx + nx, my + ny)
+        assert left != right, ((x0, y0), (x1, y1))  # a side between a feasible and an infeasible cell
+        area += (1 if left else -1) * 0.5 * (x0 * y1 - x1 * y0)
+    assert area == pytest.approx(cells, rel=1e-12)
+    # A hand-made 3×3 grid with an L-shaped feasible set: 8 unit sides around 3 cells.
+    L = np.array([[1, 1, 0], [1, 0, 0], [0, 0, 0]], dtype=bool)
+    assert len(m.outline_segments(L, m.cell_edges(np.arange(3.0)), m.cell_edges(np.arange(3.0)))) == 8
+
+
+def test_corridor_bad_input(corridor, tmp_path):
+    good = json.loads((corridor / "corridor.json").read_text())
+    nt = len(good["tilts_deg"])
+
+    def bad(name, text):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "corridor.json").write_text(text)
+        p = run_cli("plot", d, check=False)
+        assert p.returncode == 2, (name, p.stderr)
+        assert str(d / "corridor.json") in p.stderr, p.stderr
+        assert not (d / "plots").exists()  # nothing written, not even the directory
+        return p.stderr
+
+    assert "not valid JSON" in bad("syntax", "{ not json")
+    assert "expected a JSON object" in bad("array", "[1, 2]")
+    c = dict(good)
+    del c["speeds"]
+    assert "missing key 'speeds'" in bad("nospeeds", json.dumps(c))
+    c = json.loads(json.dumps(good))
+    c["feasible"][3] = c["feasible"][3][:-1]
+    err = bad("short-row", json.dumps(c))
+    assert f"key 'feasible': row 4 (V = {good['airspeeds_m_s'][3]:g} m/s) has {nt - 1} values, expected {nt}" in err, err
+    c = json.loads(json.dumps(good))
+    c["feasible"][0][0] = 0.5
+    assert "expected 0 or 1" in bad("fraction", json.dumps(c))
+    c = json.loads(json.dumps(good))
+    c["tilts_deg"][1] = c["tilts_deg"][0]
+    assert "key 'tilts_deg': the values must be strictly ascending" in bad("order", json.dumps(c))
+    c = json.loads(json.dumps(good))
+    c["speeds"][2]["min_power"]["shaft_power_W"] = None
+    assert "key 'speeds[2].min_power': 'shaft_power_W' is null, expected a finite number" in bad("mp", json.dumps(c))
+    c = json.loads(json.dumps(good))
+    c["stall_speed_m_s"] = "fast"
+    assert "key 'stall_speed_m_s': expected a number or null" in bad("stall", json.dumps(c))
+    # Neither a trajectory nor a corridor: the C++ front end says so.
+    (tmp_path / "empty").mkdir()
+    p = run_cli("plot", tmp_path / "empty", check=False)
+    assert p.returncode == 2 and "has no trajectory.csv and no corridor.json" in p.stderr, p.stderr
+
+
+WIND = (-3.0, 2.0, 0.5)  # NED [m/s]: a head- and crosswind with a little downdraft
+
+
+def airplane_trim(airspeed, position):
+    """The airplane trim (VTOL_SPEC §5) at `airspeed` from `tiltrotor trim`: its state, input and α."""
+    return json.loads(run_cli("trim", "--vehicle", VTOL, "--mode", "airplane", "--airspeed", airspeed,
+                              f"--position={position}").stdout)
+
+
+@pytest.fixture(scope="module")
+def seven(tmp_path_factory):
+    """A seven-input run of tt1-vtol: its 16 m/s airplane trim flown for 0.5 s in a wind, so that the
+    air data differ from the body velocity."""
+    trim = airplane_trim(16, "0,0,-50")
+    assert trim["input_names"][5:] == ["eta_l", "eta_r"]
+    d = tmp_path_factory.mktemp("seven")
+    run_cli("simulate", "--vehicle", VTOL, "--state=" + ",".join(map(repr, trim["state"])),
+            "--input=" + ",".join(map(repr, trim["input"])), "--wind=" + ",".join(map(repr, WIND)),
+            "--duration", 0.5, "-o", d, "-q")
+    return d, trim
+
+
+def test_seven_input_figures(seven):
+    d, _ = seven
+    p = run_cli("plot", d)
+    assert f"wrote {2 * len(SEVEN)} figures" in p.stdout, p.stdout
+    assert sorted(f.name for f in (d / "plots").iterdir()) == sorted(f"{n}.{e}" for n in SEVEN for e in ("png", "svg"))
+    for name in SEVEN:
+        assert_png(d / "plots" / f"{name}.png")
+    svg = (d / "plots" / "elevons.svg").read_text()
+    for text in ("elevons, trailing edge down +", "η left [deg]", "η right [deg]", "commanded",
+                 "elevator η_e = (η_l + η_r)/2", "aileron η_a = (η_l − η_r)/2"):
+        assert text in svg, text
+    svg = (d / "plots" / "air_data.svg").read_text()
+    for text in ("air data", "airspeed V_a [m/s]", "angle of attack α [deg]", "sideslip β [deg]"):
+        assert text in svg, text
+    assert ">wing<" in (d / "plots" / "moments.svg").read_text()  # the wing is one of the components
+
+
+def euler_air_data(cols, wind):
+    """V_a, α, β from the Euler angles φ θ ψ (not the quaternion the script uses): v_a = V − R_NBᵀ w."""
+    out = []
+    for k in range(len(cols["t"])):
+        f, t, s = cols["phi"][k], cols["theta"][k], cols["psi"][k]
+        Rx = np.array([[1, 0, 0], [0, math.cos(f), -math.sin(f)], [0, math.sin(f), math.cos(f)]])
+        Ry = np.array([[math.cos(t), 0, math.sin(t)], [0, 1, 0], [-math.sin(t), 0, math.cos(t)]])
+        Rz = np.array([[math.cos(s), -math.sin(s), 0], [math.sin(s), math.cos(s), 0], [0, 0, 1]])
+        ua, va, wa = np.array([cols["u"][k], cols["v"][k], cols["w"][k]]) - (Rz @ Ry @ Rx).T @ np.array(wind)
+        out.append((math.sqrt(ua * ua + va * va + wa * wa), math.atan2(wa, ua), math.atan2(va, math.hypot(ua, wa))))
+    return np.array(out).T
+
+
+def test_air_data(seven):
+    d, trim = seven
+    m = plot_module()
+    cols = m.read_csv(str(d / "trajectory.csv"))
+    assert np.allclose(np.column_stack([cols[f"wind_{a}_N"] for a in "xyz"]), WIND)
+    V_a, alpha, beta = m.air_data(cols)
+    ref = euler_air_data(cols, WIND)
+    for got, want in zip((V_a, alpha, beta), ref):
+        assert np.allclose(got, want, rtol=1e-9, atol=1e-12)
+    # The wind matters: the airspeed is not the ground speed, and there is sideslip.
+    assert abs(V_a[0] - 16) > 1 and abs(beta[0]) > 0.05
+    # In still air the trim's own air data: V_a = 16 m/s and α as `tiltrotor trim` reports it.
+    still = dict(cols, wind_x_N=0 * cols["t"], wind_y_N=0 * cols["t"], wind_z_N=0 * cols["t"])
+    V0, a0, b0 = m.air_data(still)
+    assert V0[0] == pytest.approx(trim["airspeed_m_s"], rel=1e-9)
+    assert math.degrees(a0[0]) == pytest.approx(trim["alpha_deg"], abs=1e-9) and abs(b0[0]) < 1e-12
+    # Undefined angles are gaps, not numbers: α at V_xz = 0 (pure crosswind), β and α at V_a = 0.
+    zero = {k: v[:1] for k, v in cols.items()}
+    zero.update(u=np.zeros(1), w=np.zeros(1), v=np.full(1, 5.0), qw=np.ones(1), qx=np.zeros(1), qy=np.zeros(1),
+                qz=np.zeros(1), wind_x_N=np.zeros(1), wind_y_N=np.zeros(1), wind_z_N=np.zeros(1))
+    V1, a1, b1 = m.air_data(zero)
+    assert V1[0] == 5 and np.isnan(a1[0]) and b1[0] == pytest.approx(math.pi / 2)
+    zero.update(v=np.zeros(1))
+    V2, a2, b2 = m.air_data(zero)
+    assert V2[0] == 0 and np.isnan(a2[0]) and np.isnan(b2[0])
+
+
+def test_winged_run_without_wind_columns(seven, tmp_path):
+    d, _ = seven
+    lines = (d / "trajectory.csv").read_text().splitlines()
+    names = lines[0].split(",")
+    keep = [i for i, n in enumerate(names) if not n.startswith("wind_")]
+    (tmp_path / "trajectory.csv").write_text(
+        "\n".join(",".join(line.split(",")[i] for i in keep) for line in lines[:5]) + "\n")
+    p = run_cli("plot", tmp_path, check=False)
+    assert p.returncode == 2 and "missing column(s) wind_x_N, wind_y_N, wind_z_N" in p.stderr, p.stderr
+    assert not (tmp_path / "plots").exists()

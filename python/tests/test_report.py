@@ -4,6 +4,7 @@
 # build/web/node_modules, web/test/check_report.mjs): no errors, every plot drawn, a non-blank WebGL
 # scene, and a replay that advances.
 import json
+import math
 import os
 import re
 import subprocess
@@ -219,3 +220,131 @@ def test_page_in_headless_chromium(run, tmp_path):
     assert max(ImageStat.Stat(img).stddev) > 5
     page = Image.open(tmp_path / "page.png")
     assert page.height > 1500  # header, summary, replay and nine plots
+
+
+# --- A seven-input, winged run (VTOL_SPEC): elevons, air data and the wing in the 3D replay ------------
+VTOL = SOURCE_DIR / "configs" / "vehicles" / "tt1-vtol.yaml"
+VTOL_DURATION_S = 4  # (longer than the replay plays in check_report.mjs before it pauses and scrubs)
+DOUBLET_DEG = 6  # aileron doublet on top of the trim: η_l = trim ± 6°, η_r = trim ∓ 6°
+PLOTS_VTOL = PLOTS + 2  # and the elevons and the air data
+VTOL_WIND = (-3.0, 2.0, 0.5)  # NED [m/s]: the air data are not the body velocity
+
+
+@pytest.fixture(scope="module")
+def vtol(tmp_path_factory):
+    """tt1-vtol from its 16 m/s airplane trim (from `tiltrotor trim`) into a wind, with an aileron doublet, 4 s; the report
+    with the vehicle's geometry (--vehicle, which records the wing) and the one from summary.json alone."""
+    root = tmp_path_factory.mktemp("vtol")
+    trim = json.loads(run_cli("trim", "--vehicle", VTOL, "--mode", "airplane", "--airspeed", 16,
+                              "--position=0,0,-50").stdout)
+    u = dict(zip(trim["input_names"], trim["input"]))
+    x = dict(zip(["x", "y", "z", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r"], trim["state"]))
+    def elevon(name, sign):  # the trim (in degrees, the channel's unit) plus the doublet, at its peak mid-run
+        a, m = sign * DOUBLET_DEG, VTOL_DURATION_S / 2
+        times = ", ".join(f"{m + dt:g}" for dt in (-0.5, -0.45, 0.1, 0.2, 0.6, 0.65))
+        table = f"{{type: table, t_s: [{times}], value: [0, {a}, {a}, {-a}, {-a}, 0]}}"
+        return f"[{math.degrees(u[name])!r}, {table}]"
+
+    scenario = root / "doublet.yaml"
+    scenario.write_text(f"""name: vtol-aileron-doublet
+vehicle: {VTOL}
+duration_s: {VTOL_DURATION_S}
+initial_state: {{{', '.join(f'{k}: {v!r}' for k, v in x.items())}}}
+initial_actuators: commanded
+wind: {{constant_m_s: [{", ".join(map(repr, VTOL_WIND))}]}}
+inputs:
+  omega_l: {u['omega_l']!r}
+  omega_r: {u['omega_r']!r}
+  omega_b: {u['omega_b']!r}
+  delta_l: {u['delta_l']!r}
+  delta_r: {u['delta_r']!r}
+  eta_l_deg: {elevon("eta_l", 1)}
+  eta_r_deg: {elevon("eta_r", -1)}
+output: {{rate_hz: 100}}
+""")
+    d = root / "run"
+    run_cli("simulate", scenario, "-o", d, "-q")
+    p = run_cli("report", d, "--vehicle", VTOL, "-q", check=False)
+    if p.returncode != 0 and "built without the report" in p.stderr:
+        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    assert p.returncode == 0, p.stderr
+    run_cli("report", d, "-o", root / "plain.html", "-q")
+    return d, root / "plain.html"
+
+
+def test_seven_input_report_data(vtol):
+    import yaml
+
+    d, plain = vtol
+    data = run_data((d / "report.html").read_text(encoding="utf-8"))
+    cols, csv = data["columns"], csv_columns(d / "trajectory.csv")
+    for name in ("eta_l", "eta_r", "cmd_eta_l", "cmd_eta_r", "wing_Mx_B", "wind_x_N", "wind_y_N", "wind_z_N"):
+        assert name in cols, name
+    for a, b in zip(cols["eta_l"], csv["eta_l"]):
+        assert abs(a - b) <= 5e-6 * abs(b) + 1e-12
+    assert max(csv["cmd_eta_l"]) - min(csv["cmd_eta_l"]) == pytest.approx(math.radians(2 * DOUBLET_DEG), rel=1e-9)
+    # --vehicle: the wing and elevons of the vehicle file, for the 3D model.
+    v = yaml.safe_load(VTOL.read_text())
+    g = data["geometry"]
+    assert g["wing"]["span_m"] == v["wing"]["span_m"] and g["wing"]["area_m2"] == v["wing"]["area_m2"]
+    assert g["wing"]["chord_m"] == pytest.approx(v["wing"]["area_m2"] / v["wing"]["span_m"], rel=1e-15)
+    assert g["elevons"]["max_deg"] == pytest.approx(v["elevons"]["max_deg"], rel=1e-12)
+    # Without --vehicle the page has what summary.json records (the wing once `simulate` writes it).
+    summary = json.loads((d / "summary.json").read_text())
+    g = run_data(plain.read_text(encoding="utf-8"))["geometry"]
+    assert g["source"] == "summary.json" and ("wing" in g) == ("wing" in summary["geometry"])
+
+
+def test_five_input_report_keeps_its_columns(run):
+    # No wing: the wind stays out of the page and no elevon or air-data column appears.
+    cols = run_data((run / "report.html").read_text(encoding="utf-8"))["columns"]
+    assert not [n for n in cols if n.startswith(("wind_", "eta_", "cmd_eta_", "air_"))]
+
+
+def test_seven_input_page_in_chromium(vtol, tmp_path):
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
+    node_modules = WEB_BUILD / "node_modules"
+    d, _ = vtol
+    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "NODE_PATH": str(node_modules), "CHROMIUM": CHROMIUM, "HOVER": "air_data@0.6"})
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["pageErrors"] == [] and r["consoleErrors"] == [] and r["externalRequests"] == [], r
+    first = r["first"]
+    assert first["status"] == "ok" and first["errors"] == "0", first
+    assert int(first["plots"]) == PLOTS_VTOL and first["plotsInDom"] == PLOTS_VTOL
+    plots = {x["id"]: x["labels"] for x in r["plotList"]}
+    assert plots["elevons"] == ["t [s]", "η left", "cmd left", "η right", "cmd right"]
+    assert plots["air_data"] == ["t [s]", "V_a [m/s]", "α [deg]", "β [deg]"]
+    assert "wing" in plots["moment_x"]
+    # The wing is drawn, and its elevons show the run's deflection: after the scrub to the middle of the
+    # run (t = 2 s, a logged sample, in the doublet) the hinges' angles are η_l, η_r there.
+    assert first["wing"] == "drawn" and "Wing of span 0.76 m" in r["replayNote"], r["replayNote"]
+    scrub = r["afterScrub"]
+    assert float(scrub["replayTime"]) == pytest.approx(VTOL_DURATION_S / 2, abs=1e-3)
+    csv = csv_columns(d / "trajectory.csv")
+    k = csv["t"].index(min(csv["t"], key=lambda t: abs(t - VTOL_DURATION_S / 2)))
+    shown = [float(a) for a in scrub["elevonsDeg"].split(",")]
+    assert shown == pytest.approx([math.degrees(csv["eta_l"][k]), math.degrees(csv["eta_r"][k])], abs=2e-4)
+    assert abs(shown[0] - shown[1]) > DOUBLET_DEG  # mid-doublet: the two elevons deflect apart
+    # Drawn with the model's sign: trailing edge down (body +z) for η > 0, up for η < 0.
+    drop = [float(z) for z in scrub["elevonsTeDrop"].split(",")]
+    assert [math.copysign(1, z) for z in drop] == [math.copysign(1, a) for a in shown], (drop, shown)
+    assert first["webgl"] == "rendered" and int(first["webglColors"]) >= 20
+    # The air data the page computes (from u v w, φ θ ψ and the wind) are those of VTOL_SPEC §2, here
+    # recomputed from the CSV's quaternion at the hovered sample (the legend shows 4 significant digits).
+    t, V_a, alpha, beta = (float(v) for v in r["hover"]["air_data"])
+    k = min(range(len(csv["t"])), key=lambda i: abs(csv["t"][i] - t))
+    assert abs(csv["t"][k] - t) < 1e-3 and 1.5 < t < 3.5, t  # a sample during the doublet's response
+    qw, qx, qy, qz = (csv[n][k] for n in ("qw", "qx", "qy", "qz"))
+    R = [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qw * qz), 2 * (qx * qz + qw * qy)],
+         [2 * (qx * qy + qw * qz), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qw * qx)],
+         [2 * (qx * qz - qw * qy), 2 * (qy * qz + qw * qx), 1 - 2 * (qx * qx + qy * qy)]]
+    wind = [csv[f"wind_{a}_N"][k] for a in "xyz"]
+    assert wind == list(VTOL_WIND)
+    ua, va, wa = (csv[n][k] - sum(R[j][i] * wind[j] for j in range(3)) for i, n in enumerate("uvw"))
+    assert V_a == pytest.approx(math.sqrt(ua * ua + va * va + wa * wa), rel=1e-3)
+    assert alpha == pytest.approx(math.degrees(math.atan2(wa, ua)), rel=1e-3)
+    assert beta == pytest.approx(math.degrees(math.atan2(va, math.hypot(ua, wa))), rel=2e-3, abs=1e-3)

@@ -85,7 +85,7 @@ DiscreteStateSpace Tustin(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, co
 }
 
 Vector12<double> ExponentialEulerStep(const Model<AutoDiff16>& model, const Vector12<double>& x,
-                                      const Vector5<double>& u, double T, const Eigen::Vector3d& wind_N) {
+                                      const InputVector<double>& u, double T, const Eigen::Vector3d& wind_N) {
   const Linearization lin = Linearize(model, x, u, wind_N);
   Eigen::Matrix<double, 13, 13> M = Eigen::Matrix<double, 13, 13>::Zero();
   M.topLeftCorner<12, 12>() = lin.A * T;

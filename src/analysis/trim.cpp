@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
@@ -25,38 +26,51 @@ constexpr double kPitchSearch = 60 / kRadToDeg, kPitchStep = 1 / kRadToDeg, kPit
 /// fixes are taken to leave a free direction.
 constexpr double kRankTolerance = 1e-9;
 
-/// Trim variables z = [φ, θ, ω_l, ω_r, ω_b, δ_l, δ_r]; the indices of z.
-constexpr int kNumTrimVariables = 7, kZPhi = 0, kZTheta = 1, kZInput = 2;
+/// Trim variables z = [φ, θ, u (m channels)]; the indices of z.
+constexpr int kZPhi = 0, kZTheta = 1, kZInput = 2, kMaxTrimVariables = 2 + kMaxInputs;
 /// The dynamic rows of the 12-state derivative that the solver drives to zero: V̇ and Ω̇.
 constexpr std::array<int, 6> kDynamicRows{3, 4, 5, 9, 10, 11};
 /// Units of the 12 rows of ẋ, for messages.
 constexpr std::array<const char*, 12> kRowUnits{"m/s", "m/s", "m/s", "m/s^2", "m/s^2", "m/s^2",
                                                 "rad/s", "rad/s", "rad/s", "rad/s^2", "rad/s^2", "rad/s^2"};
 
-using TrimVector = std::array<double, kNumTrimVariables>;
+using TrimVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTrimVariables, 1>;
 
-/// Every violated actuator limit of u, joined by "; " (empty if u is within all limits).
-std::string LimitViolations(const VehicleParams& veh, const Vector5<double>& u) {
-  const std::array<ActuatorMargin, 5> m = ActuatorMargins(veh, u);
+/// ISA density at the trim's position (what the propeller law sees; a static rotor ignores it).
+double TrimDensity(const Model<double>& model, const Eigen::Vector3d& p_NB_N) {
+  const EnvironmentParams& env = model.environment();
+  return IsaAtmosphere<double>(env.constant_atmosphere ? env.origin_altitude : env.origin_altitude - p_NB_N.z()).density;
+}
+
+/// Every violated actuator limit of u, joined by "; " (empty if u is within all limits). Rotor limits
+/// are stated with the thrust at the trim's inflow (`loads`).
+std::string LimitViolations(const Model<double>& model, const InputVector<double>& u,
+                            const std::array<RotorLoads<double>, 3>& loads, double rho) {
+  const ActuatorLayout& layout = model.layout();
+  const std::vector<ActuatorMargin> m = ActuatorMargins(layout, u);
   std::vector<std::string> out;
-  for (int i = 0; i < 3; ++i) {
-    const RotorParams& r = veh.rotors[i];
-    const auto thrust = [&r](double w) { return r.k_T * w * w; };
-    if (m[i].to_max < 0)
-      out.push_back(fmt::format("{} rotor: thrust needed {:.4g} N exceeds the rotor limit {:.4g} N "
-                                "(omega {:.1f} > omega_max {:.1f} rad/s)",
-                                kRotorNames[i], thrust(u[i]), thrust(r.omega_max), u[i], r.omega_max));
-    if (m[i].to_min < 0)
-      out.push_back(fmt::format("{} rotor: omega {:.1f} rad/s is below omega_min {:.1f} rad/s (thrust needed "
-                                "{:.4g} N, the minimum is {:.4g} N)",
-                                kRotorNames[i], u[i], r.omega_min, u[i] < 0 ? 0.0 : thrust(u[i]),
-                                thrust(r.omega_min)));
+  for (int i = 0; i < layout.size(); ++i) {
+    const ActuatorChannel& c = layout[i];
+    if (m[i].to_min >= 0 && m[i].to_max >= 0) continue;
+    if (c.kind == ActuatorKind::kRotorSpeed) {
+      const RotorModel& r = model.rotor(c.target);
+      const auto thrust = [&r, rho](double w) { return r.Thrust(w, 0.0, rho); };
+      const double T = loads[static_cast<std::size_t>(c.target)].thrust;
+      if (m[i].to_max < 0)
+        out.push_back(fmt::format("{} rotor: thrust needed {:.4g} N exceeds the rotor limit {:.4g} N "
+                                  "(omega {:.1f} > omega_max {:.1f} rad/s)",
+                                  kRotorNames[c.target], T, thrust(c.max), u[i], c.max));
+      else
+        out.push_back(fmt::format("{} rotor: omega {:.1f} rad/s is below omega_min {:.1f} rad/s (thrust needed "
+                                  "{:.4g} N, the minimum is {:.4g} N)",
+                                  kRotorNames[c.target], u[i], c.min, u[i] < 0 ? 0.0 : T, thrust(c.min)));
+    } else {
+      const char* what = c.kind == ActuatorKind::kTilt ? "tilt" : "elevon";
+      const char* side = c.kind == ActuatorKind::kTilt ? kRotorNames[c.target] : (c.target == kElevonLeft ? "left" : "right");
+      out.push_back(fmt::format("{} {} {:.4g} deg is outside the servo range [{:.4g}, {:.4g}] deg", side, what,
+                                u[i] * kRadToDeg, c.min * kRadToDeg, c.max * kRadToDeg));
+    }
   }
-  for (int j = 0; j < 2; ++j)
-    if (m[3 + j].to_min < 0 || m[3 + j].to_max < 0)
-      out.push_back(fmt::format("{} tilt {:.4g} deg is outside the servo range [{:.4g}, {:.4g}] deg", kRotorNames[j],
-                                u[3 + j] * kRadToDeg, veh.tilt.delta_min * kRadToDeg,
-                                veh.tilt.delta_max * kRadToDeg));
   std::string s;
   for (const std::string& o : out) s += (s.empty() ? "" : "; ") + o;
   return s;
@@ -66,11 +80,11 @@ std::string LimitViolations(const VehicleParams& veh, const Vector5<double>& u) 
 /// between the tail rotor and the front tilt axes along x_B (MODEL_SPEC §5: a > 0, c > 0).
 void RequireTrimmable(const Model<double>& model) {
   const VehicleParams& veh = model.vehicle();
-  if (!veh.components.rotor_thrust) throw TrimError("the rotor_thrust component is disabled: no hover trim exists");
+  if (!veh.components.On("rotor_thrust")) throw TrimError("the rotor_thrust component is disabled: no hover trim exists");
   for (int i = 0; i < 3; ++i)
-    if (!(veh.rotors[i].k_T > 0))
+    if (!(model.rotor(i).StaticThrustCoefficient(1.0) > 0))
       throw TrimError(fmt::format("rotor {} has k_T = 0: no hover trim exists", kRotorNames[i]));
-  if (!veh.components.gravity || model.environment().gravity == 0) return;
+  if (!veh.components.On("gravity") || model.environment().gravity == 0) return;
   const double x_b = veh.rotors[kBack].position_B.x();
   if (x_b >= 0)
     throw TrimError(fmt::format("CoM behind the tail rotor (tail rotor at x_B = {:+.4g} m, it must be behind the "
@@ -85,7 +99,7 @@ void RequireTrimmable(const Model<double>& model) {
   }
 }
 
-void ValidateSpec(const TrimSpec& s) {
+void ValidateSpec(const TrimSpec& s, const ActuatorLayout& layout) {
   const auto finite = [](const char* name, double v) {
     if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("trim spec: {} = {} is not finite", name, v));
   };
@@ -105,7 +119,7 @@ void ValidateSpec(const TrimSpec& s) {
   if (!(s.tolerance > 0)) throw std::invalid_argument(fmt::format("trim spec: tolerance = {} must be > 0", s.tolerance));
   if (s.max_evaluations <= 0)
     throw std::invalid_argument(fmt::format("trim spec: max_evaluations = {} must be > 0", s.max_evaluations));
-  const auto& names = TrimVariableNames();
+  const std::vector<std::string> names = TrimVariableNames(layout);
   for (const auto& [name, value] : s.fixed) {
     if (std::find(names.begin(), names.end(), name) == names.end())
       throw std::invalid_argument(
@@ -124,6 +138,19 @@ struct Attempt {
   std::string failure;  ///< empty: converged, unique and within the actuator limits
 };
 
+/// The virtual input [X_l, Z_l, X_r, Z_r, T_b] of the rotor thrusts `loads` at the tilts of u.
+VirtualVector VirtualFromLoads(const Model<double>& model, const InputVector<double>& u,
+                               const std::array<RotorLoads<double>, 3>& loads) {
+  VirtualVector v = VirtualVector::Zero();
+  for (int j = 0; j < 2; ++j) {
+    const double T = loads[static_cast<std::size_t>(j)].thrust, delta = u[model.layout().tilt(j)];
+    v[2 * j] = T * std::sin(delta);
+    v[2 * j + 1] = T * std::cos(delta);
+  }
+  v[4] = loads[kBack].thrust;
+  return v;
+}
+
 /// The trim equations for one flight condition and one set of fixed variables.
 class TrimProblem {
  public:
@@ -134,16 +161,22 @@ class TrimProblem {
     x_dot_.setZero();
     x_dot_.head<3>() = v_NB_N_;
     x_dot_[8] = spec.turn_rate;
-    const auto& names = TrimVariableNames();
-    for (int k = 0; k < kNumTrimVariables; ++k) {
-      const auto it = fixed.find(names[k]);
+    const ActuatorLayout& layout = model.layout();
+    n_ = kZInput + layout.size();
+    rho_ = TrimDensity(model, spec.p_NB_N);
+    const std::vector<std::string> names = TrimVariableNames(layout);
+    for (int k = 0; k < n_; ++k) {
+      const auto it = fixed.find(names[static_cast<std::size_t>(k)]);
       is_fixed_[k] = it != fixed.end();
       if (is_fixed_[k]) fixed_value_[k] = it->second;
       else free_.push_back(k);
       // ω in units of ω_max so that every scaled unknown is O(1) (angles stay in rad).
-      scale_[k] = k >= kZInput && k < kZInput + 3 ? model.vehicle().rotors[k - kZInput].omega_max : 1.0;
+      const bool speed = k >= kZInput && layout[k - kZInput].kind == ActuatorKind::kRotorSpeed;
+      scale_[k] = speed ? layout[k - kZInput].max : 1.0;
     }
   }
+
+  int num_variables() const { return n_; }
 
   int num_free() const { return static_cast<int>(free_.size()); }
 
@@ -169,8 +202,9 @@ class TrimProblem {
 
   /// f(x(z), u(z)) − ẋ* with the double model.
   Vector12<double> Residual(const TrimVector& z) const {
-    const Vector5<double> u = Input(z);
-    return model_.EulerDerivative(State(z[kZPhi], z[kZTheta]), u, Vector5<double>::Zero(), spec_.wind_N) - x_dot_;
+    const InputVector<double> u = Input(z);
+    return model_.EulerDerivative(State(z[kZPhi], z[kZTheta]), u, InputVector<double>::Zero(u.size()), spec_.wind_N) -
+           x_dot_;
   }
 
   /// Scaled free unknowns y ↔ trim variables z (fixed entries from the fixes).
@@ -180,8 +214,8 @@ class TrimProblem {
     return y;
   }
   TrimVector Full(const Eigen::VectorXd& y) const {
-    TrimVector z{};
-    for (int k = 0; k < kNumTrimVariables; ++k) z[k] = is_fixed_[k] ? fixed_value_[k] : 0.0;
+    TrimVector z(n_);
+    for (int k = 0; k < n_; ++k) z[k] = is_fixed_[k] ? fixed_value_[k] : 0.0;
     for (int i = 0; i < num_free(); ++i) z[Index(i)] = y[i] * scale_[Index(i)];
     return z;
   }
@@ -196,12 +230,13 @@ class TrimProblem {
   void Jacobian(const Eigen::VectorXd& y, Eigen::MatrixXd* J) const {
     using D = AutoDiff16::DerType;
     const TrimVector z = Full(y);
-    std::array<AutoDiff16, kNumTrimVariables> za;
-    for (int k = 0; k < kNumTrimVariables; ++k) za[k] = AutoDiff16(z[k], D::Zero());
+    std::array<AutoDiff16, kMaxTrimVariables> za;
+    for (int k = 0; k < n_; ++k) za[k] = AutoDiff16(z[k], D::Zero());
     for (int i = 0; i < num_free(); ++i) za[Index(i)].derivatives()[i] = scale_[Index(i)];
-    Vector5<AutoDiff16> u;
-    for (int j = 0; j < 5; ++j) u[j] = za[kZInput + j];
-    const Vector5<AutoDiff16> ud = Vector5<AutoDiff16>::Constant(AutoDiff16(0.0, D::Zero()));
+    const int m = n_ - kZInput;
+    InputVector<AutoDiff16> u(m);
+    for (int j = 0; j < m; ++j) u[j] = za[kZInput + j];
+    const InputVector<AutoDiff16> ud = InputVector<AutoDiff16>::Constant(m, AutoDiff16(0.0, D::Zero()));
     const Vector12<AutoDiff16> f =
         ad_.EulerDerivative(State(za[kZPhi], za[kZTheta]), u, ud, spec_.wind_N.cast<AutoDiff16>());
     for (int k = 0; k < 6; ++k) J->row(k) = f[kDynamicRows[k]].derivatives().head(num_free()).transpose();
@@ -213,20 +248,33 @@ class TrimProblem {
   /// returns the tail thrust that balance needs (negative: reverse thrust).
   TrimVector Guess(double phi, double theta, double* tail_thrust) const {
     const VehicleParams& veh = model_.vehicle();
-    TrimVector z{};
+    TrimVector z = TrimVector::Zero(n_);
     z[kZPhi] = phi;
     z[kZTheta] = theta;
     for (int k = 0; k < 2; ++k)
       if (is_fixed_[k]) z[k] = fixed_value_[k];
-    const Vector12<double> f0 = model_.EulerDerivative(State(z[kZPhi], z[kZTheta]), Vector5<double>::Zero(),
-                                                       Vector5<double>::Zero(), spec_.wind_N);
+    const InputVector<double> stopped = model_.layout().Zero();
+    const Vector12<double> f0 = model_.EulerDerivative(State(z[kZPhi], z[kZTheta]), stopped, stopped, spec_.wind_N);
     const Eigen::Vector3d M = -(veh.inertia * f0.segment<3>(StateIndex::kRate));
-    Vector5<double> W;
+    VirtualVector W;
     W << -veh.mass * f0[3], -veh.mass * f0[5], M;
-    const Vector5<double> v = VirtualInputMatrix(veh).fullPivLu().solve(W);
+    const VirtualVector v = VirtualInputMatrix(veh).fullPivLu().solve(W);
     *tail_thrust = v[4];
-    const Vector5<double> u = InputsFromVirtual(veh, v);
-    for (int j = 0; j < 5; ++j) z[kZInput + j] = is_fixed_[kZInput + j] ? fixed_value_[kZInput + j] : u[j];
+    const InputVector<double> u = InputsFromVirtual(veh, model_.layout(), v, rho_);
+    for (int j = 0; j < u.size(); ++j) z[kZInput + j] = is_fixed_[kZInput + j] ? fixed_value_[kZInput + j] : u[j];
+    return z;
+  }
+
+  /// The trim variables of a guess (fixed variables at their values).
+  TrimVector FromGuess(const TrimGuess& g) const {
+    if (g.u.size() != n_ - kZInput)
+      throw std::invalid_argument(fmt::format("trim spec: the guess has {} inputs, the vehicle {}", g.u.size(), n_ - kZInput));
+    TrimVector z(n_);
+    z[kZPhi] = g.phi;
+    z[kZTheta] = g.theta;
+    z.tail(n_ - kZInput) = g.u;
+    for (int k = 0; k < n_; ++k)
+      if (is_fixed_[k]) z[k] = fixed_value_[k];
     return z;
   }
 
@@ -261,8 +309,10 @@ class TrimProblem {
       a.failure = fmt::format(
           "no trim found{}: after {} iterations the largest residual left is {}_dot = {:.3g} {} (tolerance {:.3g})",
           FixesText(), a.iterations, StateNames()[worst], a.r[worst], kRowUnits[worst], spec_.tolerance);
-      if (num_free() < 6) a.failure += fmt::format("; {} fixes for the one free direction over-determine the trim",
-                                                   kNumTrimVariables - num_free());
+      if (num_free() < 6)
+        a.failure += fmt::format("; {} fixes for the {} over-determine the trim", n_ - num_free(),
+                                 n_ - 6 == 1 ? std::string("one free direction")
+                                             : fmt::format("{} free directions", n_ - 6));
       return a;
     }
     if (num_free() > 0) {
@@ -275,7 +325,11 @@ class TrimProblem {
                                 "has rank {} for {} unknowns); fix theta or a tilt angle",
                                 FixesText(), qr.rank(), num_free());
     }
-    if (a.failure.empty()) a.failure = LimitViolations(model_.vehicle(), Input(a.z));
+    if (a.failure.empty() && spec_.enforce_limits) {
+      const InputVector<double> u = Input(a.z);
+      const Vector12<double> x = State(a.z[kZPhi], a.z[kZTheta]);
+      a.failure = LimitViolations(model_, u, model_.RotorLoadsAt(x, u, spec_.wind_N), rho_);
+    }
     return a;
   }
 
@@ -283,16 +337,11 @@ class TrimProblem {
     TrimResult t;
     t.x = State(a.z[kZPhi], a.z[kZTheta]);
     t.u = Input(a.z);
-    const VehicleParams& veh = model_.vehicle();
-    for (int j = 0; j < 2; ++j) {
-      const double T = veh.rotors[j].k_T * t.u[j] * t.u[j];
-      t.v[2 * j] = T * std::sin(t.u[3 + j]);
-      t.v[2 * j + 1] = T * std::cos(t.u[3 + j]);
-    }
-    t.v[4] = veh.rotors[kBack].k_T * t.u[2] * t.u[2];
+    t.v = VirtualFromLoads(model_, t.u, model_.RotorLoadsAt(t.x, t.u, spec_.wind_N));
     t.x_dot = x_dot_;
     t.residual = a.residual;
-    t.margins = ActuatorMargins(veh, t.u);
+    t.margins = ActuatorMargins(model_.layout(), t.u);
+    t.input_names = model_.layout().names();
     t.fixed = fixed_;
     t.objective = std::move(objective);
     t.iterations = a.iterations;
@@ -308,9 +357,7 @@ class TrimProblem {
  private:
   /// Trim-variable index of free unknown i.
   int Index(int i) const { return free_[static_cast<std::size_t>(i)]; }
-  static Vector5<double> Input(const TrimVector& z) {
-    return Eigen::Map<const Vector5<double>>(z.data() + kZInput);
-  }
+  InputVector<double> Input(const TrimVector& z) const { return z.tail(n_ - kZInput); }
 
   const Model<double>& model_;
   const Model<AutoDiff16>& ad_;
@@ -318,8 +365,10 @@ class TrimProblem {
   std::map<std::string, double> fixed_;
   Eigen::Vector3d v_NB_N_;
   Vector12<double> x_dot_;
-  std::array<bool, kNumTrimVariables> is_fixed_{};
-  std::array<double, kNumTrimVariables> fixed_value_{}, scale_{};
+  int n_ = 0;         ///< number of trim variables, 2 + m
+  double rho_ = 0;    ///< ISA density at the trim position [kg/m³]
+  std::array<bool, kMaxTrimVariables> is_fixed_{};
+  std::array<double, kMaxTrimVariables> fixed_value_{}, scale_{};
   std::vector<int> free_;
 };
 
@@ -332,7 +381,7 @@ double TurnBank(const Model<double>& model, const TrimSpec& spec) {
 /// Solve with the user's fixes (no search).
 Attempt SolveFixed(const TrimProblem& p, const Model<double>& model, const TrimSpec& spec, double theta0) {
   double tail = 0;
-  const TrimVector z0 = p.Guess(TurnBank(model, spec), theta0, &tail);
+  const TrimVector z0 = spec.guess ? p.FromGuess(*spec.guess) : p.Guess(TurnBank(model, spec), theta0, &tail);
   Attempt a = p.Solve(z0);
   if (!a.failure.empty() && tail < 0)
     a.failure = fmt::format("the flight condition needs tail thrust {:.4g} N < 0 (reverse thrust) at the start "
@@ -344,36 +393,37 @@ Attempt SolveFixed(const TrimProblem& p, const Model<double>& model, const TrimS
 
 Matrix5d VirtualInputMatrix(const VehicleParams& v) {
   Matrix5d B = Matrix5d::Zero();  // rows Fx, Fz, Mx, My, Mz
-  const bool react = v.components.rotor_reaction;
+  const bool react = v.components.On("rotor_reaction");
   for (int j = 0; j < 2; ++j) {
     const RotorParams& r = v.rotors[j];
-    const double sk = react ? r.sigma * r.k_Q / r.k_T : 0.0;
+    const double sk = react ? r.sigma * RotorModel(r).TorqueToThrust() : 0.0;
     const Eigen::Vector3d& p = r.position_B;
     B.col(2 * j) << 1, 0, -sk, p.z(), -p.y();        // X_j
     B.col(2 * j + 1) << 0, -1, -p.y(), p.x(), sk;    // Z_j
   }
   const RotorParams& b = v.rotors[kBack];
-  B.col(4) << 0, -1, -b.position_B.y(), b.position_B.x(), react ? b.sigma * b.k_Q / b.k_T : 0.0;
+  B.col(4) << 0, -1, -b.position_B.y(), b.position_B.x(), react ? b.sigma * RotorModel(b).TorqueToThrust() : 0.0;
   return B;
 }
 
-Vector5<double> InputsFromVirtual(const VehicleParams& vehicle, const Vector5<double>& v) {
-  Vector5<double> u;
+InputVector<double> InputsFromVirtual(const VehicleParams& vehicle, const ActuatorLayout& layout,
+                                      const VirtualVector& v, double rho) {
+  InputVector<double> u = layout.Zero();
   for (int j = 0; j < 2; ++j) {
     const double T = std::hypot(v[2 * j], v[2 * j + 1]);
-    u[j] = std::sqrt(T / vehicle.rotors[j].k_T);
-    u[3 + j] = std::atan2(v[2 * j], v[2 * j + 1]);
+    u[layout.omega(j)] = RotorModel(vehicle.rotors[j]).SpeedForThrust(T, 0.0, rho);
+    u[layout.tilt(j)] = std::atan2(v[2 * j], v[2 * j + 1]);
   }
-  u[kBack] = std::sqrt(std::max(v[4], 0.0) / vehicle.rotors[kBack].k_T);
+  u[layout.omega(kBack)] = RotorModel(vehicle.rotors[kBack]).SpeedForThrust(std::max(v[4], 0.0), 0.0, rho);
   return u;
 }
 
 HoverTrim SolveHoverTrim(const Model<double>& model, double psi, const Eigen::Vector3d& p_N, double theta) {
   const VehicleParams& veh = model.vehicle();
   RequireTrimmable(model);
-  const double mg = veh.mass * (veh.components.gravity ? model.environment().gravity : 0.0);
+  const double mg = veh.mass * (veh.components.On("gravity") ? model.environment().gravity : 0.0);
   const Matrix5d B5 = VirtualInputMatrix(veh);
-  Vector5<double> w;
+  VirtualVector w;
   w << mg * std::sin(theta), -mg * std::cos(theta), 0, 0, 0;
   const Eigen::FullPivLU<Matrix5d> lu(B5);
   if (!lu.isInvertible()) throw TrimError("the virtual-input matrix B5 is singular for this rotor layout");
@@ -383,39 +433,39 @@ HoverTrim SolveHoverTrim(const Model<double>& model, double psi, const Eigen::Ve
   if (Tb < 0)
     throw TrimError(fmt::format("hover needs tail thrust {:.4g} N < 0: the CoM is not between the front-rotor "
                                 "station and the tail rotor, so no hover trim exists", Tb));
-  trim.u = InputsFromVirtual(veh, trim.v);
+  const double rho = TrimDensity(model, p_N);
+  trim.u = InputsFromVirtual(veh, model.layout(), trim.v, rho);
   for (int j = 0; j < 2; ++j)
     if (trim.v[2 * j + 1] <= 0)
       throw TrimError(fmt::format("hover needs a downward thrust component on the {} rotor: no hover trim exists",
                                   kRotorNames[j]));
-  if (const std::string violated = LimitViolations(veh, trim.u); !violated.empty()) throw TrimError(violated);
   trim.x.setZero();
   trim.x.segment<3>(StateIndex::kPos) = p_N;
   trim.x[7] = theta;
   trim.x[8] = psi;
-  const Vector12<double> f =
-      model.EulerDerivative(trim.x, trim.u, Vector5<double>::Zero(), Eigen::Vector3d::Zero());
+  const Eigen::Vector3d no_wind = Eigen::Vector3d::Zero();
+  if (const std::string violated = LimitViolations(model, trim.u, model.RotorLoadsAt(trim.x, trim.u, no_wind), rho);
+      !violated.empty())
+    throw TrimError(violated);
+  const Vector12<double> f = model.EulerDerivative(trim.x, trim.u, model.layout().Zero(), no_wind);
   trim.residual = f.lpNorm<Eigen::Infinity>();
   return trim;
 }
 
-const std::array<const char*, 7>& TrimVariableNames() {
-  static const std::array<const char*, 7> n{"phi", "theta", "omega_l", "omega_r", "omega_b", "delta_l", "delta_r"};
+std::vector<std::string> TrimVariableNames(const ActuatorLayout& layout) {
+  std::vector<std::string> n{"phi", "theta"};
+  n.insert(n.end(), layout.names().begin(), layout.names().end());
   return n;
 }
 
-std::array<ActuatorMargin, 5> ActuatorMargins(const VehicleParams& vehicle, const Vector5<double>& u) {
-  std::array<ActuatorMargin, 5> m;
-  for (int i = 0; i < 3; ++i) {
-    const RotorParams& r = vehicle.rotors[i];
-    m[i] = {u[i] - r.omega_min, r.omega_max - u[i]};
-  }
-  for (int j = 3; j < 5; ++j) m[j] = {u[j] - vehicle.tilt.delta_min, vehicle.tilt.delta_max - u[j]};
+std::vector<ActuatorMargin> ActuatorMargins(const ActuatorLayout& layout, const InputVector<double>& u) {
+  std::vector<ActuatorMargin> m;
+  for (int i = 0; i < layout.size(); ++i) m.push_back({u[i] - layout[i].min, layout[i].max - u[i]});
   return m;
 }
 
 TrimResult SolveTrim(const Model<double>& model, const TrimSpec& spec) {
-  ValidateSpec(spec);
+  ValidateSpec(spec, model.layout());
   RequireTrimmable(model);
   const Model<AutoDiff16> ad(model.vehicle(), model.environment());
   if (!spec.fixed.empty()) {
@@ -424,9 +474,15 @@ TrimResult SolveTrim(const Model<double>& model, const TrimSpec& spec) {
     if (!a.failure.empty()) throw TrimError(a.failure);
     return p.Result(a, "user fixes");
   }
-  // Default objective: level fuselage θ = 0 if feasible; else the feasible pitch nearest to 0.
+  // Default objective: level fuselage θ = 0 if feasible; else the feasible pitch nearest to 0. Control
+  // surfaces are held at 0 (the forward-flight trims of VTOL_SPEC §5 use them: SolveForwardTrim).
+  const auto fixes = [&model](double theta) {
+    std::map<std::string, double> f{{"theta", theta}};
+    for (int k = 0; k < model.layout().num_surfaces(); ++k) f[model.layout()[model.layout().surface(k)].name] = 0.0;
+    return f;
+  };
   const auto at_pitch = [&](double theta, const std::optional<TrimVector>& warm, int* iterations) {
-    const TrimProblem p(model, ad, spec, {{"theta", theta}});
+    const TrimProblem p(model, ad, spec, fixes(theta));
     Attempt a;
     if (warm) {
       TrimVector z = *warm;
@@ -442,7 +498,7 @@ TrimResult SolveTrim(const Model<double>& model, const TrimSpec& spec) {
   const Attempt level = at_pitch(0.0, std::nullopt, &iterations);
   const auto finish = [&](Attempt a, double theta, std::string objective) {
     a.iterations = iterations;
-    return TrimProblem(model, ad, spec, {{"theta", theta}}).Result(a, std::move(objective));
+    return TrimProblem(model, ad, spec, fixes(theta)).Result(a, std::move(objective));
   };
   if (level.failure.empty()) return finish(level, 0.0, "level fuselage (theta = 0)");
   // Last converged point (warm start) and last infeasible pitch, nose down / nose up.

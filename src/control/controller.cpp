@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/control/controller.hpp"
 
-#include "tiltrotor/model/actuators.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -16,9 +15,9 @@ void Controller::Reset(double t0, const Vector12<double>& x0, const ReferenceSam
   DoReset(t0, x0, r0);
 }
 
-Vector5<double> Controller::Update(double t, const Vector12<double>& x, const ReferenceSample& r) {
+InputVector<double> Controller::Update(double t, const Vector12<double>& x, const ReferenceSample& r) {
   ++stats_.updates;
-  const Vector5<double> u = DoUpdate(t, x, r);
+  const InputVector<double> u = DoUpdate(t, x, r);
   if (!u.allFinite())
     throw std::runtime_error(fmt::format("controller '{}' produced a non-finite command [{}] at t = {:.6g} s", name_,
                                          fmt::join(u, ", "), t));
@@ -30,8 +29,8 @@ void Controller::RecordSaturation(bool saturated, double amount) {
   stats_.max_saturation = std::max(stats_.max_saturation, amount);
 }
 
-Vector5<double> Controller::Saturate(const VehicleParams& vehicle, const Vector5<double>& u) {
-  const Vector5<double> s = SaturateCommand(vehicle, u);
+InputVector<double> Controller::Saturate(const ActuatorLayout& layout, const InputVector<double>& u) {
+  const InputVector<double> s = layout.Saturate(u);
   const double cut = (s - u).norm();
   RecordSaturation(cut > 0, u.norm() > 0 ? cut / u.norm() : 0.0);
   return s;
@@ -73,7 +72,7 @@ Vector12<double> ClosedLoop::Measure(const Vector12<double>& x) {
   return pipeline_[measured_ < n ? 0 : measured_ % n];
 }
 
-Vector5<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
+InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
   const Vector12<double> y = Measure(x);
   const ReferenceSample r = reference_.At(t);
   if (!started_) {

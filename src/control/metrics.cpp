@@ -14,10 +14,9 @@ namespace tiltrotor {
 namespace {
 
 /// The command normalised to [0, 1] per channel by the actuator ranges.
-Vector5<double> Normalised(const VehicleParams& v, const Vector5<double>& u) {
-  Vector5<double> n;
-  for (int i = 0; i < 3; ++i) n[i] = (u[i] - v.rotors[i].omega_min) / (v.rotors[i].omega_max - v.rotors[i].omega_min);
-  for (int j = 3; j < 5; ++j) n[j] = (u[j] - v.tilt.delta_min) / (v.tilt.delta_max - v.tilt.delta_min);
+InputVector<double> Normalised(const ActuatorLayout& layout, const InputVector<double>& u) {
+  InputVector<double> n(layout.size());
+  for (int i = 0; i < layout.size(); ++i) n[i] = (u[i] - layout[i].min) / (layout[i].max - layout[i].min);
   return n;
 }
 
@@ -37,7 +36,7 @@ void MetricOptions::Validate() const {
 }
 
 FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<ReferenceSample>& reference,
-                             const ControllerStats& stats, const VehicleParams& plant, const MetricOptions& o) {
+                             const ControllerStats& stats, const Model<double>& plant, const MetricOptions& o) {
   if (reference.size() != result.samples.size())
     throw std::invalid_argument(fmt::format("ComputeMetrics: {} reference samples for {} logged samples",
                                             reference.size(), result.samples.size()));
@@ -57,8 +56,9 @@ FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<R
   std::vector<double> e_pos(n), e_yaw(n);
   Eigen::Vector3d e0 = Eigen::Vector3d::Zero();
   double sum_e2 = 0, sum_yaw2 = 0, sum_effort = 0, variation = 0, energy = 0;
-  const Vector5<double> n0 = Normalised(plant, S.front().u_cmd);
-  Vector5<double> un_prev = n0;
+  const ActuatorLayout& layout = plant.layout();
+  const InputVector<double> n0 = Normalised(layout, S.front().u_cmd);
+  InputVector<double> un_prev = n0;
   double power_prev = 0;
   double worst_final_pos = 0, worst_final_rate = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -72,10 +72,11 @@ FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<R
     // Trapezoid-free sample means: the samples are equally spaced except the final one.
     sum_e2 += e_pos[i] * e_pos[i];
     sum_yaw2 += e_yaw[i] * e_yaw[i];
-    const Vector5<double> un = Normalised(plant, s.u_cmd);
+    const InputVector<double> un = Normalised(layout, s.u_cmd);
     sum_effort += (un - n0).squaredNorm();
-    double power = 0;  // shaft power Σ kQ ω³ of the actual speeds
-    for (int k = 0; k < 3; ++k) power += plant.rotors[k].k_Q * std::pow(s.u_actual[k], 3);
+    double power = 0;  // shaft power Σ Q ω of the actual speeds, at the rotors' inflow
+    const auto ops = plant.RotorOperatingPoints(s.x, s.u_actual, s.wind_N);
+    for (int k = 0; k < 3; ++k) power += plant.rotor(k).ShaftPower(ops[k].omega, ops[k].inflow, ops[k].density);
     if (i > 0) {
       variation += (un - un_prev).cwiseAbs().sum();
       energy += 0.5 * (power + power_prev) * (s.t - S[i - 1].t);  // trapezoid

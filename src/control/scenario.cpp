@@ -47,7 +47,7 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   o.reference.reserve(out.simulation.samples.size());
   for (const Sample& s : out.simulation.samples) o.reference.push_back(c.reference->At(s.t));
   o.stats = controller->stats();
-  o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, scenario.vehicle, c.metrics);
+  o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, model, c.metrics);
   return out;
 }
 

@@ -2,8 +2,11 @@
 #include "tiltrotor/io/config.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <array>
+#include <deque>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -32,13 +35,14 @@ std::string FormatWhat(const std::string& file, int line, int column, const std:
 
 // ---- vehicle schema ----------------------------------------------------------------------------------
 
-constexpr std::string_view kVehicleKeys[] = {"name",   "description", "mass_kg", "inertia_kg_m2",
-                                             "rotors", "tilt",        "aero",    "components"};
+constexpr std::string_view kVehicleKeys[] = {"name", "description", "mass_kg", "inertia_kg_m2", "rotors", "tilt",
+                                             "elevons", "wing", "aero", "components"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 constexpr std::string_view kRotorSetKeys[] = {"left", "right", "back"};  // kRotorNames order
 constexpr std::string_view kRotorKeys[] = {
-    "position_m",    "kT_N_s2",         "kQ_N_m_s2",     "spin",     "inertia_kg_m2", "omega_min_rad_s",
-    "omega_min_rpm", "omega_max_rad_s", "omega_max_rpm", "tau_up_s", "tau_down_s",    "k_drag_N_s_m"};
+    "position_m",    "kT_N_s2",         "kQ_N_m_s2",     "propeller", "spin",       "inertia_kg_m2", "omega_min_rad_s",
+    "omega_min_rpm", "omega_max_rad_s", "omega_max_rpm", "tau_up_s",  "tau_down_s", "k_drag_N_s_m"};
+constexpr std::string_view kPropellerKeys[] = {"diameter_m", "C_T", "C_Q"};
 constexpr UnitKey kOmegaMin[] = {{"omega_min_rad_s", 1.0, "rad/s"},
                                  {"omega_min_rpm", kRpmToRadPerSecond, "rpm"}};
 constexpr UnitKey kOmegaMax[] = {{"omega_max_rad_s", 1.0, "rad/s"},
@@ -49,6 +53,8 @@ constexpr std::string_view kTiltKeys[] = {"min",   "min_deg",        "max",     
 constexpr UnitKey kTiltMin[] = {{"min", 1.0, "rad"}, {"min_deg", kDegToRad, "deg"}};
 constexpr UnitKey kTiltMax[] = {{"max", 1.0, "rad"}, {"max_deg", kDegToRad, "deg"}};
 constexpr UnitKey kTiltRate[] = {{"rate_max_rad_s", 1.0, "rad/s"}, {"rate_max_deg_s", kDegToRad, "deg/s"}};
+constexpr std::string_view kElevonKeys[] = {"max", "max_deg", "tau_s", "rate_max_rad_s", "rate_max_deg_s"};
+constexpr UnitKey kElevonMax[] = {{"max", 1.0, "rad"}, {"max_deg", kDegToRad, "deg"}};
 constexpr std::string_view kAeroKeys[] = {"area_m2", "cd", "wetted_area_m2", "reference_length_m",
                                           "center_of_pressure_m"};
 
@@ -67,6 +73,27 @@ Eigen::Matrix3d ReadInertia(const YamlValue& value) {
   return J;
 }
 
+/// `propeller: {diameter_m, C_T: [c0, c1, c2], C_Q: [c0, c1, c2]}` (VTOL_SPEC §4).
+PropellerParams ReadPropeller(const YamlValue& value, const std::string& field, FieldLocations* locations) {
+  const YamlMap m = value.Map(kPropellerKeys);
+  locations->Add(field, value);
+  PropellerParams p;
+  p.diameter = RequireNumber(m, "diameter_m", {Sign::kPositive, "a propeller diameter > 0 m"}, locations,
+                             field + ".diameter");
+  const auto table = [&](const char* key, const char* what, std::array<double, 3>* out) {
+    const std::string expected =
+        fmt::format("a list of 3 {} coefficients [c0, c1, c2] of J^0, J^1, J^2 (c0 > 0: static {})", key, what);
+    const YamlValue v = m.Require(key, expected);
+    const std::vector<double> c = v.Numbers({Sign::kAny, expected}, 3);
+    if (c.size() != 3) throw v.Error(fmt::format("value {} has {} elements: expected {}", v.Text(), c.size(), expected));
+    std::copy(c.begin(), c.end(), out->begin());
+    for (int i = 0; i < 3; ++i) locations->Add(fmt::format("{}.{}[{}]", field, key, i), v);
+  };
+  table("C_T", "thrust", &p.C_T);
+  table("C_Q", "torque", &p.C_Q);
+  return p;
+}
+
 RotorParams ReadRotor(const YamlValue& value, const std::string& field, FieldLocations* locations) {
   const YamlMap m = value.Map(kRotorKeys);
   locations->Add(field, value);
@@ -76,10 +103,21 @@ RotorParams ReadRotor(const YamlValue& value, const std::string& field, FieldLoc
   r.position_B =
       position.Vector3({Sign::kAny, "a hub position: a list of 3 numbers [x, y, z] in m (body FRD)"});
   locations->Add(p + "position", position);
-  r.k_T = RequireNumber(m, "kT_N_s2", {Sign::kNonNegative, "a thrust coefficient >= 0 N s^2"}, locations,
-                        p + "k_T");
-  ReadNumber(m, "kQ_N_m_s2", {Sign::kNonNegative, "a drag-torque coefficient >= 0 N m s^2"}, &r.k_Q,
-             locations, p + "k_Q");
+  if (const auto prop = m.Find("propeller")) {
+    for (const char* key : {"kT_N_s2", "kQ_N_m_s2"})
+      if (const auto k = m.Find(key))
+        throw k->Error(fmt::format("value {} is not allowed here: a rotor with a 'propeller' gets its thrust and "
+                                   "torque from the propeller's C_T and C_Q (give either kT_N_s2/kQ_N_m_s2 or "
+                                   "propeller)",
+                                   k->Text()));
+    r.propeller = ReadPropeller(*prop, p + "propeller", locations);
+  } else {
+    r.k_T = RequireNumber(m, "kT_N_s2",
+                          {Sign::kNonNegative, "a thrust coefficient >= 0 N s^2 (or a 'propeller' mapping)"},
+                          locations, p + "k_T");
+    ReadNumber(m, "kQ_N_m_s2", {Sign::kNonNegative, "a drag-torque coefficient >= 0 N m s^2"}, &r.k_Q,
+               locations, p + "k_Q");
+  }
   const YamlValue spin = m.Require("spin", "the spin sense ccw or cw (seen from above)");
   r.sigma = spin.Choice(kSpinNames, "spin sense (seen from above with the thrust axis up)") == 0 ? +1 : -1;
   locations->Add(p + "spin", spin);
@@ -114,6 +152,96 @@ TiltServoParams ReadTilt(const YamlValue& value, FieldLocations* locations) {
   return t;
 }
 
+/// One key of the wing block: its spelling, the WingParams field, whether it is required, its sign and
+/// the phrase of the error message (VTOL_SPEC §3 symbols).
+struct WingKey {
+  std::string_view key;
+  double WingParams::*field;
+  bool required;
+  Sign sign;
+  std::string_view expected;
+  double to_si = 1.0;
+};
+constexpr WingKey kWingNumbers[] = {
+    {"area_m2", &WingParams::area, true, Sign::kPositive, "the reference (planform) area S > 0 m^2"},
+    {"span_m", &WingParams::span, true, Sign::kPositive, "the span b > 0 m"},
+    {"efficiency", &WingParams::efficiency, true, Sign::kPositive, "the span efficiency e, 0 < e <= 1"},
+    {"C_L_0", &WingParams::C_L_0, false, Sign::kAny, "the lift coefficient at alpha = 0"},
+    {"C_L_alpha_per_rad", &WingParams::C_L_alpha, true, Sign::kAny, "the lift-curve slope C_L_alpha in 1/rad"},
+    {"C_L_q", &WingParams::C_L_q, false, Sign::kAny, "the pitch-rate derivative C_L_q (of c q/(2V))"},
+    {"C_L_eta_per_rad", &WingParams::C_L_eta, false, Sign::kAny, "the elevator lift derivative in 1/rad"},
+    {"C_D_p", &WingParams::C_D_p, true, Sign::kNonNegative, "the parasitic drag coefficient C_D_p >= 0"},
+    {"C_D_eta_per_rad", &WingParams::C_D_eta, false, Sign::kNonNegative, "the elevon drag derivative >= 0 in 1/rad"},
+    {"stall_rate_per_rad", &WingParams::stall_rate, true, Sign::kPositive, "the stall-blend rate M > 0 in 1/rad"},
+    {"stall_angle_deg", &WingParams::stall_angle, true, Sign::kPositive, "the stall angle alpha_0 in (0, 45) deg",
+     kDegToRad},
+    {"C_N_90", &WingParams::C_N_90, true, Sign::kNonNegative, "the flat-plate normal-force coefficient >= 0"},
+    {"C_m_0", &WingParams::C_m_0, false, Sign::kAny, "the pitching-moment coefficient at alpha = 0"},
+    {"C_m_alpha_per_rad", &WingParams::C_m_alpha, false, Sign::kAny, "C_m_alpha in 1/rad"},
+    {"C_m_q", &WingParams::C_m_q, false, Sign::kAny, "the pitch damping C_m_q (of c q/(2V))"},
+    {"C_m_eta_per_rad", &WingParams::C_m_eta, false, Sign::kAny, "the elevator moment derivative in 1/rad"},
+    {"C_Y_beta_per_rad", &WingParams::C_Y_beta, false, Sign::kAny, "C_Y_beta in 1/rad"},
+    {"C_Y_p", &WingParams::C_Y_p, false, Sign::kAny, "C_Y_p (of b p/(2V))"},
+    {"C_Y_r", &WingParams::C_Y_r, false, Sign::kAny, "C_Y_r (of b r/(2V))"},
+    {"C_l_beta_per_rad", &WingParams::C_l_beta, false, Sign::kAny, "the dihedral effect C_l_beta in 1/rad"},
+    {"C_l_p", &WingParams::C_l_p, false, Sign::kAny, "the roll damping C_l_p (of b p/(2V))"},
+    {"C_l_r", &WingParams::C_l_r, false, Sign::kAny, "C_l_r (of b r/(2V))"},
+    {"C_l_eta_per_rad", &WingParams::C_l_eta, false, Sign::kAny, "the aileron roll derivative in 1/rad"},
+    {"C_n_beta_per_rad", &WingParams::C_n_beta, false, Sign::kAny, "the weathercock stability C_n_beta in 1/rad"},
+    {"C_n_p", &WingParams::C_n_p, false, Sign::kAny, "C_n_p (of b p/(2V))"},
+    {"C_n_r", &WingParams::C_n_r, false, Sign::kAny, "the yaw damping C_n_r (of b r/(2V))"},
+    {"C_n_eta_per_rad", &WingParams::C_n_eta, false, Sign::kAny, "the aileron yaw derivative in 1/rad"},
+};
+/// The wing block's keys: the numbers above and the aerodynamic reference point.
+const std::vector<std::string_view>& WingKeys() {
+  static const std::vector<std::string_view> keys = [] {
+    std::vector<std::string_view> k;
+    for (const WingKey& w : kWingNumbers) k.push_back(w.key);
+    k.push_back("aerodynamic_center_m");
+    return k;
+  }();
+  return keys;
+}
+/// The ParameterError field of a wing key ("wing.area" for area_m2): WingParams' member name.
+std::string WingField(std::string_view key) {
+  constexpr std::pair<std::string_view, std::string_view> kFields[] = {
+      {"area_m2", "area"}, {"span_m", "span"}, {"stall_rate_per_rad", "stall_rate"}, {"stall_angle_deg", "stall_angle"}};
+  for (const auto& [k, f] : kFields)
+    if (k == key) return "wing." + std::string(f);
+  std::string f(key);
+  if (f.ends_with("_per_rad")) f.resize(f.size() - 8);
+  return "wing." + f;
+}
+
+WingParams ReadWing(const YamlValue& value, FieldLocations* locations) {
+  const YamlMap m = value.Map(WingKeys());
+  locations->Add("wing", value);
+  WingParams w;
+  for (const WingKey& k : kWingNumbers) {
+    const NumberSpec spec{k.sign, std::string(k.expected)};
+    const std::string field = WingField(k.key);
+    if (k.required)
+      w.*k.field = RequireNumber(m, k.key, spec, locations, field) * k.to_si;
+    else if (ReadNumber(m, k.key, spec, &(w.*k.field), locations, field))
+      w.*k.field *= k.to_si;
+  }
+  ReadVector3(m, "aerodynamic_center_m", {Sign::kAny, "a point: a list of 3 numbers [x, y, z] in m (body FRD)"},
+              &w.r_ac_B, locations, "wing.r_ac_B");
+  return w;
+}
+
+ElevonServoParams ReadElevons(const YamlValue& value, FieldLocations* locations) {
+  const YamlMap m = value.Map(kElevonKeys);
+  locations->Add("elevons", value);
+  ElevonServoParams e;
+  ReadNumber(m, kElevonMax, {Sign::kPositive, "an elevon deflection limit > 0 (|eta| <= max)"}, &e.eta_max, locations,
+             "elevons.eta_max");
+  ReadNumber(m, "tau_s", {Sign::kPositive, "a servo time constant > 0 s"}, &e.tau, locations, "elevons.tau");
+  ReadNumber(m, kTiltRate, {Sign::kPositive, "an elevon rate limit > 0"}, &e.rate_max, locations,
+             "elevons.rate_max");
+  return e;
+}
+
 AeroParams ReadAero(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(kAeroKeys);
   locations->Add("aero", value);
@@ -132,13 +260,15 @@ AeroParams ReadAero(const YamlValue& value, FieldLocations* locations) {
   return a;
 }
 
-ComponentSwitches ReadComponents(const YamlValue& value) {
+/// `components:` switches the given components on or off; the others keep their defaults.
+void ReadComponents(const YamlValue& value, ComponentSwitches* s, FieldLocations* locations) {
   static const std::vector<std::string_view>& names = ComponentNames();
   const YamlMap m = value.Map(names);
-  ComponentSwitches s;
   for (std::string_view name : names)
-    if (const auto v = m.Find(name)) ComponentSwitch(s, name) = v->Bool("true or false");
-  return s;
+    if (const auto v = m.Find(name)) {
+      s->Set(name, v->Bool("true or false"));
+      locations->Add("components." + std::string(name), *v);
+    }
 }
 
 /// A vehicle mapping (the root of a vehicle file or a scenario's inline `vehicle:`), validated.
@@ -162,8 +292,13 @@ VehicleParams ParseVehicle(const YamlValue& value) {
         ReadRotor(rm.Require(kRotorSetKeys[i], fmt::format("the {} rotor's mapping", kRotorSetKeys[i])),
                   fmt::format("rotors.{}", kRotorNames[i]), &locations);
   if (const auto tilt = m.Find("tilt")) v.tilt = ReadTilt(*tilt, &locations);
+  if (const auto elevons = m.Find("elevons")) v.elevons = ReadElevons(*elevons, &locations);
+  if (const auto wing = m.Find("wing")) {
+    v.wing = ReadWing(*wing, &locations);
+    v.components.Set("wing", true);  // a vehicle with a wing flies with it unless `components` says otherwise
+  }
   if (const auto aero = m.Find("aero")) v.aero = ReadAero(*aero, &locations);
-  if (const auto c = m.Find("components")) v.components = ReadComponents(*c);
+  if (const auto c = m.Find("components")) ReadComponents(*c, &v.components, &locations);
   try {
     v.Validate();
   } catch (const ParameterError& e) {
@@ -231,20 +366,58 @@ constexpr std::string_view kActuatorsKeys[] = {"ideal"};
 constexpr std::string_view kIntegratorKeys[] = {"type", "dt_s", "rtol", "atol", "dt_min_s", "linearization_rate_hz"};
 constexpr std::string_view kOutputKeys[] = {"rate_hz"};
 
-/// The five input channels [omega_l omega_r omega_b delta_l delta_r], each with its two spellings.
-constexpr UnitKey kChannelOmegaL[] = {{"omega_l", 1.0, "rad/s"}, {"omega_l_rpm", kRpmToRadPerSecond, "rpm"}};
-constexpr UnitKey kChannelOmegaR[] = {{"omega_r", 1.0, "rad/s"}, {"omega_r_rpm", kRpmToRadPerSecond, "rpm"}};
-constexpr UnitKey kChannelOmegaB[] = {{"omega_b", 1.0, "rad/s"}, {"omega_b_rpm", kRpmToRadPerSecond, "rpm"}};
-constexpr UnitKey kChannelDeltaL[] = {{"delta_l", 1.0, "rad"}, {"delta_l_deg", kDegToRad, "deg"}};
-constexpr UnitKey kChannelDeltaR[] = {{"delta_r", 1.0, "rad"}, {"delta_r_deg", kDegToRad, "deg"}};
-constexpr std::span<const UnitKey> kChannels[5] = {kChannelOmegaL, kChannelOmegaR, kChannelOmegaB,
-                                                   kChannelDeltaL, kChannelDeltaR};
-constexpr std::string_view kChannelKeys[] = {"omega_l", "omega_l_rpm", "omega_r", "omega_r_rpm",
-                                             "omega_b", "omega_b_rpm", "delta_l", "delta_l_deg",
-                                             "delta_r", "delta_r_deg"};
-constexpr std::string_view kInputsKeys[] = {"rate_hz",     "omega_l", "omega_l_rpm", "omega_r",
-                                            "omega_r_rpm", "omega_b", "omega_b_rpm", "delta_l",
-                                            "delta_l_deg", "delta_r", "delta_r_deg"};
+/// The input-channel keys of one vehicle's actuator layout (optionally after some leading keys): each
+/// channel in SI (`omega_l` rad/s, `delta_l` rad, `eta_l` rad) and in its boundary unit
+/// (`omega_l_rpm`, `delta_l_deg`, `eta_l_deg`), in layout order.
+class ChannelKeys {
+ public:
+  ChannelKeys(const ActuatorLayout& layout, std::initializer_list<std::string_view> leading) : layout_(layout) {
+    keys_.assign(leading.begin(), leading.end());
+    for (const ActuatorChannel& c : layout.channels()) {
+      const bool speed = c.kind == ActuatorKind::kRotorSpeed;
+      storage_.push_back(c.name);
+      const std::string& si = storage_.back();
+      storage_.push_back(c.name + (speed ? "_rpm" : "_deg"));
+      const std::string& other = storage_.back();
+      spellings_.push_back({UnitKey{si, 1.0, c.unit()},
+                            UnitKey{other, speed ? kRpmToRadPerSecond : kDegToRad, speed ? "rpm" : "deg"}});
+      keys_.push_back(si);
+      keys_.push_back(other);
+    }
+  }
+  ChannelKeys(const ChannelKeys&) = delete;
+  ChannelKeys& operator=(const ChannelKeys&) = delete;
+
+  std::span<const UnitKey> Spellings(int channel) const { return spellings_[static_cast<std::size_t>(channel)]; }
+  std::span<const std::string_view> Keys() const { return keys_; }
+
+  /// The mapping `value` read against these keys; a key that is a channel of another vehicle layout
+  /// (e.g. `eta_l` for a vehicle without elevons) is reported as such, naming the vehicle's channels.
+  YamlMap Map(const YamlValue& value) const {
+    if (value.IsMap()) {
+      VehicleParams with_elevons;
+      with_elevons.elevons = ElevonServoParams{};
+      const ChannelKeys all(ActuatorLayout(with_elevons), {});
+      for (const auto& kv : value.node()) {
+        const std::string key = kv.first.Scalar();
+        const auto known = [&key](std::span<const std::string_view> keys) {
+          return std::find(keys.begin(), keys.end(), key) != keys.end();
+        };
+        if (!known(keys_) && known(all.Keys()))
+          throw YamlValue(value.document(), kv.second, value.ChildPath(key), kv.first.Mark())
+              .Error(fmt::format("this vehicle has no actuator channel '{}'; its channels are {}", key,
+                                 fmt::join(layout_.names(), ", ")));
+      }
+    }
+    return value.Map(keys_);
+  }
+
+ private:
+  const ActuatorLayout& layout_;
+  std::deque<std::string> storage_;  ///< the key texts (stable addresses for the string_views)
+  std::vector<std::array<UnitKey, 2>> spellings_;
+  std::vector<std::string_view> keys_;
+};
 
 /// Schedule term types and the keys of each (the `type:` is read first to pick the key list).
 constexpr std::string_view kTermTypes[] = {"constant", "trim", "step", "ramp", "table", "sine"};
@@ -377,45 +550,42 @@ std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, int channel, const
   return terms;
 }
 
-InputSchedule ReadInputs(const YamlValue& value, TrimResolver* trim, double* rate) {
-  const YamlMap m = value.Map(kInputsKeys);
+InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, TrimResolver* trim, double* rate) {
+  const ChannelKeys keys(layout, {"rate_hz"});
+  const YamlMap m = keys.Map(value);
   ReadNumber(m, "rate_hz", {Sign::kPositive, "a command update rate > 0 Hz"}, rate);
-  std::array<std::vector<ScheduleTerm>, 5> channels;
-  for (int i = 0; i < 5; ++i)
-    if (const auto given = m.FindOneOf(kChannels[i]))
-      channels[i] = ReadChannel(given->first, i, given->second, trim);
+  std::vector<std::vector<ScheduleTerm>> channels(static_cast<std::size_t>(layout.size()));
+  for (int i = 0; i < layout.size(); ++i)
+    if (const auto given = m.FindOneOf(keys.Spellings(i)))
+      channels[static_cast<std::size_t>(i)] = ReadChannel(given->first, i, given->second, trim);
   return InputSchedule(std::move(channels));
 }
 
-/// `initial_actuators`: `commanded` (none) or all five channels, within the actuator limits.
-std::optional<Vector5<double>> ReadInitialActuators(const YamlValue& value, const VehicleParams& vehicle) {
+/// `initial_actuators`: `commanded` (none) or every channel of the vehicle, within the actuator limits.
+std::optional<InputVector<double>> ReadInitialActuators(const YamlValue& value, const ActuatorLayout& layout) {
+  const std::string all = fmt::format("a mapping of the {} channels {}", layout.size(), fmt::join(layout.names(), ", "));
   if (!value.IsMap()) {
     constexpr std::string_view kModes[] = {"commanded"};
-    const std::string_view expected = "'commanded' or a mapping of the five channels";
+    const std::string expected = "'commanded' or " + all;
     if (!value.IsScalar()) value.FailType("a mode", expected);
-    value.Choice(kModes, "initial_actuators mode ('commanded' or a mapping of the five channels)");
+    value.Choice(kModes, "initial_actuators mode (" + expected + ")");
     return std::nullopt;
   }
-  const YamlMap m = value.Map(kChannelKeys);
-  Vector5<double> u;
-  for (int i = 0; i < 5; ++i) {
-    const auto [v, unit] = m.RequireOneOf(kChannels[i], "the channel's actual position at t = 0");
+  const ChannelKeys keys(layout, {});
+  const YamlMap m = keys.Map(value);
+  InputVector<double> u(layout.size());
+  for (int i = 0; i < layout.size(); ++i) {
+    const ActuatorChannel& c = layout[i];
+    const auto [v, unit] = m.RequireOneOf(keys.Spellings(i), "the channel's actual position at t = 0");
     const double to_si = unit.to_si;
-    double lo = 0, hi = 0;
-    std::string what;
-    if (i < 3) {
-      lo = vehicle.rotors[i].omega_min;
-      hi = vehicle.rotors[i].omega_max;
-      what = fmt::format("a {} rotor speed", kRotorNames[i]);
-    } else {
-      lo = vehicle.tilt.delta_min;
-      hi = vehicle.tilt.delta_max;
-      what = fmt::format("a {} tilt angle", kRotorNames[i - 3]);
-    }
+    const std::string what =
+        c.kind == ActuatorKind::kRotorSpeed ? fmt::format("a {} rotor speed", kRotorNames[c.target])
+        : c.kind == ActuatorKind::kTilt     ? fmt::format("a {} tilt angle", kRotorNames[c.target])
+                                            : fmt::format("a {} elevon angle", c.target == kElevonLeft ? "left" : "right");
     const std::string expected = fmt::format("{} in [{:.6g}, {:.6g}] {} (the vehicle's limits)", what,
-                                             lo / to_si, hi / to_si, unit.unit);
+                                             c.min / to_si, c.max / to_si, unit.unit);
     u[i] = v.Number({Sign::kAny, expected}) * to_si;
-    if (u[i] < lo || u[i] > hi)
+    if (u[i] < c.min || u[i] > c.max)
       throw v.Error(fmt::format("value {} is out of range: expected {}", v.Text(), expected));
   }
   return u;
@@ -585,12 +755,14 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   const auto control = m.Find("control");
   if (inputs && control)
     throw control->Error("a scenario has either 'inputs' (open loop) or 'control' (closed loop), not both");
-  if (inputs) s.inputs = ReadInputs(*inputs, &trim, &s.options.input_rate);
+  const ActuatorLayout layout(s.vehicle);
+  if (inputs) s.inputs = ReadInputs(*inputs, layout, &trim, &s.options.input_rate);
+  else s.inputs = InputSchedule(std::vector<std::vector<ScheduleTerm>>(static_cast<std::size_t>(layout.size())));
   if (control) {
     s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, s.environment);
     s.options.input_rate = s.control->controller.rate;
   }
-  if (const auto a = m.Find("initial_actuators")) s.initial.actuators = ReadInitialActuators(*a, s.vehicle);
+  if (const auto a = m.Find("initial_actuators")) s.initial.actuators = ReadInitialActuators(*a, layout);
 
   if (const auto a = m.Find("actuators"))
     if (const auto ideal = a->Map(kActuatorsKeys).Find("ideal"))

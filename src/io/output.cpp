@@ -45,8 +45,8 @@ TrajectoryTable MakeTrajectoryTable(const ScenarioResult& result) {
   auto& c = t.columns;
   c.emplace_back("t");
   for (const char* n : StateNames()) c.emplace_back(n);
-  for (const char* n : InputNames()) c.emplace_back(n);
-  for (const char* n : InputNames()) c.push_back(std::string("cmd_") + n);
+  for (const std::string& n : r.input_names) c.push_back(n);
+  for (const std::string& n : r.input_names) c.push_back("cmd_" + n);
   for (const char* n : {"qw", "qx", "qy", "qz", "wind_x_N", "wind_y_N", "wind_z_N"}) c.emplace_back(n);
   for (const std::string& comp : r.component_names)
     for (const char* q : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) c.push_back(fmt::format("{}_{}_B", comp, q));
@@ -146,7 +146,17 @@ nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle) {
                       {"position_m", {r.position_B.x(), r.position_B.y(), r.position_B.z()}},
                       {"spin", r.sigma > 0 ? "ccw" : "cw"}});
   }
-  return {{"rotors", rotors}, {"tilt_min_deg", vehicle.tilt.delta_min * kRadToDeg}, {"tilt_max_deg", vehicle.tilt.delta_max * kRadToDeg}};
+  nlohmann::json g = {{"rotors", rotors},
+                      {"tilt_min_deg", vehicle.tilt.delta_min * kRadToDeg},
+                      {"tilt_max_deg", vehicle.tilt.delta_max * kRadToDeg}};
+  // Only for the vehicles that have them: five-input summaries keep their keys.
+  if (const auto& w = vehicle.wing)
+    g["wing"] = {{"span_m", w->span},
+                 {"area_m2", w->area},
+                 {"chord_m", w->chord()},
+                 {"aerodynamic_center_m", {w->r_ac_B.x(), w->r_ac_B.y(), w->r_ac_B.z()}}};
+  if (const auto& e = vehicle.elevons) g["elevons"] = {{"max_deg", e->eta_max * kRadToDeg}};
+  return g;
 }
 
 nlohmann::json ScenarioDescriptionJson(const Scenario& scenario) {

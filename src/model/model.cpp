@@ -10,18 +10,26 @@ const std::array<const char*, 12>& StateNames() {
   static const std::array<const char*, 12> n{"x", "y", "z", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r"};
   return n;
 }
-const std::array<const char*, 5>& InputNames() {
-  static const std::array<const char*, 5> n{"omega_l", "omega_r", "omega_b", "delta_l", "delta_r"};
-  return n;
+const std::array<const char*, 12>& StateUnits() {
+  static const std::array<const char*, 12> u{"m",   "m",   "m",   "m/s",   "m/s",   "m/s",
+                                             "rad", "rad", "rad", "rad/s", "rad/s", "rad/s"};
+  return u;
 }
 
 template <typename T>
-Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env) : vehicle_(vehicle), env_(env), actuators_(vehicle) {
+Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env)
+    : vehicle_(vehicle),
+      env_(env),
+      layout_(vehicle),
+      actuators_(layout_),
+      rotor_models_{RotorModel(vehicle.rotors[0]), RotorModel(vehicle.rotors[1]), RotorModel(vehicle.rotors[2])} {
   vehicle_.Validate();
   env_.Validate();
   components_ = MakeComponents<T>(vehicle_, env_);
+  for (const RotorModel& r : rotor_models_) rotors_need_air_ = rotors_need_air_ || r.depends_on_air();
+  needs_air_ = rotors_need_air_;
   for (const auto& c : components_) needs_air_ = needs_air_ || c->NeedsAirData();
-  has_gyro_ = vehicle_.components.rotor_gyroscopic;
+  has_gyro_ = vehicle_.components.On("rotor_gyroscopic");
   for (int i = 0; i < 3; ++i) sigma_I_r_[i] = vehicle_.rotors[i].sigma * vehicle_.rotors[i].inertia;
   J_ = vehicle_.inertia.cast<T>();
   J_inv_ = vehicle_.inertia.inverse().cast<T>();
@@ -31,7 +39,7 @@ Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env) : ve
 
 template <typename T>
 ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                                      const T& z_N, const Vector5<T>& u, const Vector5<T>& u_dot,
+                                      const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
                                       const Vector3<T>& wind_N) const {
   using std::cos;
   using std::sin;
@@ -42,8 +50,9 @@ ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& 
   in.v_WB_B = v_NB_B - R_NB.transpose() * wind_N;
   if (needs_air_) in.air = env_.constant_atmosphere ? air0_ : IsaAtmosphere<T>(env_.origin_altitude - z_N);
   for (int j = 0; j < 2; ++j) {  // front rotors tilt about −y_B: n = [sδ, 0, −cδ], ṅ = δ̇ [cδ, 0, sδ]
-    const T s = sin(u[InputIndex::kDelta + j]), c = cos(u[InputIndex::kDelta + j]);
-    const T& dd = u_dot[InputIndex::kDelta + j];
+    const int k = layout_.tilt(j);
+    const T s = sin(u[k]), c = cos(u[k]);
+    const T& dd = u_dot[k];
     in.rotors[j].n_B << s, T(0), -c;
     if (IsExactZero(dd))  // held tilt (always in a linearization): ṅ = 0 exactly, without the products
       in.rotors[j].n_dot_B.setZero();
@@ -53,15 +62,30 @@ ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& 
   in.rotors[kBack].n_B << T(0), T(0), T(-1);
   in.rotors[kBack].n_dot_B.setZero();
   for (int i = 0; i < 3; ++i) {
-    in.rotors[i].omega = u[InputIndex::kOmega + i];
-    in.rotors[i].omega_dot = u_dot[InputIndex::kOmega + i];
+    RotorKinematics<T>& rk = in.rotors[i];
+    const int k = layout_.omega(i);
+    rk.omega = u[k];
+    rk.omega_dot = u_dot[k];
+    if (rotors_need_air_) {  // axial inflow at the hub, V_ax = (v_a + Ω × r_i) · n_i (VTOL_SPEC §4)
+      const Vector3<T> v_hub = in.v_WB_B + w_NB_B.cross(vehicle_.rotors[i].position_B);
+      rk.inflow = v_hub.dot(rk.n_B);
+      const RotorLoads<T> l = rotor_models_[i].Loads(rk.omega, rk.inflow, in.air.density);
+      rk.thrust = l.thrust;
+      rk.torque = l.torque;
+    } else {
+      rk.inflow = T(0);
+      const RotorLoads<T> l = rotor_models_[i].StaticLoads(rk.omega);
+      rk.thrust = l.thrust;
+      rk.torque = l.torque;
+    }
   }
+  for (int k = 0; k < kMaxSurfaces; ++k) in.surfaces[k] = k < layout_.num_surfaces() ? u[layout_.surface(k)] : T(0);
   return in;
 }
 
 template <typename T>
 BodyDerivatives<T> Model<T>::Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                                  const T& z_N, const Vector5<T>& u, const Vector5<T>& u_dot,
+                                  const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
                                   const Vector3<T>& wind_N) const {
   const ComponentInput<T> in = MakeInput(R_NB, v_NB_B, w_NB_B, z_N, u, u_dot, wind_N);
   Wrench<T> total;
@@ -73,7 +97,7 @@ BodyDerivatives<T> Model<T>::Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB
 }
 
 template <typename T>
-Vector12<T> Model<T>::EulerDerivative(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+Vector12<T> Model<T>::EulerDerivative(const Vector12<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                                       const Vector3<T>& wind_N) const {
   const T &phi = x[6], &theta = x[7], &psi = x[8];
   const Matrix3<T> R = RotationFromEuler(phi, theta, psi);
@@ -89,7 +113,7 @@ Vector12<T> Model<T>::EulerDerivative(const Vector12<T>& x, const Vector5<T>& u,
 }
 
 template <typename T>
-Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                                            const Vector3<T>& wind_N) const {
   const Vector4<T> q = x.template segment<4>(6);
   const Matrix3<T> R = RotationFromQuaternion(q);
@@ -105,7 +129,7 @@ Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const Vector5<T
 }
 
 template <typename T>
-std::vector<Wrench<T>> Model<T>::ComponentWrenches(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+std::vector<Wrench<T>> Model<T>::ComponentWrenches(const Vector12<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                                                    const Vector3<T>& wind_N) const {
   const Matrix3<T> R = RotationFromEuler(x[6], x[7], x[8]);
   const ComponentInput<T> in = MakeInput(R, x.template segment<3>(StateIndex::kVel),
@@ -116,16 +140,37 @@ std::vector<Wrench<T>> Model<T>::ComponentWrenches(const Vector12<T>& x, const V
   return out;
 }
 
-template <typename T> Vector3<T> Model<T>::RotorMomentum(const Vector5<T>& u) const {
+template <typename T> Vector3<T> Model<T>::RotorMomentum(const InputVector<T>& u) const {
   if (!has_gyro_) return Vector3<T>::Zero();
   const ComponentInput<T> in = MakeInput(Matrix3<T>::Identity(), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), u,
-                                         Vector5<T>::Zero(), Vector3<T>::Zero());
+                                         InputVector<T>::Zero(u.size()), Vector3<T>::Zero());
   return RotorAngularMomentum<T>(sigma_I_r_, in.rotors);
+}
+
+template <typename T>
+std::array<RotorOperatingPoint<T>, 3> Model<T>::RotorOperatingPoints(const Vector12<T>& x, const InputVector<T>& u,
+                                                                     const Vector3<T>& wind_N) const {
+  const Matrix3<T> R = RotationFromEuler(x[6], x[7], x[8]);
+  const ComponentInput<T> in = MakeInput(R, x.template segment<3>(StateIndex::kVel),
+                                         x.template segment<3>(StateIndex::kRate), x[2], u,
+                                         InputVector<T>::Zero(u.size()), wind_N);
+  std::array<RotorOperatingPoint<T>, 3> ops;
+  for (int i = 0; i < 3; ++i) {
+    const RotorKinematics<T>& rk = in.rotors[i];
+    ops[i] = {rk.omega, rk.inflow, needs_air_ ? in.air.density : T(0), {rk.thrust, rk.torque}};
+  }
+  return ops;
+}
+
+template <typename T>
+std::array<RotorLoads<T>, 3> Model<T>::RotorLoadsAt(const Vector12<T>& x, const InputVector<T>& u,
+                                                     const Vector3<T>& wind_N) const {
+  const std::array<RotorOperatingPoint<T>, 3> ops = RotorOperatingPoints(x, u, wind_N);
+  return {ops[0].loads, ops[1].loads, ops[2].loads};
 }
 
 template class Model<double>;
 template class Model<AutoDiff16>;
-template class Model<AutoDiff22>;
 
 Vector12<double> EulerStateFromQuaternionState(const Vector13<double>& s) {
   Vector12<double> x;

@@ -56,6 +56,13 @@ void VehicleParams::Validate() const {
     RequirePositive(p + "tau_up", r.tau_up);
     RequirePositive(p + "tau_down", r.tau_down);
     RequireNonNegative(p + "k_drag", r.k_drag);
+    if (r.propeller) {
+      r.propeller->Validate(p + "propeller.");
+      if (r.k_T != 0 || r.k_Q != 0)
+        throw ParameterError(p + "propeller", fmt::format("a rotor has either a propeller or static coefficients: "
+                                                          "k_T = {}, k_Q = {} must be 0 with a propeller",
+                                                          r.k_T, r.k_Q));
+    }
   }
   RequireFinite("tilt.delta_min", tilt.delta_min);
   RequireFinite("tilt.delta_max", tilt.delta_max);
@@ -64,6 +71,16 @@ void VehicleParams::Validate() const {
                                                        tilt.delta_min, tilt.delta_max));
   RequirePositive("tilt.tau", tilt.tau);
   RequirePositive("tilt.rate_max", tilt.rate_max);
+  if (elevons) {
+    RequirePositive("elevons.eta_max", elevons->eta_max);
+    if (elevons->eta_max >= 1.5707963267948966)
+      throw ParameterError("elevons.eta_max", fmt::format("value {} rad must be < pi/2 (90 deg)", elevons->eta_max));
+    RequirePositive("elevons.tau", elevons->tau);
+    RequirePositive("elevons.rate_max", elevons->rate_max);
+  }
+  if (wing) wing->Validate("wing.");
+  if (components.On("wing") && !wing)
+    throw ParameterError("components.wing", "the wing component is on but the vehicle has no wing parameters");
   for (int j = 0; j < 3; ++j) {
     RequireNonNegative(fmt::format("aero.area[{}]", j), aero.area[j]);
     RequireNonNegative(fmt::format("aero.cd[{}]", j), aero.cd[j]);
@@ -71,6 +88,18 @@ void VehicleParams::Validate() const {
   }
   RequirePositive("aero.reference_length", aero.reference_length);
   RequireFinite("aero.center_of_pressure", aero.center_of_pressure_B);
+}
+
+void RotorParams::ScaleThrust(double s) {
+  k_T *= s;
+  if (propeller)
+    for (double& c : propeller->C_T) c *= s;
+}
+
+void RotorParams::ScaleTorque(double s) {
+  k_Q *= s;
+  if (propeller)
+    for (double& c : propeller->C_Q) c *= s;
 }
 
 void EnvironmentParams::Validate() const {

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace tiltrotor {
 
@@ -31,20 +34,25 @@ double ScheduleTerm::Evaluate(double t) const {
   return 0.0;
 }
 
-InputSchedule InputSchedule::Constant(const Vector5<double>& u) {
-  std::array<std::vector<ScheduleTerm>, 5> ch;
-  for (int i = 0; i < 5; ++i) {
+InputSchedule::InputSchedule(std::vector<std::vector<ScheduleTerm>> channels) : channels_(std::move(channels)) {
+  if (channels_.size() > static_cast<std::size_t>(kMaxInputs))
+    throw std::invalid_argument(fmt::format("InputSchedule: {} channels, at most {}", channels_.size(), kMaxInputs));
+}
+
+InputSchedule InputSchedule::Constant(const InputVector<double>& u) {
+  std::vector<std::vector<ScheduleTerm>> ch(static_cast<std::size_t>(u.size()));
+  for (int i = 0; i < u.size(); ++i) {
     ScheduleTerm term;
     term.value = u[i];
-    ch[i].push_back(std::move(term));
+    ch[static_cast<std::size_t>(i)].push_back(std::move(term));
   }
   return InputSchedule(std::move(ch));
 }
 
-Vector5<double> InputSchedule::Evaluate(double t) const {
-  Vector5<double> u = Vector5<double>::Zero();
-  for (int i = 0; i < 5; ++i)
-    for (const ScheduleTerm& term : channels_[i]) u[i] += term.Evaluate(t);
+InputVector<double> InputSchedule::Evaluate(double t) const {
+  InputVector<double> u = InputVector<double>::Zero(static_cast<Eigen::Index>(channels_.size()));
+  for (std::size_t i = 0; i < channels_.size(); ++i)
+    for (const ScheduleTerm& term : channels_[i]) u[static_cast<Eigen::Index>(i)] += term.Evaluate(t);
   return u;
 }
 

@@ -45,53 +45,65 @@ using Dopri = odeint::runge_kutta_dopri5<SimState, double, SimState, double, ode
 ///    actuator laws are piecewise (τ_up / τ_down, rate limit): A_k is the active branch's.
 class SuccessiveLinearization {
  public:
-  explicit SuccessiveLinearization(const Model<double>& model) : model_(model.vehicle(), model.environment()) {}
+  explicit SuccessiveLinearization(const Model<double>& model)
+      : model_(model.vehicle(), model.environment()), m_(model.num_inputs()) {}
 
   /// Set the linearization point to the integrator state s, with the held command of `rhs` and its
   /// wind taken at t_wind [s] (held over the step).
   void Linearize(const SimState& s, const Rhs& rhs, double t_wind) {
     x_k_ = EulerStateFromQuaternionState(s.head<13>());
-    u_k_ = s.tail<5>();
+    u_k_ = rhs.Actuators(s);
     wind_k_ = rhs.wind.At(t_wind);
     ideal_ = rhs.ideal;
     if (ideal_) return;  // ExponentialEulerStep takes its own Jacobian
-    Vector12<AutoDiff16> x;
-    Vector5<AutoDiff16> u;
-    SeedEulerJacobian(x_k_, u_k_, &x, &u);
-    const Vector5<AutoDiff16> ud = model_.actuators().Rates<AutoDiff16>(u, rhs.cmd);
-    const Vector12<AutoDiff16> f = model_.EulerDerivative(x, u, ud, wind_k_.cast<AutoDiff16>());
-    M_.setZero();  // [[A_k, F_k], [0, 0]]
-    for (int r = 0; r < 12; ++r) {
-      M_.block<1, 17>(r, 0) = JacobianRow(f[r]);
-      M_(r, 17) = f[r].value();
-    }
-    for (int r = 0; r < 5; ++r) {
-      M_.block<1, 17>(12 + r, 0) = JacobianRow(ud[r]);
-      M_(12 + r, 17) = ud[r].value();
+    const int n = 12 + m_;
+    M_.setZero(n + 1, n + 1);  // [[A_k, F_k], [0, 0]]
+    const Vector3<AutoDiff16> w = wind_k_.cast<AutoDiff16>();
+    const int directions = EulerDirections(m_);
+    for (int offset = 0; offset < directions; offset += kAdWidth) {  // one AD16 pass per 16 directions
+      Vector12<AutoDiff16> x;
+      InputVector<AutoDiff16> u(m_);
+      for (int i = 0; i < 12; ++i) x[i] = SeedDirection(x_k_[i], StateDirection(i), offset);
+      for (int j = 0; j < m_; ++j) u[j] = SeedDirection(u_k_[j], InputDirection(j), offset);
+      const InputVector<AutoDiff16> ud = model_.actuators().Rates<AutoDiff16>(u, rhs.cmd);
+      const Vector12<AutoDiff16> f = model_.EulerDerivative(x, u, ud, w);
+      for (int r = 0; r < n; ++r) {
+        const AutoDiff16& fr = r < 12 ? f[r] : ud[r - 12];
+        M_(r, n) = fr.value();
+        for (int c = 0; c < n; ++c) {
+          const int d = c < 12 ? StateDirection(c) : InputDirection(c - 12);
+          if (d >= offset && d < offset + kAdWidth) M_(r, c) = fr.derivatives()[d - offset];
+        }
+      }
     }
   }
 
   /// The local affine model's solution τ [s] after the linearization instant, as an integrator state.
   SimState At(double tau) const {
-    SimState s;
+    SimState s = SimState::Zero();
     if (ideal_) {
       s.head<13>() = QuaternionStateFromEulerState(ExponentialEulerStep(model_, x_k_, u_k_, tau, wind_k_));
-      s.tail<5>() = u_k_;
+      s.segment(13, m_) = u_k_;
       return s;
     }
-    const Eigen::Matrix<double, 18, 18> E = (M_ * tau).exp();
-    s.head<13>() = QuaternionStateFromEulerState(x_k_ + E.block<12, 1>(0, 17));
-    s.tail<5>() = u_k_ + E.block<5, 1>(12, 17);
+    const int n = 12 + m_;
+    const Augmented E = (M_ * tau).exp();
+    s.head<13>() = QuaternionStateFromEulerState(x_k_ + E.block<12, 1>(0, n));
+    s.segment(13, m_) = u_k_ + E.block(12, n, m_, 1);
     return s;
   }
 
  private:
+  /// [[A_k, F_k], [0, 0]]: (13 + m) × (13 + m), on the stack.
+  using Augmented = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 13 + kMaxInputs,
+                                  13 + kMaxInputs>;
   Model<AutoDiff16> model_;
+  int m_;
   Vector12<double> x_k_;
-  Vector5<double> u_k_;
+  InputVector<double> u_k_;
   Eigen::Vector3d wind_k_;
   bool ideal_ = true;
-  Eigen::Matrix<double, 18, 18> M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
+  Augmented M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
 };
 
 /// The fewest equal steps no longer than h_max [s] that cover [a, b].
@@ -141,6 +153,7 @@ class Runner {
       : model_(model), commands_(commands), opt_(opt), rhs_{model, wind, opt.ideal_actuators, {}} {
     if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
+    result_.input_names = model.layout().names();
     const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
     for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
     if (opt.duration - out_times_.back() > 1e-12) out_times_.push_back(opt.duration);
@@ -149,6 +162,7 @@ class Runner {
 
   SimulationResult Run(const InitialConditions& init) {
     const auto wall0 = std::chrono::steady_clock::now();
+    const int m = model_.num_inputs();
     SimState s = SimState::Zero();
     s.head<13>() = QuaternionStateFromEulerState(init.x0);
     double t = 0;
@@ -157,13 +171,17 @@ class Runner {
     for (long k = 0; k < n_in && !stopped; ++k) {
       const SimState s_before = s;
       cmd_ = commands_.Command(t, EulerStateFromQuaternionState(s.head<13>()));
-      rhs_.cmd = SaturateCommand(model_.vehicle(), cmd_);
-      if (k == 0) s.tail<5>() = init.actuators ? SaturateCommand(model_.vehicle(), *init.actuators) : rhs_.cmd;
+      if (cmd_.size() != m)
+        throw std::invalid_argument(fmt::format("command source gave {} values at t = {:.6g} s; the vehicle has {} "
+                                                "actuator channels ({})",
+                                                cmd_.size(), t, m, fmt::join(model_.layout().names(), ", ")));
+      rhs_.cmd = model_.layout().Saturate(cmd_);
+      if (k == 0) s.segment(13, m) = init.actuators ? model_.layout().Saturate(*init.actuators) : rhs_.cmd;
       if (opt_.ideal_actuators) {
         // Jump rule (MODEL_SPEC §2): rotor/airframe momentum exchange is internal, so H is conserved.
-        const Vector3<double> dh = model_.RotorMomentum(rhs_.cmd) - model_.RotorMomentum(s.tail<5>());
+        const Vector3<double> dh = model_.RotorMomentum(rhs_.cmd) - model_.RotorMomentum(rhs_.Actuators(s));
         s.segment<3>(10) -= model_.inertia_inverse() * dh;
-        s.tail<5>() = rhs_.cmd;
+        s.segment(13, m) = rhs_.cmd;
       }
       if (Stop(s, t)) {  // e.g. a non-finite command: keep the last finite state in the log
         if (s_before.allFinite()) Record(t, s_before);
@@ -300,7 +318,7 @@ class Runner {
     smp.t = t;
     smp.x = EulerStateFromQuaternionState(s.head<13>());
     smp.q_NB = s.segment<4>(6);
-    smp.u_actual = s.tail<5>();
+    smp.u_actual = rhs_.Actuators(s);
     smp.u_cmd = cmd_;
     smp.wind_N = rhs_.wind.At(t);
     smp.wrenches = model_.ComponentWrenches(smp.x, smp.u_actual, rhs_.ActuatorRate(s), smp.wind_N);
@@ -315,7 +333,7 @@ class Runner {
   Heun heun_;
   std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization
   double dopri_dt_ = 1e-3;
-  Vector5<double> cmd_ = Vector5<double>::Zero();
+  InputVector<double> cmd_;
   std::vector<double> out_times_;
   std::size_t next_out_ = 0;
   SimulationResult result_;
@@ -371,6 +389,7 @@ SimulationResult Simulate(const Model<double>& model, const InitialConditions& i
                           const WindField& wind, const SimulationOptions& options) {
   options.Validate();
   if (!init.x0.allFinite()) throw std::invalid_argument("initial state: all 12 values must be finite");
+  if (init.actuators) model.layout().RequireSize(*init.actuators, "initial actuators");
   if (std::abs(std::cos(init.x0[7])) < 1e-12)
     throw std::invalid_argument("initial state: theta = ±90 deg is not representable in Z-Y-X Euler angles");
   return Runner(model, commands, wind, options).Run(init);

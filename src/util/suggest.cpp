@@ -32,6 +32,8 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
 }
 
 std::optional<std::string_view> Suggest(std::string_view word, std::span<const std::string_view> candidates) {
+  for (std::string_view c : candidates)  // a missing unit suffix first: `mass` for `mass_kg`, `tau` for `tau_s`
+    if (c.size() > word.size() + 1 && c.substr(0, word.size()) == word && c[word.size()] == '_') return c;
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::optional<std::string_view> best;
   std::size_t best_distance = limit + 1;
@@ -42,10 +44,7 @@ std::optional<std::string_view> Suggest(std::string_view word, std::span<const s
       best_distance = dist;
     }
   }
-  if (best) return best;
-  for (std::string_view c : candidates)  // a missing unit suffix: `mass` for `mass_kg`
-    if (c.size() > word.size() + 1 && c.substr(0, word.size()) == word && c[word.size()] == '_') return c;
-  return std::nullopt;
+  return best;
 }
 
 }  // namespace tiltrotor

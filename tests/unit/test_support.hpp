@@ -7,6 +7,12 @@
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 
+namespace tiltrotor {
+/// The five-input vehicles' input vector [omega_l omega_r omega_b delta_l delta_r] (tests only; it
+/// converts to the library's InputVector<double>).
+using Vector5d = Eigen::Matrix<double, 5, 1>;
+}  // namespace tiltrotor
+
 namespace tiltrotor::test {
 
 inline std::string SourcePath(const std::string& rel) { return std::string(TILTROTOR_SOURCE_DIR) + "/" + rel; }
@@ -14,7 +20,7 @@ inline std::string SourcePath(const std::string& rel) { return std::string(TILTR
 /// The spec-example vehicle with its aero block switched off (MODEL_SPEC §11: "aero off unless stated").
 inline VehicleParams SpecVehicle() {
   VehicleParams v = LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml"));
-  v.components.aero_drag = false;
+  v.components.Set("aero_drag", false);
   return v;
 }
 
@@ -33,7 +39,7 @@ inline SimulationOptions TightOptions(double duration, double output_rate = 100)
 
 /// Simulate a constant input from x0 with TightOptions.
 inline SimulationResult SimulateConstant(const Model<double>& model, const Vector12<double>& x0,
-                                         const Vector5<double>& u, double duration, double output_rate = 100) {
+                                         const Vector5d& u, double duration, double output_rate = 100) {
   InputSchedule in = InputSchedule::Constant(u);
   InitialConditions init;
   init.x0 = x0;

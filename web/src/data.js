@@ -4,7 +4,9 @@
 //     columns: { name: [numbers...] | number } }   (a number = a column that is constant)
 // Column names are those of trajectory.csv: t, the 12 states x y z u v w phi theta psi p q r (SI, rad),
 // the actual actuators omega_l omega_r omega_b delta_l delta_r, the commands cmd_*, the reference
-// ref_* (closed loop) and per-component wrenches <component>_{M,F}{x,y,z}_B.
+// ref_* (closed loop) and per-component wrenches <component>_{M,F}{x,y,z}_B. A vehicle with elevons adds
+// eta_l eta_r (and cmd_eta_*); a run with a `wing` component also carries the wind wind_{x,y,z}_N, from
+// which the page derives the air data air_V_a, air_alpha, air_beta.
 
 export function loadRunData() {
   const el = document.getElementById('run-data');
@@ -19,7 +21,32 @@ export function loadRunData() {
   }
   // ψ is logged wrapped to (−π, π]: unwrap it so a turn is a line and the replay interpolates it.
   for (const name of ['psi', 'ref_psi']) if (cols[name]) cols[name] = unwrap(cols[name]);
+  // A winged run (a `wing` component): its air data, as derived columns air_V_a, air_alpha, air_beta.
+  if (cols.wing_Mx_B && cols.wind_x_N && cols.wind_y_N && cols.wind_z_N) Object.assign(cols, airData(cols, n));
   return { ...d, cols, n };
+}
+
+/// Air data (VTOL_SPEC §2): v_a = V − Rᵀ w_N, the body velocity u v w minus the wind (NED) rotated into
+/// body axes by R_NB = Rz(ψ) Ry(θ) Rx(φ); V_a = |v_a|, α = atan2(w_a, u_a) (NaN where V_xz = 0) and
+/// β = atan2(v_a, V_xz) (NaN where V_a = 0). Angles in rad.
+export function airData(cols, n) {
+  const V = new Array(n), alpha = new Array(n), beta = new Array(n);
+  for (let i = 0; i < n; i++) {
+    const cf = Math.cos(cols.phi[i]), sf = Math.sin(cols.phi[i]);
+    const ct = Math.cos(cols.theta[i]), st = Math.sin(cols.theta[i]);
+    const cp = Math.cos(cols.psi[i]), sp = Math.sin(cols.psi[i]);
+    const wn = cols.wind_x_N[i], we = cols.wind_y_N[i], wd = cols.wind_z_N[i];
+    // Rᵀ w: the rows of Rᵀ are the columns of R_NB (the body axes in NED).
+    const wx = ct * cp * wn + ct * sp * we - st * wd;
+    const wy = (sf * st * cp - cf * sp) * wn + (sf * st * sp + cf * cp) * we + sf * ct * wd;
+    const wz = (cf * st * cp + sf * sp) * wn + (cf * st * sp - sf * cp) * we + cf * ct * wd;
+    const ua = cols.u[i] - wx, va = cols.v[i] - wy, wa = cols.w[i] - wz;
+    const vxz = Math.hypot(ua, wa);
+    V[i] = Math.hypot(ua, va, wa);
+    alpha[i] = vxz > 0 ? Math.atan2(wa, ua) : NaN;
+    beta[i] = V[i] > 0 ? Math.atan2(va, vxz) : NaN;
+  }
+  return { air_V_a: V, air_alpha: alpha, air_beta: beta };
 }
 
 export function unwrap(a) {

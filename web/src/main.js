@@ -3,7 +3,9 @@
 // run data embedded in the HTML. The page reports its own state in the DOM for tests and users:
 //   <body data-report-status="loading|ok|error">, and #report-status with data-plots (plots drawn),
 //   data-webgl ("rendered" after the first WebGL frame), data-webgl-colors / data-webgl-stddev (the
-//   first frame read back with gl.readPixels), data-replay-time, data-replay-playing, data-errors and
+//   first frame read back with gl.readPixels), data-replay-time, data-replay-playing, data-errors, for a
+//   vehicle with a wing data-wing ("drawn", or "missing" when the geometry records none), data-elevons-deg
+//   (the elevons' drawn deflection) and data-elevons-te-drop (their trailing edges' drop below the hinge, m), and
 //   a list of the errors (window.onerror and unhandled rejections, captured from the first script).
 // URL hash options: #autoplay starts the replay, #speed=2 sets its speed, #t=3.5 seeks (join with &).
 import './style.css';
@@ -169,10 +171,21 @@ function buildReplay(panel, run, plots) {
   scaleSel.addEventListener('change', () => { scene.setScale(+scaleSel.value); dirty = true; });
   scene.setScale(scene.autoScale);
   follow.addEventListener('change', () => scene.setFollow(follow.checked));
+  let wingNote = '';
+  if (scene.wing) {
+    legend.insertAdjacentHTML('beforeend', ' <span style="background:#9ba4b1"></span>wing, elevons (left red, right green)');
+    wingNote = ` Wing of span ${num(scene.wing.span, 3, 'm')} and chord ${num(scene.wing.chord, 3, 'm')}, drawn rectangular (the ` +
+      'geometry gives span and area only); the elevons are drawn as the outboard quarter of the chord at the trailing edge and ' +
+      'deflect with η_l, η_r (trailing edge down +).';
+    setStatus('wing', 'drawn');
+  } else if (scene.wingMissing) {
+    wingNote = ' The run has a wing, but its geometry records no wing size, so none is drawn: give `tiltrotor report --vehicle V.yaml`.';
+    setStatus('wing', 'missing');
+  }
   panel.append(el('p', { class: 'note', text:
     `Drag to orbit, wheel to zoom, right-drag to pan, space to play/pause. NED drawn with altitude up; ${scene.gridNote}. ` +
     `Vehicle layout from ${scene.geometrySource}, drawn ${'\u00d7'}${scene.autoScale} by default (model size); rotor discs of radius ` +
-    `${num(scene.rotorRadius, 2, 'm')} (the model has no radius), blades at 1/40 of the true speed.` }));
+    `${num(scene.rotorRadius, 2, 'm')} (the model has no radius), blades at 1/40 of the true speed.${wingNote}` }));
 
   const opts = hashOptions();
   let time = t0, playing = false, last = null, dirty = true;
@@ -212,6 +225,11 @@ function buildReplay(panel, run, plots) {
       readout.textContent = `t = ${time.toFixed(2)} s / ${t1.toFixed(2)} s`;
       plots.setTime(time);
       setStatus('replayTime', time.toFixed(3));
+      const eta = scene.elevonAngles();
+      if (eta) {
+        setStatus('elevonsDeg', eta.map((a) => (a * 180 / Math.PI).toFixed(4)).join(','));
+        setStatus('elevonsTeDrop', scene.elevonTrailingEdgeDrop().map((z) => z.toExponential(3)).join(','));
+      }
       dirty = false;
     }
     scene.render();

@@ -52,6 +52,19 @@ function plotSpecs(cols) {
     { col: 'delta_r', label: 'δ right', color: COLORS[1], k: DEG },
     { col: 'cmd_delta_r', label: 'cmd right', color: COLORS[1], k: DEG, ...ref },
   ] });
+  // Seven-input vehicles (VTOL_SPEC §1): the elevons, and the air data of a winged run (§2).
+  specs.push({ id: 'elevons', title: 'Elevons, trailing edge down + (solid actual, dashed commanded)', unit: 'deg', series: [
+    { col: 'eta_l', label: 'η left', color: COLORS[0], k: DEG },
+    { col: 'cmd_eta_l', label: 'cmd left', color: COLORS[0], k: DEG, ...ref },
+    { col: 'eta_r', label: 'η right', color: COLORS[1], k: DEG },
+    { col: 'cmd_eta_r', label: 'cmd right', color: COLORS[1], k: DEG, ...ref },
+  ] });
+  specs.push({ id: 'air_data', title: 'Air data: airspeed V_a (left axis), angle of attack α and sideslip β (right axis)',
+    unit: 'V_a [m/s]', unit2: 'α, β [deg]', series: [
+      { col: 'air_V_a', label: 'V_a [m/s]', color: COLORS[0] },
+      { col: 'air_alpha', label: 'α [deg]', color: COLORS[1], k: DEG, scale: 'y2' },
+      { col: 'air_beta', label: 'β [deg]', color: COLORS[2], k: DEG, scale: 'y2' },
+    ] });
   for (const [a, name] of [['x', 'Roll'], ['y', 'Pitch'], ['z', 'Yaw']]) {
     specs.push({ id: `moment_${a}`, title: `${name} moment M${a} per component (body FRD)`, unit: 'N m',
       series: comps.map((c, i) => ({ col: `${c}_M${a}_B`, label: c.replace(/_/g, ' '), color: COLORS[i % COLORS.length] })) });
@@ -121,7 +134,8 @@ export function buildPlots(container, run, onSeek) {
     box.className = 'plot';
     box.dataset.plot = spec.id;
     container.appendChild(box);
-    const data = [t, ...series.map((s) => (s.k ? cols[s.col].map((v) => v * s.k) : cols[s.col]))];
+    // (A non-finite value, e.g. α where it is undefined, is a gap: null for uPlot.)
+    const data = [t, ...series.map((s) => cols[s.col].map((v) => (Number.isFinite(v) ? (s.k ? v * s.k : v) : null)))];
     const opts = {
       title: spec.title,
       width: Math.max(300, box.clientWidth - 12),
@@ -129,9 +143,12 @@ export function buildPlots(container, run, onSeek) {
       scales: { x: { time: false, min: tMin, max: tMax } },
       series: [{ label: 't [s]', value: (u, v) => fmt(v) },
         ...series.map((s) => ({ label: s.label, stroke: s.color, width: s.width || 1.6, dash: s.dash,
-          value: (u, v) => fmt(v), points: { show: false } }))],
+          value: (u, v) => fmt(v), points: { show: false }, ...(s.scale ? { scale: s.scale } : {}) }))],
       axes: [{ label: 'time t [s]', labelSize: 18, size: 36, grid: { stroke: '#e9ecf0' } },
-        { label: spec.unit, labelSize: 18, size: 58, grid: { stroke: '#e9ecf0' } }],
+        { label: spec.unit, labelSize: 18, size: 58, grid: { stroke: '#e9ecf0' } },
+        // A second quantity on the right (the air data's angles), without a second grid.
+        ...(spec.unit2 && series.some((s) => s.scale === 'y2')
+          ? [{ scale: 'y2', side: 1, label: spec.unit2, labelSize: 18, size: 58, grid: { show: false } }] : [])],
       cursor: { sync: { key: sync.key }, drag: { x: true, y: false, setScale: true } },
       legend: { live: true },
       plugins: [zoomPanPlugin(tMin, tMax)],

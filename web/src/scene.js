@@ -103,7 +103,49 @@ function buildVehicle(geometry) {
     // Spin sense: the rotor turns as σ ω n with n up (−z); spin 'ccw' (σ = +1) is CCW seen from above.
     nacelles[r.name] = { nacelle, blades, sigma: r.spin === 'cw' ? -1 : 1, phase: Math.random() * Math.PI };
   }
-  return { body, nacelles, radius: R, span: Math.max(...rotors.map((r) => Math.hypot(r.position_m[0], r.position_m[1]))) + R };
+  const wing = geometry.wing ? buildWing(geometry.wing, w) : null;
+  if (wing) body.add(wing.group);
+  const span = Math.max(...rotors.map((r) => Math.hypot(r.position_m[0], r.position_m[1]) + R), wing ? wing.halfSpan : 0);
+  return { body, nacelles, wing, radius: R, span };
+}
+
+/// The wing (VTOL_SPEC §3) in FRD body coordinates: a rectangular planform of span b and chord c = S/b
+/// (the geometry records no sweep or taper) with its quarter chord at the aerodynamic reference point
+/// r_ac, and the two elevons along the outer trailing edge, each a Group hinged about the body y axis:
+/// rotation.y = η puts the trailing edge down (+z) for η > 0, as the model's sign convention.
+function buildWing(g, fuselageWidth) {
+  const b = g.span_m, c = g.chord_m || g.area_m2 / g.span_m;
+  const ac = g.aerodynamic_center_m || [0, 0, 0];
+  const group = new THREE.Group();
+  const thick = Math.max(0.004, 0.05 * c);
+  const ce = 0.25 * c;                       // elevon chord (drawn: the model has only their derivatives)
+  const yIn = Math.min(0.45 * b / 2, Math.max(fuselageWidth, 0.15 * b / 2));  // elevons outboard of the fuselage
+  const xLE = ac[0] + c / 4, xTE = ac[0] - 3 * c / 4, xHinge = xTE + ce;
+  const skin = new THREE.MeshStandardMaterial({ color: 0x9ba4b1, roughness: 0.55, metalness: 0.1, side: THREE.DoubleSide });
+  const main = new THREE.Mesh(new THREE.BoxGeometry(xLE - xHinge, b, thick), skin);
+  main.position.set((xLE + xHinge) / 2, ac[1], ac[2]);
+  group.add(main);
+  const centre = new THREE.Mesh(new THREE.BoxGeometry(ce, 2 * yIn, thick), skin);
+  centre.position.set(xTE + ce / 2, ac[1], ac[2]);
+  group.add(centre);
+  const elevons = {};
+  for (const [name, side, color] of [['left', -1, 0xd62728], ['right', 1, 0x2ca02c]]) {
+    const hinge = new THREE.Group();
+    hinge.position.set(xHinge, ac[1] + side * (yIn + b / 2) / 2, ac[2]);
+    const surface = new THREE.Mesh(new THREE.BoxGeometry(ce, b / 2 - yIn, thick * 0.8),
+      new THREE.MeshStandardMaterial({ color, roughness: 0.6 }));
+    surface.position.x = -ce / 2;  // behind the hinge line
+    hinge.add(surface);
+    group.add(hinge);
+    elevons[name] = hinge;
+  }
+  /// How far below the hinge line (body +z, m) each elevon's trailing edge is drawn: > 0 for trailing edge down.
+  const trailingEdgeDrop = () => ['left', 'right'].map((n) => {
+    const h = elevons[n];
+    h.updateMatrix();
+    return new THREE.Vector3(-ce, 0, 0).applyMatrix4(h.matrix).z - h.position.z;
+  });
+  return { group, elevons, trailingEdgeDrop, halfSpan: Math.hypot(b / 2, Math.max(Math.abs(xLE), Math.abs(xTE))), span: b, chord: c };
 }
 
 /// Build the replay scene in `canvas`. Throws if WebGL is unavailable.
@@ -140,7 +182,9 @@ export function buildScene(canvas, run, status) {
   const center = box.getCenter(new THREE.Vector3());
   const size = box.getSize(new THREE.Vector3());
   const radius = Math.max(size.length() / 2, 2);
+  // A winged run whose geometry records no wing (older runs, or other tools' output) is drawn without one.
   const vehicle = buildVehicle(geometry);
+  const winged = !!cols.wing_Mx_B || !!cols.eta_l;
   // Draw the vehicle at up to ~2/5 of the scene's radius (its real size is < 1 m): a stated, selectable factor.
   const autoScale = [1, 2, 5, 10, 20, 50, 100].reduce((best, s) => (vehicle.span * s <= radius / 2.5 ? s : best), 1);
   vehicle.body.traverse((o) => { o.renderOrder = 10; });
@@ -244,6 +288,10 @@ export function buildScene(canvas, run, status) {
       k.phase += k.sigma * (omega / 40) * dtSim;
       k.blades.rotation.z = -k.phase;  // +σ about n (−z) is −σ about +z
     }
+    if (vehicle.wing) {
+      vehicle.wing.elevons.left.rotation.y = cols.eta_l ? s('eta_l') : 0;
+      vehicle.wing.elevons.right.rotation.y = cols.eta_r ? s('eta_r') : 0;
+    }
     trailGeom.setDrawRange(0, Math.min(n, loc.i + 1 + (loc.w > 0 ? 1 : 0)));
     shadow.position.set(p.x, groundY + 0.01, p.z);
     dropGeom.attributes.position.array.set([p.x, p.y, p.z, p.x, groundY, p.z]);
@@ -291,5 +339,10 @@ export function buildScene(canvas, run, status) {
     gridNote: `${groundShown ? 'grid: the ground (z = 0)' : `grid: at altitude ${groundY.toFixed(1)} m below the path (the ground z = 0 is out of frame)`}, ` +
       `${gridSize >= 100 ? 10 : 1} m squares; arrows N (red) and E (green) below the start`,
     rotorRadius: vehicle.radius,
+    /// The wing as drawn (null if none), and the elevon angles of the current frame [rad].
+    wing: vehicle.wing ? { span: vehicle.wing.span, chord: vehicle.wing.chord } : null,
+    wingMissing: winged && !vehicle.wing,
+    elevonAngles: () => (vehicle.wing ? [vehicle.wing.elevons.left.rotation.y, vehicle.wing.elevons.right.rotation.y] : null),
+    elevonTrailingEdgeDrop: () => (vehicle.wing ? vehicle.wing.trailingEdgeDrop() : null),
   };
 }

@@ -2,9 +2,9 @@
 // Open a `tiltrotor report` HTML file in real headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core; no browser is downloaded) from file:// with #autoplay, and print what the page did as
 // JSON: its own status block, the page errors and console errors, every request that was not file://,
-// and the replay time read twice 1.5 s apart. Screenshots: OUT_DIR/page.png (full page) and
+// the replay time read twice 1.5 s apart, the plots drawn (id and series labels) and the replay's note. Screenshots: OUT_DIR/page.png (full page) and
 // OUT_DIR/scene.png (the WebGL canvas). Used by python/tests/test_report.py.
-//   NODE_PATH=build/web/node_modules node check_report.mjs REPORT.html OUT_DIR
+//   NODE_PATH=build/web/node_modules [HOVER=plot@0.6,...] node check_report.mjs REPORT.html OUT_DIR
 import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -37,6 +37,10 @@ try {
       plotsInDom: document.querySelectorAll('.plot .uplot canvas').length };
   });
   out.first = await status();
+  // Every plot drawn, by id, with the labels of its series (its legend).
+  out.plotList = await page.evaluate(() => [...document.querySelectorAll('.plot[data-plot]')].map((p) => ({
+    id: p.dataset.plot, labels: [...p.querySelectorAll('.u-legend .u-series .u-label')].map((l) => l.textContent) })));
+  out.replayNote = await page.evaluate(() => [...document.querySelectorAll('#replay .note')].map((n) => n.textContent).join(' '));
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
@@ -49,7 +53,17 @@ try {
   const box = await plot.boundingBox();
   await page.mouse.move(box.x + box.width * 0.25, box.y + box.height / 2);
   out.hoverLegend = await page.locator('.plot[data-plot="position"] .u-legend .u-value').allTextContents();
+  // HOVER="plot@fraction,...": the legend values of more plots, hovered at that fraction of their width.
+  out.hover = {};
+  for (const spec of (process.env.HOVER || '').split(',').filter(Boolean)) {
+    const [id, at] = spec.split('@');
+    await page.locator(`.plot[data-plot="${id}"] .u-over`).scrollIntoViewIfNeeded();
+    const b = await page.locator(`.plot[data-plot="${id}"] .u-over`).boundingBox();
+    await page.mouse.move(b.x + b.width * +at, b.y + b.height / 2);
+    out.hover[id] = await page.locator(`.plot[data-plot="${id}"] .u-legend .u-value`).allTextContents();
+  }
   await page.mouse.move(0, 0);
+  await page.evaluate(() => window.scrollTo(0, 0));
   await page.locator('#scrub').fill('0');
   await page.click('#play');  // back to the start and playing, for the screenshot
   await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });

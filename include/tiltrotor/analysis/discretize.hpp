@@ -42,7 +42,7 @@ DiscreteStateSpace Tustin(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, co
 /// One exponential-Euler step of the 12-state model with u held: x⁺ = x + Γ(A_k) f(x_k, u_k),
 /// computed as one (n+1)×(n+1) exponential of [[A_k, f_k], [0, 0]] T. Exact for affine systems.
 Vector12<double> ExponentialEulerStep(const Model<AutoDiff16>& model, const Vector12<double>& x,
-                                      const Vector5<double>& u, double T,
+                                      const InputVector<double>& u, double T,
                                       const Eigen::Vector3d& wind_N = Eigen::Vector3d::Zero());
 
 }  // namespace tiltrotor

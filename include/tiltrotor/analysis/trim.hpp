@@ -6,14 +6,19 @@
 /// an exact AutoDiff Jacobian. How to use it, every option and the failure messages: docs/trim.md.
 #include <array>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tiltrotor/model/model.hpp"
 
 namespace tiltrotor {
 
 using Matrix5d = Eigen::Matrix<double, 5, 5>;
+/// Virtual input v = [X_l, Z_l, X_r, Z_r, T_b] (MODEL_SPEC §4): the body-x and −body-z thrust components
+/// of the two front rotors and the tail thrust [N]; also a wrench [Fx, Fz, Mx, My, Mz] of the rotors.
+using VirtualVector = Eigen::Matrix<double, 5, 1>;
 
 /// Thrown when no trim exists; the message says why (e.g. which limit is exceeded).
 class TrimError : public std::runtime_error {
@@ -25,13 +30,15 @@ class TrimError : public std::runtime_error {
 /// thrust moment and reaction torque (MODEL_SPEC §4; the Fy row is identically zero).
 Matrix5d VirtualInputMatrix(const VehicleParams& vehicle);
 
-/// Allocation: actuator positions u = [ω_l ω_r ω_b δ_l δ_r] producing the virtual input v
-/// (T_j = √(X_j² + Z_j²), δ_j = atan2(X_j, Z_j), ω = √(T/k_T)). Limits are not applied.
-Vector5<double> InputsFromVirtual(const VehicleParams& vehicle, const Vector5<double>& v);
+/// Allocation: actuator positions u (one per channel of the vehicle's layout) producing the virtual
+/// input v in hover (T_j = √(X_j² + Z_j²), δ_j = atan2(X_j, Z_j), ω from the rotor model's static law
+/// T = k_T ω² at density ρ [kg/m³], no inflow; control surfaces 0). Limits are not applied.
+InputVector<double> InputsFromVirtual(const VehicleParams& vehicle, const ActuatorLayout& layout,
+                                      const VirtualVector& v, double rho);
 
 struct HoverTrim {
-  Vector5<double> v;        ///< virtual input v* [N]
-  Vector5<double> u;        ///< actuator input u* (rad/s, rad)
+  VirtualVector v;              ///< virtual input v* [N]
+  InputVector<double> u;        ///< actuator input u* (rad/s, rad; control surfaces 0)
   Vector12<double> x;       ///< trim state (V = 0, Ω = 0, φ = 0)
   double residual = 0;      ///< ‖f(x*, u*)‖∞ of the 12-state model
 };
@@ -43,9 +50,16 @@ struct HoverTrim {
 HoverTrim SolveHoverTrim(const Model<double>& model, double psi = 0, const Eigen::Vector3d& p_N = Eigen::Vector3d::Zero(),
                          double theta = 0);
 
-/// Names of the trim variables that TrimSpec::fixed may pin, in the solver's order:
-/// phi, theta [rad], omega_l, omega_r, omega_b [rad/s], delta_l, delta_r [rad].
-const std::array<const char*, 7>& TrimVariableNames();
+/// Names of the trim variables that TrimSpec::fixed may pin, in the solver's order: phi, theta [rad]
+/// and the vehicle's actuator channels (omega_l, omega_r, omega_b [rad/s], delta_l, delta_r [rad], and
+/// eta_l, eta_r [rad] with elevons).
+std::vector<std::string> TrimVariableNames(const ActuatorLayout& layout);
+
+/// A starting point for the trim solver instead of its virtual-input balance (e.g. a neighbouring trim).
+struct TrimGuess {
+  double phi = 0, theta = 0;  ///< [rad]
+  InputVector<double> u;      ///< one per actuator channel
+};
 
 /// A steady flight condition (docs/trim.md). The inertial velocity is
 /// v_NB_N = [V cψ, V sψ, −c]: horizontal speed V along the heading ψ plus the climb rate c, so the
@@ -60,13 +74,19 @@ struct TrimSpec {
   Eigen::Vector3d p_NB_N = Eigen::Vector3d::Zero();  ///< position, NED [m] (its z sets the ISA density)
   Eigen::Vector3d wind_N = Eigen::Vector3d::Zero();  ///< constant wind, NED [m/s]
   /// Trim variables held at a value (names from TrimVariableNames(), SI values). The other
-  /// variables are solved for; the model gives 6 equations (V̇ = 0, Ω̇ = 0) for the 7 variables,
-  /// so one fix makes the problem square and more fixes over-determine it. Empty: the default
+  /// variables are solved for; the model gives 6 equations (V̇ = 0, Ω̇ = 0) for the 2 + m variables
+  /// (7 for the five-input vehicle: one fix makes the problem square). Empty: the default
   /// objective, level fuselage θ = 0 if that trim is within the actuator limits, otherwise the
   /// feasible pitch nearest to 0 within ±60°.
   std::map<std::string, double> fixed;
   double tolerance = 1e-10;  ///< accept a trim when ‖f − ẋ*‖∞ ≤ tolerance (mixed SI units), > 0
   int max_evaluations = 400; ///< model evaluations per solve (Levenberg–Marquardt maxfev), > 0
+  /// If false, a converged trim outside the actuator limits is returned (its margins are negative)
+  /// instead of being a TrimError: for the forward-flight trims, which judge feasibility by the
+  /// rules of VTOL_SPEC §5 (SolveForwardTrim), and for finding where a limit starts to bind.
+  bool enforce_limits = true;
+  /// Start the solve here (fixed variables keep their fixed values); none: the virtual-input balance.
+  std::optional<TrimGuess> guess;
 };
 
 /// Distance of one actuator position to its limits, in its unit (rad/s for ω, rad for δ); a
@@ -76,20 +96,20 @@ struct ActuatorMargin {
   double to_max = 0;  ///< u_max − u (ω_max or δ_max)
 };
 
-/// Margins of u = [ω_l ω_r ω_b δ_l δ_r] to [omega_min, omega_max] of each rotor and to the tilt
-/// servo range [delta_min, delta_max].
-std::array<ActuatorMargin, 5> ActuatorMargins(const VehicleParams& vehicle, const Vector5<double>& u);
+/// Margins of u to every channel's range [min, max] (ActuatorLayout), in layout order.
+std::vector<ActuatorMargin> ActuatorMargins(const ActuatorLayout& layout, const InputVector<double>& u);
 
 /// A steady-flight trim (x*, u*) with f(x*, u*) = ẋ*.
 struct TrimResult {
   Vector12<double> x;       ///< trim state [x y z u v w φ θ ψ p q r] (SI, rad)
-  Vector5<double> u;        ///< trim input [ω_l ω_r ω_b δ_l δ_r] (rad/s, rad)
-  Vector5<double> v;        ///< virtual input [X_l, Z_l, X_r, Z_r, T_b] of u [N] (MODEL_SPEC §4)
+  InputVector<double> u;    ///< trim input, one per actuator channel (rad/s, rad)
+  VirtualVector v;          ///< virtual input [X_l, Z_l, X_r, Z_r, T_b] of u [N] (MODEL_SPEC §4)
   /// The steady derivative the trim satisfies: ẋ* = [v_NB_N, 0, 0, 0, 0, 0, ψ̇, 0, 0, 0] (zero at hover).
   /// Linearize() at (x, u) returns it as f0.
   Vector12<double> x_dot;
   double residual = 0;      ///< ‖f(x*, u*) − ẋ*‖∞ of the 12-state EulerDerivative (mixed SI units)
-  std::array<ActuatorMargin, 5> margins;  ///< ActuatorMargins(u): all ≥ 0
+  std::vector<ActuatorMargin> margins;    ///< ActuatorMargins(u): all ≥ 0
+  std::vector<std::string> input_names;   ///< the actuator channels of u and margins (layout order)
   std::map<std::string, double> fixed;    ///< the fixes used (the default objective's θ included)
   std::string objective;    ///< how the free direction was chosen (user fixes, level fuselage, nearest pitch)
   int iterations = 0;       ///< Jacobian evaluations (solver iterations), summed over all solves

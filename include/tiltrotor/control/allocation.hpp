@@ -18,26 +18,31 @@ namespace tiltrotor {
 
 /// The result of one allocation.
 struct Allocation {
-  Vector5<double> u;         ///< [ω_l ω_r ω_b δ_l δ_r] (rad/s, rad), within the actuator limits
-  Vector5<double> v;         ///< achieved virtual input [N]
-  Vector5<double> wrench;    ///< achieved [Fx, Fz, Mx, My, Mz] = B5 v
+  InputVector<double> u;     ///< one value per actuator channel (rad/s, rad), within the limits; surfaces 0
+  VirtualVector v;           ///< achieved virtual input [N]
+  VirtualVector wrench;      ///< achieved [Fx, Fz, Mx, My, Mz] = B5 v
   bool saturated = false;    ///< the demand had to be reduced
   double reduction = 0;      ///< ‖W − achieved‖ / ‖W‖ (0 if not saturated)
 };
 
 class Allocator {
  public:
-  /// Precomputes B5⁻¹ and the thrust limits of each rotor from the vehicle's speed limits.
-  explicit Allocator(const VehicleParams& vehicle);
+  /// Precomputes B5⁻¹ and the thrust limits of each rotor from the vehicle's speed limits, with the
+  /// rotor model's static law at the ISA density of the environment's origin altitude (a static
+  /// rotor ignores it).
+  explicit Allocator(const VehicleParams& vehicle, const EnvironmentParams& env = {});
   /// Allocate a desired wrench [Fx, Fz, Mx, My, Mz] (body axes, about the CoM).
-  Allocation Allocate(const Vector5<double>& wrench) const;
+  Allocation Allocate(const VirtualVector& wrench) const;
   /// True if the virtual input respects every thrust and tilt limit.
-  bool Feasible(const Vector5<double>& v) const;
+  bool Feasible(const VirtualVector& v) const;
   const Matrix5d& matrix() const { return B5_; }
+  const ActuatorLayout& layout() const { return layout_; }
 
  private:
-  Vector5<double> Clamp(const Vector5<double>& v) const;
+  VirtualVector Clamp(const VirtualVector& v) const;
   VehicleParams vehicle_;
+  ActuatorLayout layout_;
+  double rho_;
   Matrix5d B5_, B5_inv_;
   std::array<double, 3> T_min_{}, T_max_{};
 };

@@ -13,7 +13,7 @@
 
 #include "tiltrotor/control/options.hpp"
 #include "tiltrotor/control/reference.hpp"
-#include "tiltrotor/model/params.hpp"
+#include "tiltrotor/model/actuator_layout.hpp"
 #include "tiltrotor/sim/input_schedule.hpp"
 
 namespace tiltrotor {
@@ -45,21 +45,22 @@ class Controller {
   const std::string& name() const { return name_; }
   /// Prepare a run starting at t0 from the measured state x0; clears integrators and filters.
   void Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0);
-  /// One control step: measured 12-state x and reference r → actuator command [ω_l ω_r ω_b δ_l δ_r]
-  /// (rad/s, rad). Throws std::runtime_error if the controller produced a non-finite command.
-  Vector5<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r);
+  /// One control step: measured 12-state x and reference r → actuator command, one value per channel
+  /// of the vehicle's actuator layout (rad/s, rad). Throws std::runtime_error if the controller
+  /// produced a non-finite command.
+  InputVector<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r);
   const ControllerStats& stats() const { return stats_; }
 
  protected:
   /// For derived classes: record one allocation outcome.
   void RecordSaturation(bool saturated, double amount);
-  /// For derived classes that compute (ω, δ) directly (e.g. u = u* − K Δx): clamp the command to
-  /// the actuator ranges (SaturateCommand) and record whether, and by how much (‖Δ‖/‖u‖), it was cut.
-  Vector5<double> Saturate(const VehicleParams& vehicle, const Vector5<double>& u);
+  /// For derived classes that compute the command directly (e.g. u = u* − K Δx): clamp it to the
+  /// actuator ranges (ActuatorLayout::Saturate) and record whether, and by how much (‖Δ‖/‖u‖), it was cut.
+  InputVector<double> Saturate(const ActuatorLayout& layout, const InputVector<double>& u);
 
  private:
   virtual void DoReset(double t0, const Vector12<double>& x0, const ReferenceSample& r0) = 0;
-  virtual Vector5<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) = 0;
+  virtual InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) = 0;
   std::string name_;
   ControllerStats stats_;
 };
@@ -89,7 +90,7 @@ struct SensorParams {
 class ClosedLoop final : public CommandSource {
  public:
   ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor = {});
-  Vector5<double> Command(double t, const Vector12<double>& x) override;
+  InputVector<double> Command(double t, const Vector12<double>& x) override;
 
  private:
   Vector12<double> Measure(const Vector12<double>& x);

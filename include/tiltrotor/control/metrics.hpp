@@ -9,6 +9,7 @@
 
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/reference.hpp"
+#include "tiltrotor/model/model.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 
 namespace tiltrotor {
@@ -40,11 +41,11 @@ struct FlightMetrics {
   double max_saturation = 0;       ///< largest fraction of a command that was cut
   double control_effort = 0;       ///< RMS of the command's deviation from the first command, normalised by the actuator ranges
   double command_variation_per_s = 0;  ///< total variation of the normalised commands per second (chattering)
-  double energy_J = 0;             ///< rotor shaft energy ∫ Σ kQ ω³ dt (from the actual speeds)
+  double energy_J = 0;             ///< rotor shaft energy ∫ Σ Q_i ω_i dt (the rotor model at the actual speeds)
 };
 
-/// Compute the metrics of a run. `reference[i]` is the reference at `result.samples[i].t`.
+/// Compute the metrics of a run of `plant`. `reference[i]` is the reference at `result.samples[i].t`.
 FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<ReferenceSample>& reference,
-                             const ControllerStats& stats, const VehicleParams& plant, const MetricOptions& options);
+                             const ControllerStats& stats, const Model<double>& plant, const MetricOptions& options);
 
 }  // namespace tiltrotor

@@ -39,7 +39,9 @@ TrajectoryTable MakeTrajectoryTable(const ScenarioResult& result);
 nlohmann::json ScenarioSummary(const ScenarioResult& result);
 
 /// The vehicle's layout for drawing it (`tiltrotor report`): {"rotors": [{"name", "position_m" (body FRD),
-/// "spin" ("ccw"/"cw" seen from above)} for left, right, back], "tilt_min_deg", "tilt_max_deg"}.
+/// "spin" ("ccw"/"cw" seen from above)} for left, right, back], "tilt_min_deg", "tilt_max_deg"} and, for a
+/// vehicle with a wing, "wing": {"span_m", "area_m2", "chord_m", "aerodynamic_center_m"}, and with elevons,
+/// "elevons": {"max_deg"}.
 nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle);
 
 /// What summary.json records about the scenario a run came from: "scenario" and "vehicle" (names),

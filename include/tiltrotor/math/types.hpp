@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Fixed-size Eigen aliases and the automatic-differentiation scalar used across tiltrotor.
+/// Eigen aliases and the automatic-differentiation scalar used across tiltrotor.
 #include <Eigen/Core>
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
@@ -10,48 +10,49 @@ namespace tiltrotor {
 
 template <typename T> using Vector3 = Eigen::Matrix<T, 3, 1>;
 template <typename T> using Vector4 = Eigen::Matrix<T, 4, 1>;
-template <typename T> using Vector5 = Eigen::Matrix<T, 5, 1>;
 template <typename T> using Vector12 = Eigen::Matrix<T, 12, 1>;
 template <typename T> using Matrix3 = Eigen::Matrix<T, 3, 3>;
 
 /// Number of states of the 12-state interface [x y z u v w phi theta psi p q r].
 inline constexpr int kNumStates = 12;
-/// Number of inputs [omega_l omega_r omega_b delta_l delta_r].
-inline constexpr int kNumInputs = 5;
 
-/// Forward-mode AD scalar of the Euler-form Jacobians ∂f/∂x (12 × 12) and ∂f/∂u (12 × 5).
-/// f does not depend on the horizontal position x, y (gravity is uniform, the ISA depends on z only,
-/// the wind enters f as a value), so those two columns are exactly zero and get no direction: the
-/// other 10 states and the 5 inputs take directions 0–14 (StateDirection, InputDirection), padded
-/// to 16 — a width Eigen vectorises and inlines, where with 17 every AD operation is an out-of-line
-/// loop and the Jacobian costs 2.5× more (docs/PERFORMANCE.md). tests/unit/model/test_model.cpp
-/// checks the invariance bit for bit.
+/// Largest number of actuator channels a vehicle may declare (model/actuator_layout.hpp): 3 rotor
+/// speeds, 2 tilts and up to 3 control surfaces. It sizes the fixed-capacity vectors below.
+inline constexpr int kMaxInputs = 8;
+
+/// An actuator vector (commands, positions, rates) in the order of the vehicle's actuator layout:
+/// runtime size = the number of channels (5 for the thesis vehicle, 7 with elevons), stored on the
+/// stack (no allocation on the simulator's hot path).
+template <typename T> using InputVector = Eigen::Matrix<T, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxInputs, 1>;
+/// A 12 × m matrix over the inputs (B, D of a linearization; m = number of channels).
+using InputMatrix12d = Eigen::Matrix<double, 12, Eigen::Dynamic, Eigen::ColMajor, 12, kMaxInputs>;
+
+/// The forward-mode AD scalar of every Jacobian in tiltrotor: 16 derivative directions, a width
+/// Eigen vectorises and inlines (with 17, every AD operation became an out-of-line loop and the
+/// Jacobian cost 2.5× more; docs/PERFORMANCE.md). A Jacobian with more columns is taken in chunks
+/// of 16 directions, one model evaluation each (SeedDirection, ChunkCount).
 using AutoDiff16 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 16, 1>>;
-/// The AutoDiff16 direction of state i (−1 for x and y, which have none) and of input j.
+inline constexpr int kAdWidth = 16;
+
+/// Number of AutoDiff16 passes for `directions` derivative directions.
+constexpr int ChunkCount(int directions) { return (directions + kAdWidth - 1) / kAdWidth; }
+/// An AutoDiff16 value whose derivative is the unit vector of global direction `d` if the chunk that
+/// starts at direction `offset` holds it (offset ≤ d < offset + 16), and zero otherwise (also for d < 0).
+inline AutoDiff16 SeedDirection(double value, int d, int offset) {
+  AutoDiff16 a(value, AutoDiff16::DerType::Zero());
+  if (d >= offset && d < offset + kAdWidth) a.derivatives()[d - offset] = 1.0;
+  return a;
+}
+
+/// Derivative directions of the 12-state Euler form: f does not depend on the horizontal position
+/// x, y (gravity is uniform, the ISA depends on z only, the wind enters f as a value), so those two
+/// columns are exactly zero and get no direction (−1); the other 10 states take directions 0–9 and
+/// input j direction 10 + j (tests/unit/model/test_model.cpp checks the invariance bit for bit).
+/// The thesis vehicle's 5 inputs make 15 directions: one AutoDiff16 pass.
 constexpr int StateDirection(int i) { return i < 2 ? -1 : i - 2; }
 constexpr int InputDirection(int j) { return kNumStates - 2 + j; }
-/// x and u as AutoDiff16 values seeded with those directions (x and y constant).
-inline void SeedEulerJacobian(const Vector12<double>& x, const Vector5<double>& u, Vector12<AutoDiff16>* x_ad,
-                              Vector5<AutoDiff16>* u_ad) {
-  using D = AutoDiff16::DerType;
-  for (int i = 0; i < kNumStates; ++i)
-    (*x_ad)[i] = StateDirection(i) < 0 ? AutoDiff16(x[i], D::Zero()) : AutoDiff16(x[i], D::Unit(StateDirection(i)));
-  for (int j = 0; j < kNumInputs; ++j) (*u_ad)[j] = AutoDiff16(u[j], D::Unit(InputDirection(j)));
-}
-/// The Jacobian row [∂v/∂x (12), ∂v/∂u (5)] of one AutoDiff16 value seeded by SeedEulerJacobian.
-inline Eigen::Matrix<double, 1, kNumStates + kNumInputs> JacobianRow(const AutoDiff16& v) {
-  Eigen::Matrix<double, 1, kNumStates + kNumInputs> row;
-  row.head<2>().setZero();
-  row.tail<kNumStates + kNumInputs - 2>() = v.derivatives().head<kNumStates + kNumInputs - 2>().transpose();
-  return row;
-}
-/// AD scalar over the actuator-state form (x, u_actual, u_cmd): 12 + 5 + 5 = 22 directions.
-using AutoDiff22 = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNumStates + 2 * kNumInputs, 1>>;
-
-/// The row of all 22 directions of an AutoDiff22 value.
-inline Eigen::Matrix<double, 1, kNumStates + 2 * kNumInputs> JacobianRow(const AutoDiff22& v) {
-  return v.derivatives().transpose();
-}
+/// Number of Euler-form directions for `num_inputs` inputs.
+constexpr int EulerDirections(int num_inputs) { return kNumStates - 2 + num_inputs; }
 
 /// Plain value of a scalar (identity for double, `.value()` for AutoDiff).
 inline double ValueOf(double x) { return x; }

@@ -1,45 +1,45 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Actuator dynamics: commanded vs actual rotor speeds and tilt angles (MODEL_SPEC §2 option (a)).
-/// Motors: first-order lag on ω with separate spin-up / spin-down time constants and a speed range.
-/// Tilt servos: first-order lag, rate limit and angle range.
-#include <algorithm>
+/// Actuator dynamics: commanded vs actual positions of every channel of the vehicle's actuator
+/// layout (MODEL_SPEC §2 option (a), VTOL_SPEC §1). Motors: first-order lag on ω with separate
+/// spin-up / spin-down time constants. Servos (tilts, control surfaces): first-order lag and a rate
+/// limit. Ranges are applied to the command (ActuatorLayout::Saturate).
 #include <array>
 
-#include "tiltrotor/model/params.hpp"
+#include "tiltrotor/model/actuator_layout.hpp"
 
 namespace tiltrotor {
 
-/// The command clamped to the actuators' ranges: ω ∈ [ω_min, ω_max], δ ∈ [δ_min, δ_max].
-Vector5<double> SaturateCommand(const VehicleParams& v, const Vector5<double>& cmd);
-
-/// The actuator laws of one vehicle, built once (the reciprocal time constants precomputed: u̇ is
-/// evaluated in every integrator stage). Immutable, so it can be shared by threads.
+/// The actuator laws of one vehicle, built once from its layout (the reciprocal time constants
+/// precomputed: u̇ is evaluated in every integrator stage). Immutable, so it can be shared by threads.
 class ActuatorDynamics {
  public:
-  explicit ActuatorDynamics(const VehicleParams& v);
+  explicit ActuatorDynamics(const ActuatorLayout& layout);
 
   /// u̇ of the actual actuator positions `u` driven by an already saturated command `cmd`:
-  /// ω̇_i = (ω_cmd,i − ω_i)/τ (τ_up if ω_cmd,i > ω_i, else τ_down) and
-  /// δ̇_j = clamp((δ_cmd,j − δ_j)/τ_s, ±δ̇_max).
-  template <typename T> Vector5<T> Rates(const Vector5<T>& u, const Vector5<double>& cmd) const {
-    Vector5<T> ud;
-    for (int i = 0; i < 3; ++i) {
+  /// motors ω̇_i = (ω_cmd,i − ω_i)/τ (τ_up if ω_cmd,i > ω_i, else τ_down); servos
+  /// ẏ = clamp((y_cmd − y)/τ, ±ẏ_max).
+  template <typename T> InputVector<T> Rates(const InputVector<T>& u, const InputVector<double>& cmd) const {
+    InputVector<T> ud(n_);
+    for (int i = 0; i < n_; ++i) {
       const T e = cmd[i] - u[i];
-      ud[i] = e * (ValueOf(e) > 0 ? inv_tau_up_[i] : inv_tau_down_[i]);
-    }
-    for (int j = 3; j < 5; ++j) {
-      const T rate = (cmd[j] - u[j]) * inv_tau_tilt_;
+      if (!rate_limited_[i]) {
+        ud[i] = e * (ValueOf(e) > 0 ? inv_tau_up_[i] : inv_tau_down_[i]);
+        continue;
+      }
+      const T rate = e * inv_tau_up_[i];
       const double rv = ValueOf(rate);
-      ud[j] = rv > rate_max_ ? T(rate_max_) : rv < -rate_max_ ? T(-rate_max_) : rate;
+      ud[i] = rv > rate_max_[i] ? T(rate_max_[i]) : rv < -rate_max_[i] ? T(-rate_max_[i]) : rate;
     }
     return ud;
   }
+  int size() const { return n_; }
 
  private:
-  std::array<double, 3> inv_tau_up_{}, inv_tau_down_{};
-  double inv_tau_tilt_ = 0, rate_max_ = 0;
+  int n_ = 0;
+  std::array<double, kMaxInputs> inv_tau_up_{}, inv_tau_down_{}, rate_max_{};
+  std::array<bool, kMaxInputs> rate_limited_{};
 };
 
 }  // namespace tiltrotor

@@ -12,6 +12,7 @@
 
 #include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/types.hpp"
+#include "tiltrotor/model/actuator_layout.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
@@ -29,7 +30,7 @@ template <typename T> struct Wrench {
 
 /// Add a force F_B applied at point r_B (relative to the CoM) to a wrench: F += F_B, M += r × F.
 template <typename T>
-void AddForceAtPoint(const Vector3<T>& r_B, const Vector3<T>& F_B, Wrench<T>* w) {
+void AddForceAtPoint(const Eigen::Vector3d& r_B, const Vector3<T>& F_B, Wrench<T>* w) {
   w->F_B += F_B;
   w->M_B += r_B.cross(F_B);
 }
@@ -40,6 +41,9 @@ template <typename T> struct RotorKinematics {
   Vector3<T> n_dot_B;  ///< its rate of change in B [1/s]
   T omega;             ///< rotor speed magnitude [rad/s]
   T omega_dot;         ///< its rate [rad/s²]
+  T inflow;            ///< axial inflow V_ax,i = (v_a + Ω × r_i)·n_i [m/s] (0 if no rotor needs it)
+  T thrust;            ///< T_i along n_i [N] (RotorModel: k_T ω², or the propeller law with inflow)
+  T torque;            ///< shaft torque Q_i [N m] (RotorModel)
 };
 
 /// Everything a component may read; built once per right-hand-side evaluation.
@@ -50,6 +54,9 @@ template <typename T> struct ComponentInput {
   Vector3<T> v_WB_B;                        ///< air-relative velocity v_a = V − R_NBᵀ w_N, B [m/s]
   AirData<T> air;                           ///< ISA at the vehicle's altitude (only if needed)
   std::array<RotorKinematics<T>, 3> rotors; ///< left, right, back
+  /// Control-surface deflections η (SurfaceIndex order: left, right elevon) [rad], trailing edge down
+  /// positive; zero for a vehicle without surfaces.
+  std::array<T, kMaxSurfaces> surfaces;
 };
 
 /// Base class of all force/moment components.
@@ -79,16 +86,29 @@ template <typename T> class ForceMomentComponent {
   std::string name_;
 };
 
+/// One entry of the component registry (src/model/components.cpp): adding a component is one file
+/// in model/components/ and one line in that table.
+struct ComponentType {
+  std::string_view name;         ///< as in configs (`components:`), logs, CSV columns and `tiltrotor rhs`
+  std::string_view description;
+  bool default_on;               ///< on unless the vehicle file says otherwise
+  /// Controllers add this component's wrench, evaluated on their own model at the measured state, as
+  /// a feed-forward (the allocation itself produces thrust and reaction torque; gravity is in the laws).
+  bool feed_forward;
+  std::unique_ptr<ForceMomentComponent<double>> (*make_double)(const VehicleParams&, const EnvironmentParams&);
+  std::unique_ptr<ForceMomentComponent<AutoDiff16>> (*make_autodiff)(const VehicleParams&, const EnvironmentParams&);
+};
+
+/// The registry, in evaluation order.
+const std::vector<ComponentType>& ComponentTypes();
 /// Names of all components the registry knows, in evaluation order.
 const std::vector<std::string_view>& ComponentNames();
+/// The registry entry called `name`; throws ParameterError listing the valid names if unknown.
+const ComponentType& FindComponentType(std::string_view name);
 
-/// Build the enabled components of a vehicle (the registry: name → factory).
+/// Build the enabled components of a vehicle, in registry order.
 template <typename T>
 std::vector<std::unique_ptr<ForceMomentComponent<T>>> MakeComponents(const VehicleParams& vehicle,
                                                                       const EnvironmentParams& env);
-
-/// Whether a component is switched on in `switches`; throws ParameterError listing the valid
-/// names if `name` is unknown.
-bool& ComponentSwitch(ComponentSwitches& switches, std::string_view name);
 
 }  // namespace tiltrotor

@@ -11,23 +11,30 @@
 
 #include "tiltrotor/model/actuators.hpp"
 #include "tiltrotor/model/component.hpp"
+#include "tiltrotor/model/rotor.hpp"
 
 namespace tiltrotor {
 
 /// 13-element integrator state of the rigid body: [p_NB_N (3), v_NB_B (3), q_NB (4), w_NB_B (3)].
 template <typename T> using Vector13 = Eigen::Matrix<T, 13, 1>;
 
-/// Index layout of the 12-state interface x = [x y z u v w φ θ ψ p q r] and inputs
-/// u = [ω_l ω_r ω_b δ_l δ_r] (MODEL_SPEC §2).
+/// Index layout of the 12-state interface x = [x y z u v w φ θ ψ p q r] (MODEL_SPEC §2). The inputs
+/// are the vehicle's actuator channels (Model::layout(), model/actuator_layout.hpp).
 struct StateIndex {
   static constexpr int kPos = 0, kVel = 3, kEuler = 6, kRate = 9;
 };
-struct InputIndex {
-  static constexpr int kOmega = 0, kDelta = 3;
-};
-/// Interface names, as in CSV headers and JSON.
+/// State names, as in CSV headers and JSON.
 const std::array<const char*, 12>& StateNames();
-const std::array<const char*, 5>& InputNames();
+/// SI units of the 12 states ("m", "m/s", "rad", "rad/s").
+const std::array<const char*, 12>& StateUnits();
+
+/// One rotor's operating point: speed, axial inflow, air density and loads.
+template <typename T> struct RotorOperatingPoint {
+  T omega;   ///< [rad/s]
+  T inflow;  ///< V_ax [m/s] (0 when no rotor of the vehicle depends on the air)
+  T density; ///< ρ [kg/m³] (0 when the model evaluates no air data)
+  RotorLoads<T> loads;
+};
 
 /// Body-axis accelerations (V̇, Ω̇) and the total wrench that produced them.
 template <typename T> struct BodyDerivatives {
@@ -46,35 +53,51 @@ template <typename T> class Model {
   const std::vector<std::unique_ptr<ForceMomentComponent<T>>>& components() const { return components_; }
 
   /// The 12-state Euler-angle derivative (K1), (K2), (N1), (N2). `wind_N` is w_I [m/s], NED.
-  Vector12<T> EulerDerivative(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+  Vector12<T> EulerDerivative(const Vector12<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                               const Vector3<T>& wind_N) const;
   /// The 13-state quaternion derivative used by the integrators (q̇ = ½ q ⊗ [0, Ω] + normalisation).
-  Vector13<T> QuaternionDerivative(const Vector13<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+  Vector13<T> QuaternionDerivative(const Vector13<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                                    const Vector3<T>& wind_N) const;
   /// V̇ and Ω̇ from the rotation, body velocities and the vehicle's NED z.
   BodyDerivatives<T> Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                          const T& z_N, const Vector5<T>& u, const Vector5<T>& u_dot,
+                          const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
                           const Vector3<T>& wind_N) const;
   /// Each enabled component's wrench at a 12-state point, in components() order (for logging, plots,
   /// `tiltrotor rhs`; the names are components()[i]->name()).
-  std::vector<Wrench<T>> ComponentWrenches(const Vector12<T>& x, const Vector5<T>& u, const Vector5<T>& u_dot,
+  std::vector<Wrench<T>> ComponentWrenches(const Vector12<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                                            const Vector3<T>& wind_N) const;
   /// Net rotor spin angular momentum Σ h_i(u) in B; zero if the gyroscopic component is off
   /// (then rotor angular momentum is not modelled). Used by the ZOH jump rule (MODEL_SPEC §2).
-  Vector3<T> RotorMomentum(const Vector5<T>& u) const;
+  Vector3<T> RotorMomentum(const InputVector<T>& u) const;
+  /// Every rotor's operating point at a 12-state point (the inflow, density and loads the components
+  /// see), for trims, metrics and outputs.
+  std::array<RotorOperatingPoint<T>, 3> RotorOperatingPoints(const Vector12<T>& x, const InputVector<T>& u,
+                                                             const Vector3<T>& wind_N) const;
+  /// Thrust and torque of every rotor at a 12-state point (RotorOperatingPoints' loads).
+  std::array<RotorLoads<T>, 3> RotorLoadsAt(const Vector12<T>& x, const InputVector<T>& u,
+                                            const Vector3<T>& wind_N) const;
+  /// The vehicle's actuator channels: the order and meaning of every input vector u.
+  const ActuatorLayout& layout() const { return layout_; }
+  /// Number of input channels (layout().size()).
+  int num_inputs() const { return layout_.size(); }
   /// The vehicle's actuator laws (u̇ of the actual positions under a saturated command).
   const ActuatorDynamics& actuators() const { return actuators_; }
+  /// The thrust/torque law of rotor i (RotorIndex).
+  const RotorModel& rotor(int i) const { return rotor_models_[static_cast<std::size_t>(i)]; }
   /// J⁻¹ (constant, B).
   const Matrix3<T>& inertia_inverse() const { return J_inv_; }
 
  private:
   ComponentInput<T> MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                              const T& z_N, const Vector5<T>& u, const Vector5<T>& u_dot,
+                              const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
                               const Vector3<T>& wind_N) const;
 
   VehicleParams vehicle_;
   EnvironmentParams env_;
+  ActuatorLayout layout_;
   ActuatorDynamics actuators_;
+  std::array<RotorModel, 3> rotor_models_;
+  bool rotors_need_air_ = false;
   std::vector<std::unique_ptr<ForceMomentComponent<T>>> components_;
   bool needs_air_ = false;
   bool has_gyro_ = false;
@@ -86,7 +109,6 @@ template <typename T> class Model {
 
 extern template class Model<double>;
 extern template class Model<AutoDiff16>;
-extern template class Model<AutoDiff22>;
 
 /// Convert a 13-state quaternion state to the 12-state Euler interface (ψ not wrapped beyond atan2).
 Vector12<double> EulerStateFromQuaternionState(const Vector13<double>& s);

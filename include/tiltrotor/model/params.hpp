@@ -4,8 +4,11 @@
 /// Vehicle and environment parameters: plain SI `double` structs with defaults and a validator.
 /// The same parameters build the model for `double` and for the AutoDiff scalar.
 #include <array>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "tiltrotor/math/types.hpp"
 
@@ -27,6 +30,28 @@ class ParameterError : public std::invalid_argument {
 enum RotorIndex : int { kLeft = 0, kRight = 1, kBack = 2 };
 inline constexpr std::array<const char*, 3> kRotorNames{"left", "right", "back"};
 
+/// One propeller (VTOL_SPEC §4, §7).
+struct PropellerParams {
+  double diameter = 0;            ///< D [m]; > 0
+  std::array<double, 3> C_T{};    ///< C_T(J) = C_T[0] + C_T[1] J + C_T[2] J² [-]; C_T[0] > 0
+  std::array<double, 3> C_Q{};    ///< C_Q(J) = C_Q[0] + C_Q[1] J + C_Q[2] J² [-]; C_Q[0] > 0
+
+  /// k_T = ρ C_T0 D⁴/(4π²) [N s²]: the static law T = k_T ω² this propeller gives at V_ax = 0.
+  double StaticThrustCoefficient(double rho) const {
+    const double D2 = diameter * diameter;
+    return rho * C_T[0] * D2 * D2 / (4 * std::numbers::pi * std::numbers::pi);
+  }
+  /// k_Q = ρ C_Q0 D⁵/(4π²) [N m s²]: the static law Q = k_Q ω² at V_ax = 0.
+  double StaticTorqueCoefficient(double rho) const {
+    const double D2 = diameter * diameter;
+    return rho * C_Q[0] * D2 * D2 * diameter / (4 * std::numbers::pi * std::numbers::pi);
+  }
+
+  /// Throws ParameterError naming the field (`prefix` + name, e.g. "C_T[0]"), its value and the
+  /// constraint: every number finite; D > 0; positive static thrust and torque, C_T[0], C_Q[0] > 0.
+  void Validate(const std::string& prefix = "") const;
+};
+
 /// One rotor (propeller + motor).
 struct RotorParams {
   Eigen::Vector3d position_B{0, 0, 0};  ///< r_i: hub (front: tilt-axis crossing) rel. CoM, B [m]
@@ -39,6 +64,15 @@ struct RotorParams {
   double tau_up = 0.0125;    ///< motor first-order time constant when spinning up [s]
   double tau_down = 0.025;   ///< when spinning down [s]
   double k_drag = 0;         ///< H-force coefficient, F_H = −k_d ω v_⊥ [N/((rad/s)(m/s))]
+  /// A propeller in axial inflow (VTOL_SPEC §4) instead of the static k_T, k_Q (which are then 0):
+  /// thrust and torque depend on the inflow and the air density (RotorModel).
+  std::optional<PropellerParams> propeller;
+
+  /// Scale the thrust law by `s` (k_T, or every C_T coefficient of the propeller): model mismatch
+  /// and campaigns perturb a rotor's thrust the same way for both kinds of rotor.
+  void ScaleThrust(double s);
+  /// Scale the torque law by `s` (k_Q, or every C_Q coefficient).
+  void ScaleTorque(double s);
 };
 
 /// Front-rotor tilt servos (identical for both nacelles).
@@ -58,14 +92,80 @@ struct AeroParams {
   Eigen::Vector3d center_of_pressure_B{0, 0, 0};  ///< r_cp (the same point for all planes) [m]
 };
 
-/// Which force/moment components the vehicle uses (each one file in model/components/).
-struct ComponentSwitches {
-  bool gravity = true;
-  bool rotor_thrust = true;
-  bool rotor_reaction = true;
-  bool rotor_gyroscopic = true;
-  bool aero_drag = false;
-  bool rotor_h_force = false;
+/// Elevon servos (VTOL_SPEC §1; identical for both surfaces): range ±eta_max, first-order lag and
+/// a rate limit, like the tilt servos. Deflection η trailing edge down positive.
+struct ElevonServoParams {
+  double eta_max = 0.5235987755982988;   ///< |η| limit [rad] (30°)
+  double tau = 0.05;                     ///< first-order time constant [s]
+  double rate_max = 6.981317007977318;   ///< rate limit [rad/s] (400 °/s)
+};
+
+/// Wing and elevon parameters (VTOL_SPEC §3, §7), plain SI doubles. The coefficients are about the
+/// aerodynamic reference point r_ac_B. Rates enter Beard's non-dimensional form, e.g. C_Lq·c q/(2V).
+/// Default-constructed, every number is 0 and Validate() rejects it until area, span, efficiency,
+/// stall_rate and stall_angle are set.
+struct WingParams {
+  // Geometry
+  double area = 0;        ///< S, reference (planform) area [m²]; > 0
+  double span = 0;        ///< b, span [m]; > 0
+  double efficiency = 0;  ///< e, Oswald span efficiency of the induced drag [-]; 0 < e ≤ 1
+  Eigen::Vector3d r_ac_B{0, 0, 0};  ///< r_ac, aerodynamic reference point relative to the CoM, B [m]
+  // Lift
+  double C_L_0 = 0;      ///< C_L0, lift coefficient at α = 0 [-]
+  double C_L_alpha = 0;  ///< C_Lα, lift-curve slope [1/rad]
+  double C_L_q = 0;      ///< C_Lq, pitch-rate derivative (of c q/(2V)) [-]
+  double C_L_eta = 0;    ///< C_Lη, elevator (mean elevon η_e) derivative [1/rad]
+  // Drag
+  double C_D_p = 0;    ///< C_Dp, parasitic drag coefficient [-]
+  double C_D_eta = 0;  ///< C_Dη, drag per elevon deflection, applied to (|η_l| + |η_r|)/2 [1/rad]
+  // Stall (Beard eq. 4.10)
+  double stall_rate = 0;   ///< M, transition rate of the stall blend σ(α) [1/rad]; > 0
+  double stall_angle = 0;  ///< α₀, stall angle of attack, centre of the blend [rad]; 0 < α₀ < π/4
+  double C_N_90 = 0;       ///< C_N90, flat-plate normal-force coefficient post stall [-]; ≥ 0
+  // Pitching moment (about r_ac, positive nose up)
+  double C_m_0 = 0;      ///< C_m0, pitching-moment coefficient at α = 0 [-]
+  double C_m_alpha = 0;  ///< C_mα [1/rad]
+  double C_m_q = 0;      ///< C_mq, pitch damping (of c q/(2V)) [-]
+  double C_m_eta = 0;    ///< C_mη, elevator derivative (trailing edge down: nose down, so < 0) [1/rad]
+  // Side force
+  double C_Y_beta = 0;  ///< C_Yβ [1/rad]
+  double C_Y_p = 0;     ///< C_Yp (of b p/(2V)) [-]
+  double C_Y_r = 0;     ///< C_Yr (of b r/(2V)) [-]
+  // Rolling moment
+  double C_l_beta = 0;  ///< C_lβ, dihedral effect [1/rad]
+  double C_l_p = 0;     ///< C_lp, roll damping (of b p/(2V)) [-]
+  double C_l_r = 0;     ///< C_lr (of b r/(2V)) [-]
+  double C_l_eta = 0;   ///< C_lη, aileron (η_a) derivative [1/rad]
+  // Yawing moment
+  double C_n_beta = 0;  ///< C_nβ, weathercock stability [1/rad]
+  double C_n_p = 0;     ///< C_np (of b p/(2V)) [-]
+  double C_n_r = 0;     ///< C_nr, yaw damping (of b r/(2V)) [-]
+  double C_n_eta = 0;   ///< C_nη, adverse yaw of the aileron [1/rad]
+
+  /// c = S/b, mean aerodynamic chord [m] (derived, VTOL_SPEC §7).
+  double chord() const { return area / span; }
+  /// AR = b²/S, aspect ratio [-].
+  double aspect_ratio() const { return span * span / area; }
+
+  /// Throws ParameterError naming the field (`prefix` + name, e.g. "wing.area"), its value and the
+  /// violated constraint: every number finite; S, b > 0; 0 < e ≤ 1; M > 0; 0 < α₀ < 45°; C_N90 ≥ 0.
+  void Validate(const std::string& prefix = "") const;
+};
+
+/// Which force/moment components the vehicle uses, by name (the registry of model/components.cpp:
+/// ComponentNames(); each component is one file in model/components/). Default-constructed: every
+/// component at its registry default.
+class ComponentSwitches {
+ public:
+  ComponentSwitches();
+  /// Whether component `name` is on; throws ParameterError listing the valid names if unknown.
+  bool On(std::string_view name) const;
+  /// Switch component `name` on or off; throws ParameterError listing the valid names if unknown.
+  void Set(std::string_view name, bool on);
+  bool operator==(const ComponentSwitches&) const = default;
+
+ private:
+  std::array<bool, 16> on_{};
 };
 
 /// A complete tilt-rotor vehicle.
@@ -75,6 +175,11 @@ struct VehicleParams {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  ///< J about the CoM, B [kg m²]
   std::array<RotorParams, 3> rotors{};              ///< left, right, back
   TiltServoParams tilt{};
+  /// Elevons (VTOL_SPEC §1): if present the actuator layout has seven channels,
+  /// [ω_l ω_r ω_b δ_l δ_r η_l η_r]; otherwise the thesis's five.
+  std::optional<ElevonServoParams> elevons;
+  /// The wing (VTOL_SPEC §3), used with components.wing.
+  std::optional<WingParams> wing;
   AeroParams aero{};
   ComponentSwitches components{};
 

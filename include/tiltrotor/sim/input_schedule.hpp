@@ -3,20 +3,20 @@
 /// @file
 /// Command sources: what the actuators are told to do. An open-loop InputSchedule is one; closed-loop
 /// controllers implement the same interface.
-#include <array>
 #include <vector>
 
 #include "tiltrotor/math/types.hpp"
 
 namespace tiltrotor {
 
-/// Produces the actuator command u_cmd = [ω_l ω_r ω_b δ_l δ_r] (SI) at each input update.
+/// Produces the actuator command u_cmd (SI, one value per channel of the vehicle's actuator layout,
+/// e.g. [ω_l ω_r ω_b δ_l δ_r] or with [η_l η_r]) at each input update.
 class CommandSource {
  public:
   virtual ~CommandSource() = default;
   /// Called once per input period at time t with the current 12-state x; the command is held (ZOH)
   /// until the next call.
-  virtual Vector5<double> Command(double t, const Vector12<double>& x) = 0;
+  virtual InputVector<double> Command(double t, const Vector12<double>& x) = 0;
 };
 
 /// One additive term of a channel's open-loop schedule. All values are SI (rad/s, rad, s).
@@ -33,20 +33,21 @@ struct ScheduleTerm {
   double Evaluate(double t) const;
 };
 
-/// Open-loop schedule: each channel is the sum of its terms.
+/// Open-loop schedule: each channel (in actuator-layout order) is the sum of its terms.
 class InputSchedule final : public CommandSource {
  public:
   InputSchedule() = default;
-  explicit InputSchedule(std::array<std::vector<ScheduleTerm>, 5> channels) : channels_(std::move(channels)) {}
+  /// One term list per channel; at most kMaxInputs channels (std::invalid_argument otherwise).
+  explicit InputSchedule(std::vector<std::vector<ScheduleTerm>> channels);
   /// A constant command.
-  static InputSchedule Constant(const Vector5<double>& u);
+  static InputSchedule Constant(const InputVector<double>& u);
 
-  Vector5<double> Evaluate(double t) const;
-  Vector5<double> Command(double t, const Vector12<double>& /*x*/) override { return Evaluate(t); }
-  const std::array<std::vector<ScheduleTerm>, 5>& channels() const { return channels_; }
+  InputVector<double> Evaluate(double t) const;
+  InputVector<double> Command(double t, const Vector12<double>& /*x*/) override { return Evaluate(t); }
+  const std::vector<std::vector<ScheduleTerm>>& channels() const { return channels_; }
 
  private:
-  std::array<std::vector<ScheduleTerm>, 5> channels_;
+  std::vector<std::vector<ScheduleTerm>> channels_;
 };
 
 }  // namespace tiltrotor

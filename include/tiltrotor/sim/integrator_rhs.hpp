@@ -7,25 +7,30 @@
 
 namespace tiltrotor {
 
-/// Integrator state: the 13-state rigid body [p_NB_N, v_NB_B, q_NB, w_NB_B] followed by the 5 actual
-/// actuator positions [ω_l ω_r ω_b δ_l δ_r].
-using IntegratorState = Eigen::Matrix<double, 18, 1>;
+/// Integrator state: the 13-state rigid body [p_NB_N, v_NB_B, q_NB, w_NB_B] followed by the actual
+/// actuator positions, one per channel of the vehicle's layout (m of the kMaxInputs slots; the others
+/// stay 0). Fixed size, so that the integrators' stage algebra is fixed-size vector code (a runtime
+/// size costs a copy call per stage vector: +8 % per RK4 step, docs/PERFORMANCE.md).
+using IntegratorState = Eigen::Matrix<double, 13 + kMaxInputs, 1>;
 
 /// ẋ of the integrator state with the (saturated) command held (ZOH).
 struct IntegratorRhs {
   const Model<double>& model;
   const WindField& wind;
   bool ideal;            ///< ideal actuators: actual = command, u̇ = 0
-  Vector5<double> cmd;   ///< saturated, held command
+  InputVector<double> cmd;   ///< saturated, held command
 
+  /// The actual actuator positions of an integrator state.
+  InputVector<double> Actuators(const IntegratorState& s) const { return s.segment(13, model.num_inputs()); }
   /// u̇ of the actuators (zero with ideal actuators).
-  Vector5<double> ActuatorRate(const IntegratorState& s) const {
-    return ideal ? Vector5<double>::Zero() : model.actuators().Rates<double>(s.tail<5>(), cmd);
+  InputVector<double> ActuatorRate(const IntegratorState& s) const {
+    return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(Actuators(s), cmd);
   }
   void operator()(const IntegratorState& s, IntegratorState& ds, double t) const {
-    const Vector5<double> ud = ActuatorRate(s);
-    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), s.tail<5>(), ud, wind.At(t));
-    ds.tail<5>() = ud;
+    const InputVector<double> ud = ActuatorRate(s);
+    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), Actuators(s), ud, wind.At(t));
+    ds.tail<kMaxInputs>().setZero();
+    ds.segment(13, ud.size()) = ud;
   }
 };
 

@@ -24,10 +24,10 @@ namespace tiltrotor {
 ///    (docs/simulate.md "Integrators" measures both against a tight dopri5 reference).
 ///  * kDopri5: adaptive Dormand–Prince 5(4) with dense output.
 ///  * kSuccessiveLinearization: the thesis's discrete simulator ([72], corrected as MODEL_SPEC §8):
-///    every period T = 1/linearization_rate the 17-state Euler model z = [x (12), u_act (5)],
+///    every period T = 1/linearization_rate the (12 + m)-state Euler model z = [x (12), u_act (m)],
 ///    ż = F(z) = [f(x, u_act, u̇_act), u̇_act] with u̇_act = ActuatorDynamics::Rates(u_act, u_cmd), is linearized
 ///    exactly (forward-mode AD) at z_k, and the local affine model ż ≈ F_k + A_k (z − z_k) is
-///    integrated exactly: z_{k+1} = z_k + Γ_k F_k, Γ_k = ∫₀ᵀ e^{A_k τ} dτ, from one 18×18 exponential
+///    integrated exactly: z_{k+1} = z_k + Γ_k F_k, Γ_k = ∫₀ᵀ e^{A_k τ} dτ, from one (13 + m)² exponential
 ///    expm([[A_k, F_k], [0, 0]] T). With ideal actuators u̇ = 0 and the actuator rows are zero: this
 ///    is exactly the 12-state exponential Euler step with u held, which is then what runs
 ///    (ExponentialEulerStep, analysis/discretize.hpp: one 13×13 exponential), with the jump rule at
@@ -88,8 +88,8 @@ struct Sample {
   double t = 0;
   Vector12<double> x;          ///< 12-state interface (ψ wrapped to (−π, π])
   Vector4<double> q_NB;        ///< the integrator's attitude quaternion (as integrated, not renormalised)
-  Vector5<double> u_actual;    ///< actual actuator positions
-  Vector5<double> u_cmd;       ///< held command (as given, before saturation)
+  InputVector<double> u_actual;  ///< actual actuator positions (actuator-layout order)
+  InputVector<double> u_cmd;     ///< held command (as given, before saturation)
   Eigen::Vector3d wind_N;      ///< wind at t [m/s]
   std::vector<Wrench<double>> wrenches;  ///< per component, in SimulationResult::component_names order
 };
@@ -102,14 +102,15 @@ struct SimulationResult {
   long steps = 0;              ///< accepted integrator steps
   double wall_time_s = 0;
   std::vector<std::string> component_names;
+  std::vector<std::string> input_names;  ///< the actuator channels of u_actual, u_cmd (layout order)
   std::vector<Sample> samples;  ///< at the output rate, plus the final state
 };
 
-/// Initial conditions: the 12-state x0 and, optionally, the actual actuator positions at t = 0
-/// (default: the first command, so there is no step at t = 0).
+/// Initial conditions: the 12-state x0 and, optionally, the actual actuator positions at t = 0, one
+/// per channel of the vehicle's layout (default: the first command, so there is no step at t = 0).
 struct InitialConditions {
   Vector12<double> x0 = Vector12<double>::Zero();
-  std::optional<Vector5<double>> actuators;
+  std::optional<InputVector<double>> actuators;
 };
 
 /// Run one simulation. `commands` is polled at the input rate; `wind` is evaluated at every stage.

@@ -11,8 +11,8 @@ namespace tiltrotor {
 
 /// Damerau (optimal string alignment) edit distance.
 std::size_t EditDistance(std::string_view a, std::string_view b);
-/// The candidate closest to `word` if it is close enough (edit distance ≤ max(2, |word|/3)) or if it
-/// is `word` plus a unit suffix (`mass` → `mass_kg`); otherwise none.
+/// A candidate that is `word` plus a unit suffix (`mass` → `mass_kg`), else the candidate closest to
+/// `word` if it is close enough (edit distance ≤ max(2, |word|/3)); otherwise none.
 std::optional<std::string_view> Suggest(std::string_view word, std::span<const std::string_view> candidates);
 
 }  // namespace tiltrotor

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/model/actuators.hpp"
 #include "tiltrotor/math/units.hpp"
 
@@ -62,51 +63,53 @@ Eigen::Vector3d HeadingRateFeedForward(const Eigen::Matrix3d& R_NB, const Thrust
   return R_NB.transpose() * d.R_des * (psi_rate * w_des);
 }
 
-void ActuatorEstimate::Reset(const Vector5<double>& u0) {
+void ActuatorEstimate::Reset(const InputVector<double>& u0) {
   u_ = u0;
-  u_dot_.setZero();
+  u_dot_.setZero(u0.size());
   first_ = true;
 }
 
-void ActuatorEstimate::Advance(const Vector5<double>& cmd_in, double dt) {
-  const Vector5<double> cmd = SaturateCommand(v_, cmd_in);
+void ActuatorEstimate::Advance(const InputVector<double>& cmd_in, double dt) {
+  const InputVector<double> cmd = layout_.Saturate(cmd_in);
   if (first_) {
     u_ = cmd;
     first_ = false;
   }
   u_dot_ = dynamics_.Rates<double>(u_, cmd);
-  for (int i = 0; i < 3; ++i) {
-    const double tau = cmd[i] > u_[i] ? v_.rotors[i].tau_up : v_.rotors[i].tau_down;
-    u_[i] += (1 - std::exp(-dt / tau)) * (cmd[i] - u_[i]);
-  }
-  for (int j = 3; j < 5; ++j) {
-    const double step = (1 - std::exp(-dt / v_.tilt.tau)) * (cmd[j] - u_[j]);
-    u_[j] += std::clamp(step, -v_.tilt.rate_max * dt, v_.tilt.rate_max * dt);
+  for (int i = 0; i < layout_.size(); ++i) {  // exact discretisation of each channel's lag over dt
+    const ActuatorChannel& c = layout_[i];
+    if (c.kind == ActuatorKind::kRotorSpeed) {
+      const double tau = cmd[i] > u_[i] ? c.tau_up : c.tau_down;
+      u_[i] += (1 - std::exp(-dt / tau)) * (cmd[i] - u_[i]);
+    } else {
+      const double step = (1 - std::exp(-dt / c.tau_up)) * (cmd[i] - u_[i]);
+      u_[i] += std::clamp(step, -c.rate_max * dt, c.rate_max * dt);
+    }
   }
 }
 
-Wrench<double> ModelWrench(const Model<double>& model, const Vector12<double>& x, const Vector5<double>& u,
-                           const Vector5<double>& u_dot) {
+Wrench<double> ModelWrench(const Model<double>& model, const Vector12<double>& x, const InputVector<double>& u,
+                           const InputVector<double>& u_dot) {
   Wrench<double> w;
   const std::vector<Wrench<double>> ws = model.ComponentWrenches(x, u, u_dot, Eigen::Vector3d::Zero());
-  for (std::size_t i = 0; i < ws.size(); ++i) {
-    const std::string& name = model.components()[i]->name();
-    if (name == "rotor_gyroscopic" || name == "aero_drag" || name == "rotor_h_force") w += ws[i];
-  }
+  for (std::size_t i = 0; i < ws.size(); ++i)
+    if (FindComponentType(model.components()[i]->name()).feed_forward) w += ws[i];
   return w;
 }
 
 FlightController::FlightController(std::string name, const ControllerSetup& setup, double thrust_max_fraction)
     : Controller(std::move(name)),
       model_(setup.vehicle, setup.environment),
-      allocator_(setup.vehicle),
+      allocator_(setup.vehicle, setup.environment),
       actuators_(setup.vehicle),
       u_trim_(SolveHoverTrim(model_).u),
       dt_(1.0 / setup.rate),
       mass_(setup.vehicle.mass),
       gravity_(setup.environment.gravity),
       J_(setup.vehicle.inertia) {
-  for (const RotorParams& r : setup.vehicle.rotors) thrust_max_ += thrust_max_fraction * r.k_T * r.omega_max * r.omega_max;
+  const double rho = IsaAtmosphere<double>(setup.environment.origin_altitude).density;
+  for (const RotorParams& r : setup.vehicle.rotors)
+    thrust_max_ += thrust_max_fraction * RotorModel(r).StaticThrustCoefficient(rho) * r.omega_max * r.omega_max;
   if (!(setup.rate > 0)) throw ParameterError("rate", fmt::format("value {} must be > 0 Hz", setup.rate));
 }
 
@@ -129,10 +132,10 @@ void FlightController::ResetFlight() {
   last_.reduction = 0;
 }
 
-Vector5<double> FlightController::Allocate(double Fx, double Fz, const Eigen::Vector3d& M_B) {
-  Vector5<double> W;
+InputVector<double> FlightController::Allocate(double Fx, double Fz, const Eigen::Vector3d& M_B) {
+  VirtualVector W;
   W << Fx, Fz, M_B.x(), M_B.y(), M_B.z();
-  Vector5<double> W_limited = W;
+  VirtualVector W_limited = W;
   W_limited[1] = std::max(Fz, -thrust_max_);
   last_ = allocator_.Allocate(W_limited);
   if (W_limited[1] != Fz) {

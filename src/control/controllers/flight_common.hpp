@@ -69,26 +69,27 @@ Eigen::Vector3d HeadingRateFeedForward(const Eigen::Matrix3d& R_NB, const Thrust
 /// motor lags, rate-limited servos of its vehicle model, exact discretisation over one period).
 class ActuatorEstimate {
  public:
-  explicit ActuatorEstimate(const VehicleParams& v) : v_(v), dynamics_(v) {}
+  explicit ActuatorEstimate(const VehicleParams& v) : layout_(v), dynamics_(layout_) {}
   /// Start from u0 (the hover trim), with u̇ = 0; the first Advance() sets u to the first command
   /// (the simulator starts the actuators at the first command).
-  void Reset(const Vector5<double>& u0);
+  void Reset(const InputVector<double>& u0);
   /// The command `cmd` was just sent and will be held for dt.
-  void Advance(const Vector5<double>& cmd, double dt);
-  const Vector5<double>& u() const { return u_; }
-  const Vector5<double>& u_dot() const { return u_dot_; }
+  void Advance(const InputVector<double>& cmd, double dt);
+  const InputVector<double>& u() const { return u_; }
+  const InputVector<double>& u_dot() const { return u_dot_; }
 
  private:
-  VehicleParams v_;
+  ActuatorLayout layout_;
   ActuatorDynamics dynamics_;
-  Vector5<double> u_ = Vector5<double>::Zero(), u_dot_ = Vector5<double>::Zero();
+  InputVector<double> u_, u_dot_;
   bool first_ = true;
 };
 
-/// Sum of the controller model's rotor_gyroscopic, aero_drag and rotor_h_force wrenches at the
-/// measured state x, estimated actuators (u, u̇) and zero wind (the wind is not measured).
-Wrench<double> ModelWrench(const Model<double>& model, const Vector12<double>& x, const Vector5<double>& u,
-                           const Vector5<double>& u_dot);
+/// Sum of the controller model's feed-forward components' wrenches (ComponentType::feed_forward: rotor
+/// gyroscopics, body drag, H-force, …) at the measured state x, estimated actuators (u, u̇) and zero
+/// wind (the wind is not measured).
+Wrench<double> ModelWrench(const Model<double>& model, const Vector12<double>& x, const InputVector<double>& u,
+                           const InputVector<double>& u_dot);
 
 /// Base of the three flight controllers: the controller's model, allocator, actuator estimate and
 /// the last allocation; Allocate() is the common last step of every update.
@@ -107,7 +108,7 @@ class FlightController : public Controller {
   /// Allocate W = [Fx, Fz, M] (body) with −Fz limited to thrust_max_fraction Σ k_T ω_max², record
   /// the saturation (the thrust limit counts: reduction = ‖W − achieved‖/‖W‖), advance the actuator
   /// estimate by one period; returns the command.
-  Vector5<double> Allocate(double Fx, double Fz, const Eigen::Vector3d& M_B);
+  InputVector<double> Allocate(double Fx, double Fz, const Eigen::Vector3d& M_B);
   /// The last step dropped part of the demand (thrust limit or allocation; for anti-windup).
   bool saturated() const { return last_.saturated; }
   const Allocation& last_allocation() const { return last_; }
@@ -115,7 +116,7 @@ class FlightController : public Controller {
   Model<double> model_;
   Allocator allocator_;
   ActuatorEstimate actuators_;
-  Vector5<double> u_trim_;
+  InputVector<double> u_trim_;
   double dt_, mass_, gravity_;
   Eigen::Matrix3d J_;
 

@@ -18,34 +18,41 @@ Eigen::VectorXd InverseSquares(const std::vector<double>& max, double scale) {
   return w;
 }
 
-DesignPoint Linearized(const ControllerSetup& setup, const Vector12<double>& x, const Vector5<double>& u) {
+DesignPoint Linearized(const ControllerSetup& setup, const Vector12<double>& x, const InputVector<double>& u) {
   const Linearization lin = Linearize(Model<AutoDiff16>(setup.vehicle, setup.environment), x, u);
   return DesignPoint{x, u, lin.A, lin.B};
 }
 
 }  // namespace
 
-LqrWeights ReadLqrWeights(const ControllerOptions& o) {
-  Eigen::VectorXd q(12), r(5);
+LqrWeights ReadLqrWeights(const ControllerOptions& o, const ActuatorLayout& layout) {
+  const int m = layout.size();
+  Eigen::VectorXd q(12), r(m);
   q << InverseSquares(o.Numbers("max_position_error_m", 3, {1.0, 1.0, 0.5}, 1e-6, 1e6), 1),
       InverseSquares(o.Numbers("max_velocity_error_m_s", 3, {1.0, 1.0, 0.5}, 1e-6, 1e6), 1),
       InverseSquares(o.Numbers("max_attitude_error_deg", 3, {10.0, 10.0, 20.0}, 1e-6, 1e6), kDegToRad),
       InverseSquares(o.Numbers("max_rate_error_deg_s", 3, {60.0, 60.0, 60.0}, 1e-6, 1e6), kDegToRad);
-  r << InverseSquares(o.Numbers("max_rotor_speed_change_rad_s", 3, {150.0, 150.0, 150.0}, 1e-6, 1e6), 1),
+  r.head(5) << InverseSquares(o.Numbers("max_rotor_speed_change_rad_s", 3, {150.0, 150.0, 150.0}, 1e-6, 1e6), 1),
       InverseSquares(o.Numbers("max_tilt_change_deg", 2, {15.0, 15.0}, 1e-6, 1e6), kDegToRad);
-  const std::vector<double> n = o.Numbers("cross_weight", 60, std::vector<double>(60, 0.0));
-  LqrWeights w{q.asDiagonal(), r.asDiagonal(), Eigen::MatrixXd(12, 5),
+  if (layout.num_surfaces() > 0)
+    r.tail(layout.num_surfaces()) = InverseSquares(
+        o.Numbers("max_elevon_change_deg", static_cast<std::size_t>(layout.num_surfaces()),
+                  std::vector<double>(static_cast<std::size_t>(layout.num_surfaces()), 10.0), 1e-6, 1e6),
+        kDegToRad);
+  const std::size_t n_cross = static_cast<std::size_t>(12 * m);
+  const std::vector<double> n = o.Numbers("cross_weight", n_cross, std::vector<double>(n_cross, 0.0));
+  LqrWeights w{q.asDiagonal(), r.asDiagonal(), Eigen::MatrixXd(12, m),
                o.Number("position_error_limit_m", 2.0, 1e-3, 1e6)};
   for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 5; ++j) w.N(i, j) = n[static_cast<std::size_t>(5 * i + j)];
+    for (int j = 0; j < m; ++j) w.N(i, j) = n[static_cast<std::size_t>(m * i + j)];
   return w;
 }
 
 DesignPoint HoverDesignPoint(const ControllerSetup& setup, const ControllerOptions& options) {
   ControllerSetup design = setup;
   if (options.Choice("design_model", {"full", "thesis"}, "full") == "thesis") {
-    design.vehicle.components.rotor_reaction = false;
-    design.vehicle.components.rotor_gyroscopic = false;
+    design.vehicle.components.Set("rotor_reaction", false);
+    design.vehicle.components.Set("rotor_gyroscopic", false);
   }
   const HoverTrim trim = SolveHoverTrim(Model<double>(design.vehicle, design.environment));
   return Linearized(design, trim.x, trim.u);
@@ -73,13 +80,13 @@ Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r,
   return e;
 }
 
-StateFeedback::StateFeedback(std::string name, const VehicleParams& vehicle, const Matrix5x12d& K, const DesignPoint& trim,
+StateFeedback::StateFeedback(std::string name, const VehicleParams& vehicle, const GainMatrix& K, const DesignPoint& trim,
                              double position_limit)
-    : Controller(std::move(name)), vehicle_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
+    : Controller(std::move(name)), layout_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
       position_limit_(position_limit) {}
 
-Vector5<double> StateFeedback::DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) {
-  return Saturate(vehicle_, u_trim_ - K_ * StateError(x, r, phi_trim_, theta_trim_, position_limit_));
+InputVector<double> StateFeedback::DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) {
+  return Saturate(layout_, u_trim_ - K_ * StateError(x, r, phi_trim_, theta_trim_, position_limit_));
 }
 
 }  // namespace tiltrotor::controllers

@@ -11,28 +11,30 @@
 
 namespace tiltrotor::controllers {
 
-using Matrix5x12d = Eigen::Matrix<double, 5, 12>;
+/// A state-feedback gain: one row per actuator channel, 12 columns (on the stack).
+using GainMatrix = Eigen::Matrix<double, Eigen::Dynamic, 12, Eigen::ColMajor, kMaxInputs, 12>;
 
 /// Q = diag(1/max_state²), R = diag(1/max_input²) and the cross term N, from the options
 /// max_position_error_m, max_velocity_error_m_s, max_attitude_error_deg, max_rate_error_deg_s (3 each),
-/// max_rotor_speed_change_rad_s (3), max_tilt_change_deg (2) and cross_weight (60 numbers, N row by
-/// row in SI state × input units; default 0). Defaults fly configs/vehicles/tt1.yaml (docs/control-lqr.md).
+/// max_rotor_speed_change_rad_s (3), max_tilt_change_deg (2), max_elevon_change_deg (2; only for a
+/// vehicle with elevons) and cross_weight (12 m numbers, N row by row in SI state × input units;
+/// default 0), m = the number of actuator channels. Defaults fly configs/vehicles/tt1.yaml (docs/control-lqr.md).
 /// Also position_error_limit_m: the position error the feedback sees is clipped to this norm
 /// horizontally and vertically (large steps then fly at a bounded speed instead of saturating).
 struct LqrWeights {
   Eigen::MatrixXd Q;  ///< 12×12
-  Eigen::MatrixXd R;  ///< 5×5
-  Eigen::MatrixXd N;  ///< 12×5
+  Eigen::MatrixXd R;  ///< m×m
+  Eigen::MatrixXd N;  ///< 12×m
   double position_error_limit = 2;  ///< [m]
 };
-LqrWeights ReadLqrWeights(const ControllerOptions& options);
+LqrWeights ReadLqrWeights(const ControllerOptions& options, const ActuatorLayout& layout);
 
 /// A trim of the controller's model and its exact Euler linearization there (heading ψ = 0).
 struct DesignPoint {
-  Vector12<double> x;  ///< trim state
-  Vector5<double> u;   ///< trim input
+  Vector12<double> x;      ///< trim state
+  InputVector<double> u;   ///< trim input
   Matrix12d A;
-  Matrix12x5d B;
+  InputMatrix12d B;
 };
 /// Hover (SolveHoverTrim, ψ = 0) of setup.vehicle. With the option `design_model: thesis` (default
 /// `full`) the design model is the thesis's: no rotor reaction torque and no rotor gyroscopics, so
@@ -53,16 +55,16 @@ Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r,
 /// u = u* − K Δx (Δx = StateError), saturated (Controller::Saturate): lqr, dlqr, place.
 class StateFeedback final : public Controller {
  public:
-  StateFeedback(std::string name, const VehicleParams& vehicle, const Matrix5x12d& K, const DesignPoint& trim,
+  StateFeedback(std::string name, const VehicleParams& vehicle, const GainMatrix& K, const DesignPoint& trim,
                 double position_limit);
-  const Matrix5x12d& gain() const { return K_; }
+  const GainMatrix& gain() const { return K_; }
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {}
-  Vector5<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) override;
-  VehicleParams vehicle_;
-  Matrix5x12d K_;
-  Vector5<double> u_trim_;
+  InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) override;
+  ActuatorLayout layout_;
+  GainMatrix K_;
+  InputVector<double> u_trim_;
   double phi_trim_, theta_trim_, position_limit_;
 };
 

@@ -15,20 +15,21 @@
 namespace tiltrotor::controllers {
 namespace {
 
-using Matrix5x16d = Eigen::Matrix<double, 5, 16>;
+/// The LQI gain [K_x K_ξ]: one row per actuator channel, 12 state + 4 integral columns.
+using LqiGain = Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::ColMajor, kMaxInputs, 16>;
 
 class Lqi final : public Controller {
  public:
-  Lqi(const VehicleParams& vehicle, const Matrix5x16d& K, const DesignPoint& trim, double period, double position_limit)
-      : Controller("lqi"), vehicle_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
+  Lqi(const VehicleParams& vehicle, const LqiGain& K, const DesignPoint& trim, double period, double position_limit)
+      : Controller("lqi"), layout_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
         period_(period), position_limit_(position_limit) {}
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { xi_.setZero(); }
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     const Vector12<double> e = StateError(x, r, phi_trim_, theta_trim_, position_limit_);
-    const Vector5<double> u_raw = u_trim_ - K_.leftCols<12>() * e - K_.rightCols<4>() * xi_;
-    const Vector5<double> u = Saturate(vehicle_, u_raw);
+    const InputVector<double> u_raw = u_trim_ - K_.leftCols<12>() * e - K_.rightCols<4>() * xi_;
+    const InputVector<double> u = Saturate(layout_, u_raw);
     if (u == u_raw) {  // anti-windup: integrate only while unsaturated and the position error is not clipped
       const Eigen::Vector3d dp = x.head<3>() - r.p_N;
       if (dp.head<2>().norm() <= position_limit_) xi_.head<2>() += period_ * e.head<2>();
@@ -37,9 +38,9 @@ class Lqi final : public Controller {
     }
     return u;
   }
-  VehicleParams vehicle_;
-  Matrix5x16d K_;
-  Vector5<double> u_trim_;
+  ActuatorLayout layout_;
+  LqiGain K_;
+  InputVector<double> u_trim_;
   double phi_trim_, theta_trim_, period_, position_limit_;
   Eigen::Vector4d xi_ = Eigen::Vector4d::Zero();
 };
@@ -49,20 +50,21 @@ class Lqi final : public Controller {
 ControllerType LqiType() {
   return {"lqi", "LQR with integral action on position and heading (conditional-integration anti-windup)",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
-            const LqrWeights w = ReadLqrWeights(options);
+            const ActuatorLayout layout(setup.vehicle);
+            const LqrWeights w = ReadLqrWeights(options, layout);
             const std::vector<double> pi = options.Numbers("max_position_integral_m_s", 3, {2.0, 2.0, 1.0}, 1e-6, 1e6);
             const double yi = options.Number("max_yaw_integral_deg_s", 40.0, 1e-6, 1e6) * kDegToRad;
             const DesignPoint p = HoverDesignPoint(setup, options);
             Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 12);
             C(0, 0) = C(1, 1) = C(2, 2) = C(3, 8) = 1;
             const AugmentedSystem a = LqiAugment(p.A, p.B, C);
-            Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(16, 16), N = Eigen::MatrixXd::Zero(16, 5);
+            Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(16, 16), N = Eigen::MatrixXd::Zero(16, layout.size());
             Q.topLeftCorner(12, 12) = w.Q;
             for (int i = 0; i < 3; ++i) Q(12 + i, 12 + i) = 1 / (pi[static_cast<std::size_t>(i)] * pi[static_cast<std::size_t>(i)]);
             Q(15, 15) = 1 / (yi * yi);
             N.topRows(12) = w.N;
             const RiccatiSolution s = Care(a.A, a.B, Q, w.R, N);
-            return std::make_unique<Lqi>(setup.vehicle, Matrix5x16d(s.K), p, 1.0 / setup.rate, w.position_error_limit);
+            return std::make_unique<Lqi>(setup.vehicle, LqiGain(s.K), p, 1.0 / setup.rate, w.position_error_limit);
           }};
 }
 

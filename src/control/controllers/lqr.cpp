@@ -11,10 +11,10 @@ namespace tiltrotor::controllers {
 ControllerType LqrType() {
   return {"lqr", "LQR (CARE) on the exact hover linearization, u = u* − K(x − x*)",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
-            const LqrWeights w = ReadLqrWeights(options);
+            const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const DesignPoint p = HoverDesignPoint(setup, options);
             const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
-            return std::make_unique<StateFeedback>("lqr", setup.vehicle, Matrix5x12d(s.K), p, w.position_error_limit);
+            return std::make_unique<StateFeedback>("lqr", setup.vehicle, GainMatrix(s.K), p, w.position_error_limit);
           }};
 }
 

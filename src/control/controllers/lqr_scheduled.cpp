@@ -19,20 +19,20 @@ namespace {
 
 struct GridPoint {
   double speed;  ///< [m/s]
-  Matrix5x12d K;
-  Vector5<double> u;
+  GainMatrix K;
+  InputVector<double> u;
   double phi, theta;
 };
 
 class LqrScheduled final : public Controller {
  public:
   LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit)
-      : Controller("lqr-scheduled"), vehicle_(vehicle), grid_(std::move(grid)),
+      : Controller("lqr-scheduled"), layout_(vehicle), grid_(std::move(grid)),
         position_limit_(position_limit) {}
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {}
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     // Scheduling variable: the reference's horizontal speed along its heading, clamped to the grid.
     const double V = std::clamp(r.v_N.x() * std::cos(r.psi) + r.v_N.y() * std::sin(r.psi), grid_.front().speed,
                                 grid_.back().speed);
@@ -41,13 +41,13 @@ class LqrScheduled final : public Controller {
     const GridPoint& a = grid_[i];
     const GridPoint& b = grid_[std::min(i + 1, grid_.size() - 1)];
     const double s = b.speed > a.speed ? (V - a.speed) / (b.speed - a.speed) : 0.0;
-    const Matrix5x12d K = (1 - s) * a.K + s * b.K;
-    const Vector5<double> u_trim = (1 - s) * a.u + s * b.u;
+    const GainMatrix K = (1 - s) * a.K + s * b.K;
+    const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
     const Vector12<double> e = StateError(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
                                            position_limit_);
-    return Saturate(vehicle_, u_trim - K * e);
+    return Saturate(layout_, u_trim - K * e);
   }
-  VehicleParams vehicle_;
+  ActuatorLayout layout_;
   std::vector<GridPoint> grid_;
   double position_limit_;
 };
@@ -57,13 +57,13 @@ class LqrScheduled final : public Controller {
 ControllerType LqrScheduledType() {
   return {"lqr-scheduled", "LQR gains scheduled on forward speed over a grid of trims, hover to the fastest trim",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
-            const LqrWeights w = ReadLqrWeights(options);
+            const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const double step = options.Number("speed_step_m_s", 2.0, 0.1, 20.0);
             const double max_speed = options.Number("max_speed_m_s", 40.0, 0.0, 200.0);
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p) {
               const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
-              grid.push_back({V, Matrix5x12d(s.K), p.u, p.x[6], p.x[7]});
+              grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7]});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {

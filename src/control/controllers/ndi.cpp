@@ -64,7 +64,7 @@ class Ndi final : public FlightController {
     have_prev_ = false;
   }
 
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     const Measured m = Measure(x);
     // Outer loop.
     const Eigen::Vector3d e_p = r.p_N - m.p_N;

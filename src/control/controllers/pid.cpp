@@ -130,13 +130,13 @@ class Pid final : public FlightController {
     }
   }
 
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     const Measured m = Measure(x);
     const PidGains& g = o_.gains;
     // Achieved − demanded of the previous step, for back-calculation.
     Eigen::Vector3d accel_deficit = Eigen::Vector3d::Zero(), moment_deficit = Eigen::Vector3d::Zero();
     if (saturated()) {
-      const Vector5<double> dW = last_allocation().wrench - last_W_;
+      const VirtualVector dW = last_allocation().wrench - last_W_;
       accel_deficit = m.R_NB * Eigen::Vector3d(dW[0], 0, dW[1]) / mass_;
       moment_deficit = dW.tail<3>();
     }
@@ -168,7 +168,7 @@ class Pid final : public FlightController {
   PidOptions o_;
   Eigen::Vector3d i_vel_ = Eigen::Vector3d::Zero(), i_rate_ = Eigen::Vector3d::Zero();
   FilteredDerivative d_vel_, d_rate_;
-  Vector5<double> last_W_ = Vector5<double>::Zero();
+  VirtualVector last_W_ = VirtualVector::Zero();
 };
 
 }  // namespace

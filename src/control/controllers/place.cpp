@@ -18,7 +18,7 @@ namespace tiltrotor::controllers {
 ControllerType PlaceType() {
   return {"place", "pole placement (robust KNV, Bryson-scaled) on the exact hover linearization",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
-            const LqrWeights w = ReadLqrWeights(options);
+            const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const DesignPoint p = HoverDesignPoint(setup, options);
             const RiccatiSolution lqr = Care(p.A, p.B, w.Q, w.R, w.N);
             const Eigen::VectorXcd& lqr_poles = lqr.E;
@@ -57,7 +57,7 @@ ControllerType PlaceType() {
             } catch (const std::invalid_argument& e) {
               throw ParameterError("poles_real_1_s", fmt::format("poles_real_1_s/poles_imag_1_s: {}", e.what()));
             }
-            const Matrix5x12d K = su.asDiagonal() * pp.K * sx.cwiseInverse().asDiagonal();
+            const GainMatrix K = su.asDiagonal() * pp.K * sx.cwiseInverse().asDiagonal();
             return std::make_unique<StateFeedback>("place", setup.vehicle, K, p, w.position_error_limit);
           }};
 }

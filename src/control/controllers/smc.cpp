@@ -61,7 +61,7 @@ class Smc final : public FlightController {
     integral_R_.setZero();
   }
 
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     const Measured m = Measure(x);
     const Eigen::Vector3d e_p = m.p_N - r.p_N, e_v = m.v_N - r.v_N;
     // Λ_p e_p is the velocity the surface asks for: limited so large steps fly at a bounded speed.

@@ -23,7 +23,7 @@ using test::SimulateConstant;
 using test::SpecVehicle;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
-const Vector5<double> kZero5 = Vector5<double>::Zero();
+const Vector5d kZero5 = Vector5d::Zero();
 const Eigen::Vector3d kNoWind = Eigen::Vector3d::Zero();
 
 void ExpectNear(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double tol, const char* what) {
@@ -31,8 +31,8 @@ void ExpectNear(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double 
   for (Eigen::Index i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << what << "[" << i << "]";
 }
 
-Wrench<double> TotalWrench(const Model<double>& m, const Vector12<double>& x, const Vector5<double>& u,
-                           const Vector5<double>& ud = Vector5<double>::Zero(), const Eigen::Vector3d& wind = kNoWind) {
+Wrench<double> TotalWrench(const Model<double>& m, const Vector12<double>& x, const Vector5d& u,
+                           const Vector5d& ud = Vector5d::Zero(), const Eigen::Vector3d& wind = kNoWind) {
   Wrench<double> t;
   for (const Wrench<double>& w : m.ComponentWrenches(x, u, ud, wind)) t += w;
   return t;
@@ -40,7 +40,7 @@ Wrench<double> TotalWrench(const Model<double>& m, const Vector12<double>& x, co
 
 /// The wrench of the component named `name` (a test failure if the model has no such component).
 Wrench<double> NamedWrench(const Model<double>& m, std::string_view name, const Vector12<double>& x,
-                           const Vector5<double>& u, const Vector5<double>& ud, const Eigen::Vector3d& wind) {
+                           const Vector5d& u, const Vector5d& ud, const Eigen::Vector3d& wind) {
   const std::vector<Wrench<double>> ws = m.ComponentWrenches(x, u, ud, wind);
   for (std::size_t i = 0; i < ws.size(); ++i)
     if (m.components()[i]->name() == name) return ws[i];
@@ -79,7 +79,7 @@ struct Invariants {
   double energy;
   Eigen::Vector3d H_N;
 };
-Invariants RigidInvariants(const Model<double>& m, const Sample& s, const Vector5<double>& u) {
+Invariants RigidInvariants(const Model<double>& m, const Sample& s, const Vector5d& u) {
   const Eigen::Vector3d w = s.x.segment<3>(9);
   const Eigen::Matrix3d R = RotationFromQuaternion<double>(s.q_NB.normalized());
   const Eigen::Vector3d h = m.RotorMomentum(u);
@@ -173,7 +173,7 @@ TEST(AcceptanceAT4, BodyVelocityRotatedIntoInertialFrame) {
 TEST(AcceptanceAT5, HoverTrimMatchesSpecAndClosedForm) {
   const Model<double> m(SpecVehicle(), {});
   const HoverTrim trim = SolveHoverTrim(m);
-  Vector5<double> v_spec, u_spec;
+  Vector5d v_spec, u_spec;
   v_spec << -0.104282407385, 7.839526532923, 0.104282407385, 7.851113467077, 3.92266;
   u_spec << 722.9670389608, 723.5010252019, 626.3114241334, -0.0133013462983, 0.0132817180396;
   ExpectNear(trim.v, v_spec, 1e-11, "v*");  // the spec prints 12 significant digits
@@ -188,7 +188,7 @@ TEST(AcceptanceAT5, HoverTrimMatchesSpecAndClosedForm) {
   const double Tb = mg * a / (a + c), Zsum = mg * c / (a + c);
   const double X = -sigma_b * kappa_b * Tb * b / (2 * (b * b + kappa * kappa));
   const double Zdiff = 2 * sigma * kappa * X / b;
-  Vector5<double> v_closed;
+  Vector5d v_closed;
   v_closed << X, (Zsum + Zdiff) / 2, -X, (Zsum - Zdiff) / 2, Tb;
   ExpectNear(trim.v, v_closed, 1e-12, "closed form vs 5x5 solve");
 }
@@ -205,7 +205,7 @@ TEST(AcceptanceAT5, TrimResidualAtAnyHeadingAndPosition) {
 
 TEST(AcceptanceAT5, ThesisZeroTiltHoverIsNotAnEquilibrium) {
   VehicleParams no_torque = SpecVehicle();
-  no_torque.components.rotor_reaction = false;  // the thesis's model: δ = 0 hover exists only if k_Q = 0
+  no_torque.components.Set("rotor_reaction", false);  // the thesis's model: δ = 0 hover exists only if k_Q = 0
   const HoverTrim thesis = SolveHoverTrim(Model<double>(no_torque, {}));
   EXPECT_NEAR(thesis.u[3], 0.0, 1e-15);
   EXPECT_NEAR(thesis.u[4], 0.0, 1e-15);
@@ -213,7 +213,7 @@ TEST(AcceptanceAT5, ThesisZeroTiltHoverIsNotAnEquilibrium) {
   // modelled: ṙ = 1.041276 rad/s² (the spec quotes 7 significant digits).
   const Model<double> m(SpecVehicle(), {});
   const HoverTrim trim = SolveHoverTrim(m);
-  Vector5<double> u = trim.u;
+  Vector5d u = trim.u;
   u.tail<2>().setZero();
   EXPECT_NEAR(m.EulerDerivative(trim.x, u, kZero5, kNoWind)[11], 1.041276, 5e-7);
   // The thesis's own δ = 0 hover (no reaction torque in its model) spins up in yaw at a similar rate.
@@ -239,14 +239,14 @@ struct Perturbed {
   Eigen::Vector3d dM;  // its change from the trim
   Vector12<double> f;
 };
-Perturbed PerturbTrim(const Vector5<double>& du_mult, const Vector5<double>& du_add) {
+Perturbed PerturbTrim(const Vector5d& du_mult, const Vector5d& du_add) {
   const Model<double> m(SpecVehicle(), {});
   const HoverTrim trim = SolveHoverTrim(m);
-  const Vector5<double> u = trim.u.cwiseProduct(du_mult) + du_add;
+  const Vector5d u = trim.u.cwiseProduct(du_mult) + du_add;
   const Eigen::Vector3d M = TotalWrench(m, trim.x, u).M_B;
   return {M, M - TotalWrench(m, trim.x, trim.u).M_B, m.EulerDerivative(trim.x, u, kZero5, kNoWind)};
 }
-Vector5<double> Mult(double l, double r, double b) { return (Vector5<double>() << l, r, b, 1, 1).finished(); }
+Vector5d Mult(double l, double r, double b) { return (Vector5d() << l, r, b, 1, 1).finished(); }
 
 TEST(AcceptanceAT6, FasterLeftRotorRollsRight) {
   const Perturbed p = PerturbTrim(Mult(1.01, 1, 1), kZero5);
@@ -265,10 +265,10 @@ TEST(AcceptanceAT7, TailRotorPitchesNoseDown) {
 }
 
 TEST(AcceptanceAT8, DifferentialTiltYawsRightCollectiveTiltGoesForward) {
-  const Perturbed d = PerturbTrim(Mult(1, 1, 1), (Vector5<double>() << 0, 0, 0, 0.05, -0.05).finished());
+  const Perturbed d = PerturbTrim(Mult(1, 1, 1), (Vector5d() << 0, 0, 0, 0.05, -0.05).finished());
   EXPECT_NEAR(d.M.z(), 0.235339982615, 1e-12);
   EXPECT_NEAR(d.f[11], 3.916514, 5e-7);
-  const Perturbed c = PerturbTrim(Mult(1, 1, 1), (Vector5<double>() << 0, 0, 0, 0.05, 0.05).finished());
+  const Perturbed c = PerturbTrim(Mult(1, 1, 1), (Vector5d() << 0, 0, 0, 0.05, 0.05).finished());
   EXPECT_NEAR(c.f[3], 0.392102576263, 1e-12);
   EXPECT_NEAR(c.f[10], -1.029279, 5e-7);
 }
@@ -285,30 +285,30 @@ TEST(AcceptanceAT9, ReactionTorqueTurnsAirframeAgainstRotor) {
   env.gravity = 0;
   const Model<double> m(RotorsAtCom(), env);
   const Vector12<double> x = Vector12<double>::Zero();
-  const Vector5<double> tail = (Vector5<double>() << 0, 0, 500, 0, 0).finished();
+  const Vector5d tail = (Vector5d() << 0, 0, 500, 0, 0).finished();
   const Wrench<double> w = TotalWrench(m, x, tail);
   ExpectNear(w.F_B, Eigen::Vector3d(0, 0, -2.5), 1e-12, "F");
   ExpectNear(w.M_B, Eigen::Vector3d(0, 0, 0.04), 1e-12, "M");
   ExpectNear(m.EulerDerivative(x, tail, kZero5, kNoWind).tail<3>(),
              Eigen::Vector3d(0.044543429844, 0, 0.668151447661), 1e-12, "Omega_dot");
-  const Vector5<double> left = (Vector5<double>() << 500, 0, 0, kPi / 2, 0).finished();
+  const Vector5d left = (Vector5d() << 500, 0, 0, kPi / 2, 0).finished();
   ExpectNear(TotalWrench(m, x, left).M_B, Eigen::Vector3d(-0.0625, 0, 0), 1e-12, "left at 90 deg");
 }
 
 TEST(AcceptanceAT10, GyroscopicMomentsOfSingleRotors) {
   const Model<double> m(RotorsAtCom(), {});
-  auto gyro = [&](const Vector12<double>& x, const Vector5<double>& u, const Vector5<double>& ud) {
+  auto gyro = [&](const Vector12<double>& x, const Vector5d& u, const Vector5d& ud) {
     return Eigen::Vector3d(NamedWrench(m, "rotor_gyroscopic", x, u, ud, kNoWind).M_B);
   };
   const Vector12<double> x0 = Vector12<double>::Zero();
-  const Vector5<double> tilt_rate = (Vector5<double>() << 0, 0, 0, 1, 0).finished();
-  ExpectNear(gyro(x0, (Vector5<double>() << 500, 0, 0, 0, 0).finished(), tilt_rate), Eigen::Vector3d(-0.03, 0, 0),
+  const Vector5d tilt_rate = (Vector5d() << 0, 0, 0, 1, 0).finished();
+  ExpectNear(gyro(x0, (Vector5d() << 500, 0, 0, 0, 0).finished(), tilt_rate), Eigen::Vector3d(-0.03, 0, 0),
              1e-15, "delta = 0");
-  ExpectNear(gyro(x0, (Vector5<double>() << 500, 0, 0, kPi / 2, 0).finished(), tilt_rate),
+  ExpectNear(gyro(x0, (Vector5d() << 500, 0, 0, kPi / 2, 0).finished(), tilt_rate),
              Eigen::Vector3d(0, 0, -0.03), 1e-15, "delta = 90");
   Vector12<double> xq = x0;
   xq[10] = 1.0;
-  const Vector5<double> tail = (Vector5<double>() << 0, 0, 500, 0, 0).finished();
+  const Vector5d tail = (Vector5d() << 0, 0, 500, 0, 0).finished();
   ExpectNear(m.RotorMomentum(tail), Eigen::Vector3d(0, 0, -0.015), 1e-15, "h_b");
   ExpectNear(gyro(xq, tail, kZero5), Eigen::Vector3d(0.015, 0, 0), 1e-15, "-Omega x h_b");
 }
@@ -320,17 +320,17 @@ using Dopri13 = odeint::runge_kutta_dopri5<State13, double, State13, double, ode
 
 struct Flywheel {
   const Model<double>& model;
-  std::function<void(double, Vector5<double>&, Vector5<double>&)> inputs;  // (t, u, u̇)
+  std::function<void(double, Vector5d&, Vector5d&)> inputs;  // (t, u, u̇)
   bool drop_tilt_rate = false;
 
   void operator()(const State13& s, State13& ds, double t) const {
-    Vector5<double> u, ud;
+    Vector5d u, ud;
     inputs(t, u, ud);
     if (drop_tilt_rate) ud.tail<2>().setZero();
     ds = model.QuaternionDerivative(s, u, ud, kNoWind);
   }
   Eigen::Vector3d H_N(const State13& s, double t) const {
-    Vector5<double> u, ud;
+    Vector5d u, ud;
     inputs(t, u, ud);
     const Eigen::Vector3d w = s.tail<3>();
     return RotationFromQuaternion<double>(s.segment<4>(6).normalized()) *
@@ -365,7 +365,7 @@ std::pair<double, double> FlywheelDrift(Flywheel& fw, const Eigen::Vector3d& w0,
 
 TEST(AcceptanceAT10, FlywheelConservesAngularMomentumWithTiltRates) {
   const Model<double> m = FlywheelModel();
-  Flywheel fw{m, [](double t, Vector5<double>& u, Vector5<double>& ud) {
+  Flywheel fw{m, [](double t, Vector5d& u, Vector5d& ud) {
                 u << 700, 650, 600, 0.4 * std::sin(2 * t), -0.3 * std::sin(3 * t);
                 ud << 0, 0, 0, 0.8 * std::cos(2 * t), -0.9 * std::cos(3 * t);
               }};
@@ -377,7 +377,7 @@ TEST(AcceptanceAT10, FlywheelConservesAngularMomentumWithTiltRates) {
 
 TEST(AcceptanceAT10, FlywheelWithFixedTiltConservesEnergyAndMomentum) {
   const Model<double> m = FlywheelModel();
-  Flywheel fw{m, [](double, Vector5<double>& u, Vector5<double>& ud) {
+  Flywheel fw{m, [](double, Vector5d& u, Vector5d& ud) {
                 u << 700, 650, 600, 0.4, -0.3;
                 ud.setZero();
               }};
@@ -388,14 +388,14 @@ TEST(AcceptanceAT10, FlywheelWithFixedTiltConservesEnergyAndMomentum) {
 
 TEST(AcceptanceAT10, JumpRuleMatchesSmoothTiltStep) {
   const Model<double> m = FlywheelModel();
-  const Vector5<double> u0 = (Vector5<double>() << 700, 650, 600, 0, 0).finished();
-  const Vector5<double> u1 = (Vector5<double>() << 700, 650, 600, 0.3, 0).finished();
+  const Vector5d u0 = (Vector5d() << 700, 650, 600, 0, 0).finished();
+  const Vector5d u1 = (Vector5d() << 700, 650, 600, 0.3, 0).finished();
   const Eigen::Vector3d expected = -(m.vehicle().inertia.inverse() * (m.RotorMomentum(u1) - m.RotorMomentum(u0)));
   ExpectNear(expected, Eigen::Vector3d(-0.416738672, 0, -0.045155747), 1e-9, "-J^-1 dh");
 
   // A smoothstep tilt 0 → 0.3 rad over 1 ms, integrated with its exact rate.
   const double Ts = 1e-3;
-  Flywheel fw{m, [&](double t, Vector5<double>& u, Vector5<double>& ud) {
+  Flywheel fw{m, [&](double t, Vector5d& u, Vector5d& ud) {
                 const double s = std::clamp(t / Ts, 0.0, 1.0);
                 u = u0;
                 ud.setZero();
@@ -409,7 +409,7 @@ TEST(AcceptanceAT10, JumpRuleMatchesSmoothTiltStep) {
 
   // The simulator's ideal-actuator jump rule at a ZOH step gives the same rate (to rounding).
   Vector12<double> x0 = Vector12<double>::Zero();
-  std::array<std::vector<ScheduleTerm>, 5> ch;
+  std::vector<std::vector<ScheduleTerm>> ch(5);
   for (int i = 0; i < 3; ++i) {
     ScheduleTerm c;
     c.value = u0[i];
@@ -450,7 +450,7 @@ TEST(AcceptanceAT11, ThesisFormEqualsExponentialEulerAndVanLoanEqualsSeries) {
   const HoverTrim trim = SolveHoverTrim(m);
   Vector12<double> x = trim.x;
   x << 0.3, -0.2, -1.0, 0.4, -0.3, 0.2, 0.1, -0.05, 0.2, 0.3, -0.2, 0.1;
-  const Vector5<double> u = trim.u + (Vector5<double>() << 10, -5, 3, 0.02, -0.01).finished();
+  const Vector5d u = trim.u + (Vector5d() << 10, -5, 3, 0.02, -0.01).finished();
   const double T = 0.02;
   const Linearization lin = Linearize(mad, x, u);
   const Eigen::MatrixXd Gamma = IntegratedExponential(lin.A, T);
@@ -472,7 +472,7 @@ TEST(AcceptanceAT11, SuccessiveLinearizationIsSecondOrder) {
   const Model<double> m(v, {});
   const Model<AutoDiff16> mad(v, {});
   const HoverTrim trim = SolveHoverTrim(m);
-  Vector5<double> u = trim.u;
+  Vector5d u = trim.u;
   u[0] *= 1.02;
   u[3] += 0.1;
   Vector12<double> x0 = trim.x;
@@ -505,7 +505,7 @@ TEST(AcceptanceAT12, IsaValues) {
 
 TEST(AcceptanceAT12, TerminalFallSpeedWithFormDrag) {
   VehicleParams v = SpecVehicle();
-  v.components.aero_drag = true;
+  v.components.Set("aero_drag", true);
   v.aero.wetted_area.setZero();
   EnvironmentParams env;
   env.constant_atmosphere = true;  // ρ fixed at 1.225
@@ -520,7 +520,7 @@ TEST(AcceptanceAT12, TerminalFallSpeedWithFormDrag) {
 
 TEST(AcceptanceAT12, HeadwindDragAndSkinFrictionContinuity) {
   VehicleParams v = SpecVehicle();
-  v.components.aero_drag = true;
+  v.components.Set("aero_drag", true);
   const Model<double> m(v, {});
   const Eigen::Vector3d F =
       NamedWrench(m, "aero_drag", Vector12<double>::Zero(), kZero5, kZero5, Eigen::Vector3d(-10, 0, 0)).F_B;

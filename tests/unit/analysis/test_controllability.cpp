@@ -28,7 +28,7 @@ Eigen::Vector3d OctaveControllability(const Eigen::MatrixXd& A, const Eigen::Mat
 }
 
 /// The 12-state linearization of the spec-example vehicle (aero off) at (x, u).
-Linearization SpecLinearization(const Vector12<double>& x, const Vector5<double>& u) {
+Linearization SpecLinearization(const Vector12<double>& x, const Vector5d& u) {
   return Linearize(Model<AutoDiff16>(test::SpecVehicle(), {}), x, u);
 }
 Linearization SpecHover() {
@@ -137,7 +137,7 @@ TEST(Controllability, HoverTrimOfTheSpecVehicleIsControllable) {
 
 TEST(Controllability, StoppedRotorsHaveNoInputAuthority) {
   // MODEL_SPEC §6: at u = 0, d(kω²)/dω = 0 and T sin δ = 0, so B ≡ 0 exactly and NCONT = 0.
-  const Linearization lin = SpecLinearization(Vector12<double>::Zero(), Vector5<double>::Zero());
+  const Linearization lin = SpecLinearization(Vector12<double>::Zero(), Vector5d::Zero());
   EXPECT_TRUE(lin.B.isZero(0.0));
   const StructuralAnalysis s = AnalyzeStructure(lin.A, lin.B);
   EXPECT_EQ(s.controllability.dim, 0);

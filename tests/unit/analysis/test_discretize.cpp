@@ -34,7 +34,7 @@ LinearModel HoverModel(LinearForm form) {
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}), 0.4);
   const std::vector<std::string> outputs{"state", "altitude", "specific_force_B"};
   return form == LinearForm::kEuler ? LinearizeEuler(Model<AutoDiff16>(v, {}), trim.x, trim.u, outputs)
-                                    : LinearizeActuator(Model<AutoDiff22>(v, {}), trim.x, trim.u, trim.u, outputs);
+                                    : LinearizeActuator(Model<AutoDiff16>(v, {}), trim.x, trim.u, trim.u, outputs);
 }
 
 /// Octave's c2d(ss(A, B, C, D), T, args) as one matrix [A_d B_d; C_d D_d].

@@ -43,7 +43,7 @@ struct Hover {
 };
 
 /// Rotor spin angular momentum Σ σ_i I_r,i ω_i n_i (MODEL_SPEC §3.4), from the parameters.
-Eigen::Vector3d RotorMomentumFromParams(const VehicleParams& v, const Vector5<double>& u) {
+Eigen::Vector3d RotorMomentumFromParams(const VehicleParams& v, const Vector5d& u) {
   Eigen::Vector3d H = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d n = i < 2 ? Eigen::Vector3d(std::sin(u[3 + i]), 0, -std::cos(u[3 + i])) : Eigen::Vector3d(0, 0, -1);
@@ -86,7 +86,7 @@ TEST(LinearizeHover, BMatchesVirtualInputChainOfModelSpecSection6) {
   const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(h.v, {}), h.trim.x, h.trim.u);
   // §6: ∂[Fx, Fz, Mx, My, Mz]/∂u = B5 · ∂v/∂u, with ∂(X, Z)/∂(ω, δ) = [[2k_Tω sδ, T cδ], [2k_Tω cδ, −T sδ]]
   // per front rotor and ∂T_b/∂ω_b = 2k_T,b ω_b; B = [0; ∂F/∂u / m; 0; J⁻¹ ∂M/∂u] (Fy ≡ 0).
-  const Vector5<double>& u = h.trim.u;
+  const Vector5d& u = h.trim.u;
   Eigen::Matrix<double, 5, 5> dv_du = Eigen::Matrix<double, 5, 5>::Zero();  // rows X_l Z_l X_r Z_r T_b
   for (int j = 0; j < 2; ++j) {
     const double kT = h.v.rotors[j].k_T, w = u[j], d = u[3 + j], T = kT * w * w;
@@ -110,7 +110,7 @@ TEST(LinearizeHover, BMatchesVirtualInputChainOfModelSpecSection6) {
   EXPECT_EQ(lm.output_units, units);
   EXPECT_EQ(lm.state_names, lm.output_names);
   EXPECT_EQ(lm.state_names, std::vector<std::string>(StateNames().begin(), StateNames().end()));
-  EXPECT_EQ(lm.input_names, std::vector<std::string>(InputNames().begin(), InputNames().end()));
+  EXPECT_EQ(lm.input_names, (std::vector<std::string>{"omega_l", "omega_r", "omega_b", "delta_l", "delta_r"}));
   EXPECT_EQ(lm.input_units, (std::vector<std::string>{"rad/s", "rad/s", "rad/s", "rad", "rad"}));
   EXPECT_EQ(lm.x0, Eigen::VectorXd(h.trim.x));
   EXPECT_EQ(lm.u0, Eigen::VectorXd(h.trim.u));
@@ -147,15 +147,15 @@ TEST(LinearizeOutputs, NamedOutputsMatchClosedFormsAtHover) {
 /// A vehicle with every component on (aero drag, H-force) so that all terms are exercised.
 VehicleParams FullVehicle() {
   VehicleParams v = SpecVehicle();
-  v.components.aero_drag = true;
-  v.components.rotor_h_force = true;
+  v.components.Set("aero_drag", true);
+  v.components.Set("rotor_h_force", true);
   for (RotorParams& r : v.rotors) r.k_drag = 8e-5;
   return v;
 }
 
 struct RandomPoint {
   Vector12<double> x;
-  Vector5<double> u, cmd;
+  Vector5d u, cmd;
   Eigen::Vector3d wind;
 };
 
@@ -201,10 +201,10 @@ TEST(LinearizeEuler, JacobiansAndOutputsMatchCentralDifferencesAtRandomPoints) {
     const LinearModel lm = LinearizeEuler(ma, p.x, p.u, sets, p.wind);
     auto fy = [&](const Eigen::VectorXd& z) {  // z = [x; u] → [f; y]
       const Vector12<double> x = z.head<12>();
-      const Vector5<double> u = z.tail<5>();
+      const Vector5d u = z.tail<5>();
       Eigen::VectorXd out(12 + lm.C.rows());
-      out << md.EulerDerivative(x, u, Vector5<double>::Zero(), p.wind),
-          EvaluateOutputs(md, LinearForm::kEuler, x, u, Vector5<double>::Zero(), sets, p.wind);
+      out << md.EulerDerivative(x, u, Vector5d::Zero(), p.wind),
+          EvaluateOutputs(md, LinearForm::kEuler, x, u, Vector5d::Zero(), sets, p.wind);
       return out;
     };
     Eigen::VectorXd z(17);
@@ -224,7 +224,7 @@ TEST(LinearizeEuler, JacobiansAndOutputsMatchCentralDifferencesAtRandomPoints) {
 TEST(LinearizeActuator, JacobiansMatchCentralDifferencesAtRandomPoints) {
   const VehicleParams v = FullVehicle();
   const Model<double> md(v, {});
-  const Model<AutoDiff22> ma(v, {});
+  const Model<AutoDiff16> ma(v, {});
   const std::vector<std::string> sets{"state", "airspeed_B", "specific_force_B"};
   std::mt19937 rng(5);
   int spin_up = 0, spin_down = 0, rate_limited = 0, rate_linear = 0;
@@ -235,8 +235,8 @@ TEST(LinearizeActuator, JacobiansMatchCentralDifferencesAtRandomPoints) {
     const LinearModel lm = LinearizeActuator(ma, p.x, p.u, p.cmd, sets, p.wind);
     auto fy = [&](const Eigen::VectorXd& z) {  // z = [x; u; cmd] → [f; u̇; y], with the simulator's actuator law
       const Vector12<double> x = z.head<12>();
-      const Vector5<double> u = z.segment<5>(12), cmd = z.tail<5>();
-      const Vector5<double> ud = md.actuators().Rates<double>(u, cmd);
+      const Vector5d u = z.segment<5>(12), cmd = z.tail<5>();
+      const Vector5d ud = md.actuators().Rates<double>(u, cmd);
       Eigen::VectorXd out(17 + lm.C.rows());
       out << md.EulerDerivative(x, u, ud, p.wind), ud, EvaluateOutputs(md, LinearForm::kActuator, x, u, ud, sets, p.wind);
       return out;
@@ -263,9 +263,9 @@ TEST(LinearizeActuator, JacobiansMatchCentralDifferencesAtRandomPoints) {
 TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
   const Hover h;
   const VehicleParams& v = h.v;
-  const Vector5<double>& u = h.trim.u;
+  const Vector5d& u = h.trim.u;
   const LinearModel e = LinearizeEuler(Model<AutoDiff16>(v, {}), h.trim.x, u);
-  const LinearModel a = LinearizeActuator(Model<AutoDiff22>(v, {}), h.trim.x, u, u);
+  const LinearModel a = LinearizeActuator(Model<AutoDiff16>(v, {}), h.trim.x, u, u);
   ASSERT_EQ(a.A.rows(), 17);
   ASSERT_EQ(a.B.cols(), 5);
   EXPECT_LE(a.f0.lpNorm<Eigen::Infinity>(), 1e-12);
@@ -306,9 +306,9 @@ TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
 
   // Without the gyroscopic component u̇ does not enter f: the coupling block is exactly B12 and B17 = [0; diag(1/τ)].
   VehicleParams ng = v;
-  ng.components.rotor_gyroscopic = false;
+  ng.components.Set("rotor_gyroscopic", false);
   const LinearModel e0 = LinearizeEuler(Model<AutoDiff16>(ng, {}), h.trim.x, u);
-  const LinearModel a0 = LinearizeActuator(Model<AutoDiff22>(ng, {}), h.trim.x, u, u);
+  const LinearModel a0 = LinearizeActuator(Model<AutoDiff16>(ng, {}), h.trim.x, u, u);
   ExpectMatrixNear(a0.A.topRightCorner(12, 5), e0.B, 0, "A17 coupling without gyro");
   ExpectMatrixNear(a0.B.topRows(12), Eigen::MatrixXd::Zero(12, 5), 0, "B17 rigid-body rows without gyro");
 }
@@ -316,7 +316,7 @@ TEST(LinearizeActuator, HoverBlocksRelateToEulerFormAndUseSmallSignalBranch) {
 TEST(LinearizeErrors, BadOutputsPointsAndCommandsAreRejectedWithTheirValues) {
   const Hover h;
   const Model<AutoDiff16> m17(h.v, {});
-  const Model<AutoDiff22> m22(h.v, {});
+  const Model<AutoDiff16> m22(h.v, {});
   auto message = [](const auto& f) {
     try {
       f();
@@ -338,7 +338,7 @@ TEST(LinearizeErrors, BadOutputsPointsAndCommandsAreRejectedWithTheirValues) {
             std::string::npos);
   x[7] = std::nan("");
   EXPECT_NE(message([&] { LinearizeEuler(m17, x, h.trim.u); }).find("x0 = ["), std::string::npos);
-  Vector5<double> cmd = h.trim.u;
+  Vector5d cmd = h.trim.u;
   cmd[0] = 1600;  // beyond omega_max = 1500 rad/s
   EXPECT_NE(message([&] { LinearizeActuator(m22, h.trim.x, h.trim.u, cmd); })
                 .find("cmd0 omega_l = 1600 is outside the actuator range [0, 1500]"),

@@ -42,7 +42,7 @@ template <typename F> std::string TrimErrorOf(F f) {
 }
 
 /// Σ T_i n_i of the rotors at input u (MODEL_SPEC (R1)), B.
-Eigen::Vector3d RotorForce(const VehicleParams& v, const Vector5<double>& u) {
+Eigen::Vector3d RotorForce(const VehicleParams& v, const Vector5d& u) {
   Eigen::Vector3d F = Eigen::Vector3d::Zero();
   for (int j = 0; j < 2; ++j)
     F += v.rotors[j].k_T * u[j] * u[j] * Eigen::Vector3d(std::sin(u[3 + j]), 0, -std::cos(u[3 + j]));
@@ -71,7 +71,7 @@ Eigen::Vector3d SeaLevelDrag(const AeroParams& a, const Eigen::Vector3d& v_a) {
 TEST(Trim, HoverReproducesAt5AndTheClosedForm) {
   const Model<double> m(SpecVehicle(), {});
   const TrimResult t = SolveTrim(m);
-  Vector5<double> v_spec, u_spec;
+  Vector5d v_spec, u_spec;
   v_spec << -0.104282407385, 7.839526532923, 0.104282407385, 7.851113467077, 3.92266;
   u_spec << 722.9670389608, 723.5010252019, 626.3114241334, -0.0133013462983, 0.0132817180396;
   EXPECT_LE((t.v - v_spec).lpNorm<Eigen::Infinity>(), 1e-11);  // the spec prints 12 significant digits
@@ -88,7 +88,7 @@ TEST(Trim, HoverReproducesAt5AndTheClosedForm) {
   const double Tb = mg * a / (a + c), Zsum = mg * c / (a + c);
   const double X = -sigma_b * kappa_b * Tb * b / (2 * (b * b + kappa * kappa));
   const double Zdiff = 2 * sigma * kappa * X / b;
-  Vector5<double> v_closed;
+  Vector5d v_closed;
   v_closed << X, (Zsum + Zdiff) / 2, -X, (Zsum - Zdiff) / 2, Tb;
   EXPECT_LE((t.v - v_closed).lpNorm<Eigen::Infinity>(), 1e-12);
 
@@ -113,7 +113,7 @@ TEST(Trim, HoverAtAnyHeadingAndPosition) {
       s.p_NB_N << 120.0, -35.0, -80.0;
       const TrimResult t = SolveTrim(m, s);
       EXPECT_LE(t.residual, 1e-12) << v.name << " psi " << psi;
-      const Vector12<double> f = m.EulerDerivative(t.x, t.u, Vector5<double>::Zero(), Eigen::Vector3d::Zero());
+      const Vector12<double> f = m.EulerDerivative(t.x, t.u, Vector5d::Zero(), Eigen::Vector3d::Zero());
       EXPECT_LE(f.lpNorm<Eigen::Infinity>(), 1e-12) << v.name << " psi " << psi;
       EXPECT_EQ(t.x[8], psi);
       EXPECT_EQ(t.x.head<3>(), s.p_NB_N);
@@ -125,7 +125,7 @@ TEST(Trim, HoverAtAnyHeadingAndPosition) {
 // --------------------------------------------------------------------------------- forward flight
 TEST(Trim, ForwardFlightOnTt1BalancesDragAndWeight) {
   const VehicleParams v = Tt1();
-  ASSERT_TRUE(v.components.aero_drag);
+  ASSERT_TRUE(v.components.On("aero_drag"));
   const Model<double> m(v, {});
   const Matrix5d B5 = VirtualInputMatrix(v);
   double previous_tilt = -1;
@@ -141,7 +141,7 @@ TEST(Trim, ForwardFlightOnTt1BalancesDragAndWeight) {
     const Eigen::Vector3d rotor = RotorForce(v, t.u);
     EXPECT_LE((rotor + drag + Eigen::Vector3d(0, 0, v.mass * kG)).norm(), 1e-9) << speed;
     // Moments: thrust moment + reaction torque (B5 v) cancel (r_cp = 0, Ω = 0: no gyroscopic term).
-    Vector5<double> wrench;
+    Vector5d wrench;
     wrench << -drag.x(), -v.mass * kG, 0, 0, 0;
     EXPECT_LE((B5 * t.v - wrench).lpNorm<Eigen::Infinity>(), 1e-10) << speed;
     // More forward (collective) tilt at higher speed; the tilt carries the drag, tan ≈ D / Z_front.

@@ -93,7 +93,7 @@ TEST(Cli, RhsMatchesTheLibraryAndReportsEachComponent) {
   const Model<double> m(v, {});
   Vector12<double> x;
   x << 1, 2, -30, 3, -0.5, 0.2, 0.1, -0.2, 0.3, 0.4, -0.1, 0.2;
-  Vector5<double> u, ud;
+  Vector5d u, ud;
   u << 900, 950, 930, 0.2, -0.1;
   ud << 100, -50, 20, 1.0, -0.5;
   const Eigen::Vector3d wind(2, -1, 0.5);

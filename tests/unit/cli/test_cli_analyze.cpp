@@ -19,7 +19,7 @@ using namespace test;  // NOLINT: test helpers
 const std::string kVehicle = "--vehicle configs/vehicles/spec-example.yaml";
 
 /// The library's analysis of the spec-example vehicle as the CLI loads it (aero block on) at (x, u).
-StructuralAnalysis LibraryAnalysis(const Vector12<double>& x, const Vector5<double>& u) {
+StructuralAnalysis LibraryAnalysis(const Vector12<double>& x, const Vector5d& u) {
   const Linearization lin = Linearize(Model<AutoDiff16>(LoadVehicle(SourcePath("configs/vehicles/spec-example.yaml")), {}), x, u);
   return AnalyzeStructure(lin.A, lin.B);
 }

@@ -44,7 +44,7 @@ TEST(CliLinearize, TrimJsonHasNamedMatricesEqualToTheLibrary) {
   EXPECT_EQ(j["form"], "euler");
   EXPECT_EQ(j["point"], "trim");
   EXPECT_EQ(j["state_names"], nlohmann::json(std::vector<std::string>(StateNames().begin(), StateNames().end())));
-  EXPECT_EQ(j["input_names"], nlohmann::json(std::vector<std::string>(InputNames().begin(), InputNames().end())));
+  EXPECT_EQ(j["input_names"], nlohmann::json(std::vector<std::string>{"omega_l", "omega_r", "omega_b", "delta_l", "delta_r"}));
   EXPECT_EQ(j["output_names"], j["state_names"]);
   EXPECT_EQ(j["units"]["input"], nlohmann::json({"rad/s", "rad/s", "rad/s", "rad", "rad"}));
   EXPECT_EQ(j["units"]["state"][11], "rad/s");
@@ -100,7 +100,7 @@ TEST(CliLinearize, GivenPointWithWindReportsTheAffineTerm) {
   EXPECT_EQ(j["point"], "given");
   const VehicleParams v = LoadVehicle(SourcePath(kVehicle));
   const Vector12<double> x0 = (Vector12<double>() << 1, 2, -30, 3, 0.5, -0.2, 0.1, -0.05, 0.3, 0.2, -0.1, 0.05).finished();
-  const Vector5<double> u0(700, 750, 600, 0.2, 0.1);
+  const Vector5d u0(700, 750, 600, 0.2, 0.1);
   const Eigen::Vector3d wind(2, -1, 0.5);
   const LinearModel lm = LinearizeEuler(Model<AutoDiff16>(v, {}), x0, u0, {"airspeed_B", "rates"}, wind);
   EXPECT_EQ(FromArray(j["f0"]), lm.f0);
@@ -108,7 +108,7 @@ TEST(CliLinearize, GivenPointWithWindReportsTheAffineTerm) {
   EXPECT_EQ(FromRows(j["C"], 12), lm.C);
   // f0 is the model's derivative at the point (not an equilibrium): the double model's value, up to
   // the last bits (the AD scalar's value part may round differently, e.g. by fused multiply-adds).
-  const Vector12<double> f = Model<double>(v, {}).EulerDerivative(x0, u0, Vector5<double>::Zero(), wind);
+  const Vector12<double> f = Model<double>(v, {}).EulerDerivative(x0, u0, Vector5d::Zero(), wind);
   EXPECT_LE((lm.f0 - f).lpNorm<Eigen::Infinity>(), 1e-14 * f.lpNorm<Eigen::Infinity>());
   EXPECT_GT(f.lpNorm<Eigen::Infinity>(), 1.0);
   EXPECT_EQ(FromArray(j["y0"]), lm.y0);

@@ -49,10 +49,11 @@ TEST(CliTrim, JsonMatchesTheLibrary) {
   EXPECT_DOUBLE_EQ(j["thrust_N"][2].get<double>(), v.rotors[kBack].k_T * t.u[2] * t.u[2]);
   ASSERT_EQ(j["margins"].size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {
-    const nlohmann::json& m = j["margins"][InputNames()[i]];
+    const std::string& name = t.input_names[i];
+    const nlohmann::json& m = j["margins"][name];
     const std::string unit = i < 3 ? "rad_s" : "rad";
-    EXPECT_EQ(m["to_min_" + unit].get<double>(), t.margins[i].to_min) << InputNames()[i];
-    EXPECT_EQ(m["to_max_" + unit].get<double>(), t.margins[i].to_max) << InputNames()[i];
+    EXPECT_EQ(m["to_min_" + unit].get<double>(), t.margins[i].to_min) << name;
+    EXPECT_EQ(m["to_max_" + unit].get<double>(), t.margins[i].to_max) << name;
   }
   EXPECT_DOUBLE_EQ(j["margins"]["omega_l"]["to_max_rad_s"].get<double>(), 1171.0 - t.u[0]);
 }

@@ -8,7 +8,7 @@
 namespace tiltrotor {
 namespace {
 
-void ExpectWithinLimits(const VehicleParams& v, const Vector5<double>& u) {
+void ExpectWithinLimits(const VehicleParams& v, const Vector5d& u) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_GE(u[i], v.rotors[i].omega_min);
     EXPECT_LE(u[i], v.rotors[i].omega_max);
@@ -23,7 +23,7 @@ TEST(Allocation, HoverWrenchGivesTheHoverTrim) {
   const VehicleParams v = test::SpecVehicle();
   const Allocator alloc(v);
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, {}));
-  Vector5<double> W;
+  Vector5d W;
   W << 0, -v.mass * 9.80665, 0, 0, 0;  // cancel gravity at level hover
   const Allocation a = alloc.Allocate(W);
   EXPECT_FALSE(a.saturated);
@@ -34,20 +34,20 @@ TEST(Allocation, HoverWrenchGivesTheHoverTrim) {
 TEST(Allocation, ExactForAnyFeasibleWrench) {
   const VehicleParams v = test::SpecVehicle();
   const Allocator alloc(v);
-  Vector5<double> W;
+  Vector5d W;
   W << 3.0, -22.0, 0.4, -0.3, 0.2;
   const Allocation a = alloc.Allocate(W);
   EXPECT_FALSE(a.saturated);
   EXPECT_LE((a.wrench - W).norm(), 1e-12);
   // The actuator command reproduces the wrench through the model's own components.
   VehicleParams thrust_only = v;
-  for (std::string_view n : ComponentNames()) ComponentSwitch(thrust_only.components, n) = n == "rotor_thrust" || n == "rotor_reaction";
+  for (std::string_view n : ComponentNames()) thrust_only.components.Set(n, n == "rotor_thrust" || n == "rotor_reaction");
   const Model<double> m(thrust_only, {});
   Wrench<double> total;
-  for (const Wrench<double>& w : m.ComponentWrenches(Vector12<double>::Zero(), a.u, Vector5<double>::Zero(),
+  for (const Wrench<double>& w : m.ComponentWrenches(Vector12<double>::Zero(), a.u, Vector5d::Zero(),
                                                      Eigen::Vector3d::Zero()))
     total += w;
-  const Vector5<double> got = (Vector5<double>() << total.F_B.x(), total.F_B.z(), total.M_B.x(), total.M_B.y(),
+  const Vector5d got = (Vector5d() << total.F_B.x(), total.F_B.z(), total.M_B.x(), total.M_B.y(),
                                total.M_B.z()).finished();
   EXPECT_LE((got - W).norm(), 1e-9);
   EXPECT_NEAR(total.F_B.y(), 0.0, 1e-12);
@@ -57,7 +57,7 @@ TEST(Allocation, ForwardForceIsDroppedBeforeYawAndAttitude) {
   VehicleParams v = test::SpecVehicle();
   v.tilt.delta_max = 0.3;  // a narrow tilt range makes Fx the binding demand
   const Allocator alloc(v);
-  Vector5<double> W;
+  Vector5d W;
   W << 30.0, -20.0, 0.2, 0.1, 0.3;
   const Allocation a = alloc.Allocate(W);
   EXPECT_TRUE(a.saturated);
@@ -72,7 +72,7 @@ TEST(Allocation, ForwardForceIsDroppedBeforeYawAndAttitude) {
 TEST(Allocation, ThrustBeyondTheRotorsIsClampedWithinLimits) {
   const VehicleParams v = test::SpecVehicle();
   const Allocator alloc(v);
-  Vector5<double> W;
+  Vector5d W;
   W << 0, -500.0, 5.0, 0, 0;  // far beyond three rotors at omega_max
   const Allocation a = alloc.Allocate(W);
   EXPECT_TRUE(a.saturated);

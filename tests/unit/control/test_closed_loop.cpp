@@ -19,10 +19,10 @@ class AltitudeHold final : public Controller {
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { seen.clear(); }
-  Vector5<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     seen.push_back(x);
     const double a_z = 4.0 * (r.p_N.z() - x[2]) + 4.0 * (r.v_N.z() - x[5]);  // ωn = 2 rad/s, ζ = 1
-    Vector5<double> W = Vector5<double>::Zero();
+    VirtualVector W = VirtualVector::Zero();
     W[1] = v_.mass * (a_z - 9.80665);
     const Allocation a = alloc_.Allocate(W);
     RecordSaturation(a.saturated, a.reduction);
@@ -36,7 +36,7 @@ TEST(ClosedLoop, AltitudeHoldReachesTheSetpoint) {
   // Without attitude control, keep the moments exactly zero: ideal actuators (a motor lag would
   // change the thrust ratios transiently) and no rotor gyroscopics (the jump rule would kick Ω).
   VehicleParams v = test::SpecVehicle();
-  v.components.rotor_gyroscopic = false;
+  v.components.Set("rotor_gyroscopic", false);
   const Model<double> m(v, {});
   AltitudeHold ctrl(v);
   const SetpointReference ref(Eigen::Vector3d(0, 0, -12), 0.0);

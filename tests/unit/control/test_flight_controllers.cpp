@@ -90,11 +90,11 @@ class SpeedRun final : public Reference {
 class Recorder final : public CommandSource {
  public:
   explicit Recorder(CommandSource& inner) : inner_(inner) {}
-  Vector5<double> Command(double t, const Vector12<double>& x) override {
+  InputVector<double> Command(double t, const Vector12<double>& x) override {
     commands.push_back(inner_.Command(t, x));
     return commands.back();
   }
-  std::vector<Vector5<double>> commands;
+  std::vector<InputVector<double>> commands;
 
  private:
   CommandSource& inner_;
@@ -103,7 +103,7 @@ class Recorder final : public CommandSource {
 struct Flight {
   SimulationResult sim;
   ControllerStats stats;
-  std::vector<Vector5<double>> commands;
+  std::vector<InputVector<double>> commands;
   double rms_position = 0, max_position = 0;  ///< tracking error |p − p_ref| over the samples in [t_from, end] [m]
   double final_position = 0;                  ///< at the end [m]
   double final_attitude = 0;                  ///< angle of R_ref ᵀ R (level, ψ_ref) at the end [rad]
@@ -247,7 +247,7 @@ TEST_P(EveryController, FirstCommandAtHoverIsTheTrim) {
   const std::unique_ptr<Controller> c = MakeController(GetParam(), cs, {});
   const SetpointReference ref(Eigen::Vector3d::Zero(), 0.0);
   c->Reset(0, Vector12<double>::Zero(), ref.At(0));
-  const Vector5<double> u = c->Update(0, Vector12<double>::Zero(), ref.At(0));
+  const Vector5d u = c->Update(0, Vector12<double>::Zero(), ref.At(0));
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(u[i], trim.u[i], 1e-9 * trim.u[i]);
   for (int i = 3; i < 5; ++i) EXPECT_NEAR(u[i], trim.u[i], 1e-10);
   EXPECT_EQ(c->stats().saturated_updates, 0);
@@ -393,8 +393,8 @@ TEST(Ndi, HoldsPositionIn5MetresPerSecondWindWithModerateTurbulence) {
   EXPECT_LT(f.rms_position, 0.1);  // measured 0.024 m RMS, 0.067 m max
   // TT-1 has only C_D A = 0.02 m² of body drag: with the rotor H-force on (plant and model), the
   // wind acts on the rotors too (F_H = −k_d ω v_⊥, ≈ 0.3 N per rotor at 5 m/s).
-  s.plant.components.rotor_h_force = true;
-  s.model.components.rotor_h_force = true;
+  s.plant.components.Set("rotor_h_force", true);
+  s.model.components.Set("rotor_h_force", true);
   const Flight h = Fly("ndi", ref, AtRest(kHoverPoint), 30.0, s);
   ASSERT_EQ(h.sim.status, SimStatus::kCompleted) << h.sim.reason;
   EXPECT_LT(h.rms_position, 0.2);  // measured 0.083 m

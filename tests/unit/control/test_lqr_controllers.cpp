@@ -46,14 +46,14 @@ struct Flight {
 /// Fly `type` (designed on `model`) against the plant `plant` from x0, actuators at the plant's hover trim.
 Flight Fly(const std::string& type, const Vector12<double>& x0, const Reference& ref, double duration,
            const VehicleParams& plant, const VehicleParams& model, double rate = 500, const WindField& wind = {},
-           const ControllerOptions& options = {}, std::optional<Vector5<double>> actuators = std::nullopt) {
+           const ControllerOptions& options = {}, std::optional<Vector5d> actuators = std::nullopt) {
   const ControllerSetup setup{model, {}, rate};
   std::unique_ptr<Controller> c = MakeController(type, setup, options);
   ClosedLoop loop(*c, ref);
   const Model<double> m(plant, {});
   InitialConditions init;
   init.x0 = x0;
-  init.actuators = actuators ? *actuators : SolveHoverTrim(m).u;
+  init.actuators = actuators ? InputVector<double>(*actuators) : SolveHoverTrim(m).u;
   SimulationOptions o;
   o.duration = duration;
   o.input_rate = rate;

@@ -23,6 +23,7 @@ SimulationResult SyntheticRun(const VehicleParams& v) {
     if (i == 20) s.x[6] = 0.2;  // one sample with a 0.2 rad roll
     // The left tilt steps from a quarter to three quarters of its range at i = 50.
     const double range = v.tilt.delta_max - v.tilt.delta_min;
+    s.u_cmd.resize(5);
     s.u_cmd << 500, 500, 500, v.tilt.delta_min + (i < 50 ? 0.25 : 0.75) * range, 0;
     s.u_actual = s.u_cmd;
     r.samples.push_back(s);
@@ -42,7 +43,7 @@ TEST(Metrics, ValuesOfASyntheticRunFollowByHand) {
   stats.max_saturation = 0.3;
   MetricOptions o;
   o.final_window = 0.3;
-  const FlightMetrics m = ComputeMetrics(run, ref, stats, v, o);
+  const FlightMetrics m = ComputeMetrics(run, ref, stats, Model<double>(v, {}), o);
   EXPECT_TRUE(m.stable) << m.unstable_reason;
   // Exact sums over the samples (the only rounding is in the sums themselves: 1e-14).
   EXPECT_NEAR(m.rms_position_error_m, std::sqrt((50 * 1.0 + 10 * 0.0025) / 101.0), 1e-14);
@@ -71,14 +72,14 @@ TEST(Metrics, EachStabilityCriterionFailsWithItsNumbers) {
   {
     SimulationResult run = SyntheticRun(v);
     run.samples[90].x[11] = 2.0;  // 2 rad/s yaw rate in the final window
-    const FlightMetrics m = ComputeMetrics(run, ref, {}, v, o);
+    const FlightMetrics m = ComputeMetrics(run, ref, {}, Model<double>(v, {}), o);
     EXPECT_FALSE(m.stable);
     EXPECT_NE(m.unstable_reason.find("body rate 2 rad/s > 1 rad/s"), std::string::npos) << m.unstable_reason;
   }
   {
     SimulationResult run = SyntheticRun(v);
     run.samples[95].x[1] = 1.5;  // 1.5 m off in the final window
-    const FlightMetrics m = ComputeMetrics(run, ref, {}, v, o);
+    const FlightMetrics m = ComputeMetrics(run, ref, {}, Model<double>(v, {}), o);
     EXPECT_FALSE(m.stable);
     EXPECT_NE(m.unstable_reason.find("position error 1.5 m > 1 m"), std::string::npos) << m.unstable_reason;
     EXPECT_NEAR(m.settle_time_s, 0.96, 1e-15);  // back inside the band for good from the next sample
@@ -86,19 +87,19 @@ TEST(Metrics, EachStabilityCriterionFailsWithItsNumbers) {
   {
     SimulationResult run = SyntheticRun(v);
     run.samples[10].x[7] = 1.5;  // 86° pitch
-    EXPECT_NE(ComputeMetrics(run, ref, {}, v, o).unstable_reason.find("attitude reached 85.9 deg > 80 deg"),
+    EXPECT_NE(ComputeMetrics(run, ref, {}, Model<double>(v, {}), o).unstable_reason.find("attitude reached 85.9 deg > 80 deg"),
               std::string::npos);
   }
   {
     SimulationResult run = SyntheticRun(v);
     run.status = SimStatus::kGroundImpact;
     run.reason = "hit the ground";
-    const FlightMetrics m = ComputeMetrics(run, ref, {}, v, o);
+    const FlightMetrics m = ComputeMetrics(run, ref, {}, Model<double>(v, {}), o);
     EXPECT_FALSE(m.stable);
     EXPECT_EQ(m.unstable_reason, "run ended early: ground_impact (hit the ground)");
     EXPECT_TRUE(std::isnan(m.settle_time_s));
   }
-  EXPECT_THROW(ComputeMetrics(SyntheticRun(v), std::vector<ReferenceSample>(3), {}, v, o), std::invalid_argument);
+  EXPECT_THROW(ComputeMetrics(SyntheticRun(v), std::vector<ReferenceSample>(3), {}, Model<double>(v, {}), o), std::invalid_argument);
 }
 
 TEST(Metrics, ReferenceErrorsUseTheReferenceAtEachSample) {
@@ -107,13 +108,13 @@ TEST(Metrics, ReferenceErrorsUseTheReferenceAtEachSample) {
   SimulationResult run = SyntheticRun(v);
   std::vector<ReferenceSample> ref(run.samples.size());
   for (std::size_t i = 0; i < ref.size(); ++i) ref[i].p_N.x() = run.samples[i].x[0];
-  const FlightMetrics m = ComputeMetrics(run, ref, {}, v, {});
+  const FlightMetrics m = ComputeMetrics(run, ref, {}, Model<double>(v, {}), {});
   EXPECT_DOUBLE_EQ(m.rms_position_error_m, 0.0);
   EXPECT_DOUBLE_EQ(m.settle_time_s, 0.0);
   // Heading error wraps: ψ = 179°, ψ_ref = −179° is a 2° error.
   for (auto& s : run.samples) s.x[8] = 179 * M_PI / 180;
   for (auto& r : ref) r.psi = -179 * M_PI / 180;
-  EXPECT_NEAR(ComputeMetrics(run, ref, {}, v, {}).rms_yaw_error_deg, 2.0, 1e-9);
+  EXPECT_NEAR(ComputeMetrics(run, ref, {}, Model<double>(v, {}), {}).rms_yaw_error_deg, 2.0, 1e-9);
 }
 
 TEST(ControllerModel, ScalesMassInertiaAndThrustCoefficient) {

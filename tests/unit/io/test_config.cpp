@@ -21,6 +21,7 @@
 
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "../test_support.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/model/wind.hpp"
@@ -163,12 +164,12 @@ TEST(ConfigVehicle, Tt1MatchesVehicleDefaults) {
   EXPECT_EQ(v.aero.wetted_area, Eigen::Vector3d(0.05, 0.05, 0.10));
   EXPECT_DOUBLE_EQ(v.aero.reference_length, 0.45);
   EXPECT_EQ(v.aero.center_of_pressure_B, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(v.components.gravity);
-  EXPECT_TRUE(v.components.rotor_thrust);
-  EXPECT_TRUE(v.components.rotor_reaction);
-  EXPECT_TRUE(v.components.rotor_gyroscopic);
-  EXPECT_TRUE(v.components.aero_drag);
-  EXPECT_FALSE(v.components.rotor_h_force);
+  EXPECT_TRUE(v.components.On("gravity"));
+  EXPECT_TRUE(v.components.On("rotor_thrust"));
+  EXPECT_TRUE(v.components.On("rotor_reaction"));
+  EXPECT_TRUE(v.components.On("rotor_gyroscopic"));
+  EXPECT_TRUE(v.components.On("aero_drag"));
+  EXPECT_FALSE(v.components.On("rotor_h_force"));
   // VEHICLE_DEFAULTS row 11: TT-1 hovers at about 934 rad/s per rotor.
   const HoverTrim trim = SolveHoverTrim(Model<double>(v, EnvironmentParams{}));
   EXPECT_NEAR(trim.u[kBack], 934, 2);
@@ -208,8 +209,8 @@ TEST(ConfigVehicle, SpecExampleMatchesModelSpec) {
   EXPECT_EQ(v.aero.wetted_area, Eigen::Vector3d(0.10, 0.10, 0.40));
   EXPECT_DOUBLE_EQ(v.aero.reference_length, 0.60);
   EXPECT_EQ(v.aero.center_of_pressure_B, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(v.components.aero_drag);
-  EXPECT_FALSE(v.components.rotor_h_force);
+  EXPECT_TRUE(v.components.On("aero_drag"));
+  EXPECT_FALSE(v.components.On("rotor_h_force"));
 }
 
 TEST_F(ConfigTest, VehicleDefaultsForOmittedKeys) {
@@ -226,8 +227,8 @@ TEST_F(ConfigTest, VehicleDefaultsForOmittedKeys) {
   EXPECT_DOUBLE_EQ(v.tilt.rate_max, d.tilt.rate_max);
   EXPECT_EQ(v.aero.area, d.aero.area);
   EXPECT_DOUBLE_EQ(v.aero.reference_length, d.aero.reference_length);
-  EXPECT_EQ(v.components.aero_drag, d.components.aero_drag);
-  EXPECT_EQ(v.components.rotor_gyroscopic, d.components.rotor_gyroscopic);
+  EXPECT_EQ(v.components.On("aero_drag"), d.components.On("aero_drag"));
+  EXPECT_EQ(v.components.On("rotor_gyroscopic"), d.components.On("rotor_gyroscopic"));
 
   // Without name, omega_max and tilt: the struct defaults.
   const VehicleParams m = LoadVehicle(Write(
@@ -259,9 +260,9 @@ TEST_F(ConfigTest, VehicleUnitVariantsAndProductsOfInertia) {
   EXPECT_DOUBLE_EQ(v.tilt.rate_max, 3);
   EXPECT_EQ(v.aero.area, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(v.aero.center_of_pressure_B, Eigen::Vector3d(0.1, 0, -0.1));
-  EXPECT_TRUE(v.components.rotor_h_force);
-  EXPECT_FALSE(v.components.gravity);
-  EXPECT_TRUE(v.components.rotor_thrust);
+  EXPECT_TRUE(v.components.On("rotor_h_force"));
+  EXPECT_FALSE(v.components.On("gravity"));
+  EXPECT_TRUE(v.components.On("rotor_thrust"));
 }
 
 // ---- scenarios -------------------------------------------------------------------------------------------
@@ -286,7 +287,7 @@ TEST_F(ConfigTest, ScenarioDefaults) {
   EXPECT_EQ(s.wind.constant_N, Eigen::Vector3d::Zero());
   EXPECT_TRUE(s.wind.gusts.empty());
   EXPECT_FALSE(s.wind.turbulence.has_value());
-  EXPECT_EQ(s.inputs.Evaluate(1.0), Vector5<double>::Zero());
+  EXPECT_EQ(s.inputs.Evaluate(1.0), Vector5d::Zero());
 }
 
 TEST_F(ConfigTest, ScenarioEveryTermTypeAndUnit) {
@@ -308,26 +309,26 @@ TEST_F(ConfigTest, ScenarioEveryTermTypeAndUnit) {
   EXPECT_EQ(s.inputs.channels()[4][0].type, Type::kSine);
   EXPECT_DOUBLE_EQ(s.inputs.channels()[4][0].phase, std::numbers::pi / 2);
 
-  const Vector5<double> u0 = s.inputs.Evaluate(0);
+  const Vector5d u0 = s.inputs.Evaluate(0);
   EXPECT_DOUBLE_EQ(u0[0], 100);
   EXPECT_NEAR(u0[1], 600 * kRpm, 1e-12);
   EXPECT_DOUBLE_EQ(u0[2], 100);
   EXPECT_DOUBLE_EQ(u0[3], 0);
   EXPECT_NEAR(u0[4], 7 * kDeg, 1e-15);
 
-  const Vector5<double> u15 = s.inputs.Evaluate(1.5);
+  const Vector5d u15 = s.inputs.Evaluate(1.5);
   EXPECT_NEAR(u15[1], 660 * kRpm, 1e-12);
   EXPECT_DOUBLE_EQ(u15[2], 150);
   EXPECT_NEAR(u15[3], 5 * kDeg, 1e-15);
   EXPECT_NEAR(u15[4], (5 * std::sin(2 * std::numbers::pi * 0.25 * 1.5 + std::numbers::pi / 2) + 2) * kDeg,
               1e-15);
 
-  const Vector5<double> u2 = s.inputs.Evaluate(2);
+  const Vector5d u2 = s.inputs.Evaluate(2);
   EXPECT_NEAR(u2[1], 720 * kRpm, 1e-12);
   EXPECT_DOUBLE_EQ(u2[2], 200);
   EXPECT_NEAR(u2[3], 0, 1e-15);
 
-  const Vector5<double> u5 = s.inputs.Evaluate(5);
+  const Vector5d u5 = s.inputs.Evaluate(5);
   EXPECT_DOUBLE_EQ(u5[2], 300);
   EXPECT_NEAR(u5[3], -10 * kDeg, 1e-15);
 
@@ -348,7 +349,7 @@ TEST_F(ConfigTest, ScenarioTrimTermEqualsSolveHoverTrim) {
                                  "  delta_r: [{type: trim}]\n"));
   const HoverTrim trim = SolveHoverTrim(Model<double>(LoadVehicle(vehicle_), EnvironmentParams{}), 45 * kDeg,
                                         Eigen::Vector3d(5, -3, -20));
-  const Vector5<double> u0 = s.inputs.Evaluate(0);
+  const Vector5d u0 = s.inputs.Evaluate(0);
   for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(u0[i], trim.u[i]) << i;
   EXPECT_GT(trim.u[0], 900);  // a real hover speed, not a default
   EXPECT_DOUBLE_EQ(s.inputs.Evaluate(1)[2], trim.u[2] + 100 * kRpm);
@@ -786,7 +787,8 @@ TEST_F(ConfigTest, ErrorUnknownEnumValues) {
   ExpectConfigError([&] { LoadScenario(e); }, e, 3, "initial_actuators",
                     {"value first is not a valid", "commanded"});
   const fs::path f = Write("f.yaml", std::string(kBaseVehicle) + "components: {wing: true}\n");
-  ExpectConfigError([&] { LoadVehicle(f); }, f, 21, "components.wing", {"unknown key 'wing'", "aero_drag"});
+  ExpectConfigError([&] { LoadVehicle(f); }, f, 21, "components.wing",
+                    {"value true", "the wing component is on but the vehicle has no wing parameters"});
 }
 
 TEST_F(ConfigTest, ErrorFiles) {
@@ -863,7 +865,7 @@ TEST_F(ConfigTest, DocsExampleScenarioLoads) {
   EXPECT_FALSE(s.initial.actuators.has_value());
   const HoverTrim trim =
       SolveHoverTrim(Model<double>(s.vehicle, s.environment), 30 * kDeg, Eigen::Vector3d(0, 0, -10));
-  const Vector5<double> u0 = s.inputs.Evaluate(0), u35 = s.inputs.Evaluate(3.5);
+  const Vector5d u0 = s.inputs.Evaluate(0), u35 = s.inputs.Evaluate(3.5);
   EXPECT_DOUBLE_EQ(u0[0], trim.u[0]);
   EXPECT_DOUBLE_EQ(u0[2], trim.u[2]);
   EXPECT_DOUBLE_EQ(u35[2], trim.u[2] + 200 * kRpm);
@@ -957,14 +959,23 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
   ASSERT_TRUE(documented.count("Vehicle key") && documented.count("Scenario key"));
 
   // Put an unknown key into every mapping level of a valid file; the error lists that level's keys.
-  const YAML::Node vehicle_base = YAML::Load(kBaseVehicle);
+  // The base vehicle with every optional block, so that every level's keys are listed.
+  const std::string full_vehicle =
+      VehicleWithLine(7, "    propeller: {diameter_m: 0.1778, C_T: [0.1167, 0.0144, -0.148], C_Q: [0.0088, 0.0129, -0.0216]}") +
+      "elevons: {max_deg: 30}\n"
+      "wing: {area_m2: 0.2, span_m: 0.76, efficiency: 0.8, C_L_alpha_per_rad: 3.3, C_D_p: 0.03, "
+      "stall_rate_per_rad: 50, stall_angle_deg: 15, C_N_90: 1.2}\n";
+  const YAML::Node vehicle_base = YAML::Load(full_vehicle);
   std::set<std::string> vehicle_keys;
   const std::vector<std::pair<std::string, std::vector<std::string>>> vehicle_levels = {
       {"", {}},
       {"inertia_kg_m2", {"inertia_kg_m2"}},
       {"rotors", {"rotors"}},
       {"rotors.<rotor>", {"rotors", "left"}},
+      {"rotors.<rotor>.propeller", {"rotors", "left", "propeller"}},
+      {"wing", {"wing"}},
       {"tilt", {"tilt"}},
+      {"elevons", {"elevons"}},
       {"aero", {"aero"}},
       {"components", {"components"}}};
   for (const auto& [prefix, path] : vehicle_levels) {
@@ -978,8 +989,9 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
   }
   ExpectSameKeys(vehicle_keys, documented.at("Vehicle key"));
 
+  Write("full_vehicle.yaml", full_vehicle);  // the scenario levels list the channels of a vehicle with elevons
   const YAML::Node scenario_base = YAML::Load(
-      "vehicle: vehicle.yaml\nduration_s: 1\n"
+      "vehicle: full_vehicle.yaml\nduration_s: 1\n"
       "wind: {gusts: [{t_start_s: 0, duration_s: 1, amplitude_m_s: [1, 0, 0]}], turbulence: {intensity: "
       "light}}\n");
   std::set<std::string> scenario_keys;

@@ -11,9 +11,9 @@ namespace {
 TEST(Scenarios, ThesisOpenLoopUsesTheThesisZeroTiltTrim) {
   const Scenario sc = LoadScenario(test::SourcePath("configs/scenarios/thesis-open-loop.yaml"));
   VehicleParams thesis = sc.vehicle;
-  thesis.components.rotor_reaction = false;  // the thesis's model has no rotor drag torque
+  thesis.components.Set("rotor_reaction", false);  // the thesis's model has no rotor drag torque
   const HoverTrim trim = SolveHoverTrim(Model<double>(thesis, sc.environment));
-  const Vector5<double> u = sc.inputs.Evaluate(0.0);
+  const Vector5d u = sc.inputs.Evaluate(0.0);
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(u[i], trim.u[i], 1e-9) << i;
 
   // With the reaction torque it is no equilibrium: the airframe spins up in yaw at ≈ 1.048 rad/s².

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 /// A short run of the spec vehicle with a yaw-producing differential tilt, so every column moves.
 SimulationResult ShortRun() {
   const Model<double> model(test::SpecVehicle(), EnvironmentParams{});
-  Vector5<double> u = SolveHoverTrim(model).u;
+  Vector5d u = SolveHoverTrim(model).u;
   u[3] += 0.02;
   u[4] -= 0.02;
   Vector12<double> x0 = Vector12<double>::Zero();

@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 /// Every component on, aero included, and a random state/input/rate/wind away from any symmetry.
 struct RandomPoint {
   Vector12<double> x;
-  Vector5<double> u, ud;
+  Vector5d u, ud;
   Eigen::Vector3d wind;
 };
 RandomPoint MakeRandomPoint(std::mt19937& rng) {
@@ -36,8 +36,8 @@ RandomPoint MakeRandomPoint(std::mt19937& rng) {
 }
 VehicleParams FullVehicle() {
   VehicleParams v = SpecVehicle();
-  v.components.aero_drag = true;
-  v.components.rotor_h_force = true;
+  v.components.Set("aero_drag", true);
+  v.components.Set("rotor_h_force", true);
   for (RotorParams& r : v.rotors) r.k_drag = 8e-5;
   return v;
 }
@@ -87,16 +87,16 @@ TEST(ModelJacobian, AutoDiffMatchesCentralDifferences) {
     // have O(h²) truncation and O(eps/h) rounding error, h = 1e-6 relative → ≈ 1e-7 relative agreement.
     for (int j = 0; j < 17; ++j) {
       Vector12<double> xp = p.x, xm = p.x;
-      Vector5<double> up = p.u, um = p.u;
+      Vector5d up = p.u, um = p.u;
       const double base = j < 12 ? p.x[j] : p.u[j - 12];
       const double h = 1e-6 * std::max(1.0, std::abs(base));
       if (j < 12) { xp[j] += h; xm[j] -= h; } else { up[j - 12] += h; um[j - 12] -= h; }
-      const Vector12<double> fd = (md.EulerDerivative(xp, up, Vector5<double>::Zero(), p.wind) -
-                                   md.EulerDerivative(xm, um, Vector5<double>::Zero(), p.wind)) / (2 * h);
+      const Vector12<double> fd = (md.EulerDerivative(xp, up, Vector5d::Zero(), p.wind) -
+                                   md.EulerDerivative(xm, um, Vector5d::Zero(), p.wind)) / (2 * h);
       const Vector12<double> ad = j < 12 ? Vector12<double>(lin.A.col(j)) : Vector12<double>(lin.B.col(j - 12));
       for (int i = 0; i < 12; ++i) EXPECT_NEAR(ad[i], fd[i], 1e-6 * (1 + std::abs(fd[i]))) << "d f" << i << "/d" << j;
     }
-    EXPECT_LE((lin.f0 - md.EulerDerivative(p.x, p.u, Vector5<double>::Zero(), p.wind)).norm(), 1e-12);
+    EXPECT_LE((lin.f0 - md.EulerDerivative(p.x, p.u, Vector5d::Zero(), p.wind)).norm(), 1e-12);
   }
 }
 
@@ -137,16 +137,17 @@ TEST(ModelComponents, WrenchesSumToTheDerivative) {
 
 TEST(ModelComponents, SwitchedOffComponentIsAbsent) {
   VehicleParams v = SpecVehicle();
-  v.components.rotor_gyroscopic = false;
+  v.components.Set("rotor_gyroscopic", false);
   const Model<double> m(v, {});
   for (const auto& c : m.components()) EXPECT_NE(c->name(), "rotor_gyroscopic");
-  EXPECT_EQ(m.RotorMomentum(Vector5<double>::Constant(500)).norm(), 0.0);
-  EXPECT_THROW(ComponentSwitch(v.components, "gyro"), ParameterError);
+  EXPECT_EQ(m.RotorMomentum(Vector5d::Constant(500)).norm(), 0.0);
+  EXPECT_THROW(v.components.Set("gyro", true), ParameterError);
+  EXPECT_THROW((void)v.components.On("gyro"), ParameterError);
 }
 
 TEST(ModelComponents, HForceOpposesInPlaneAirflowOnly) {
   VehicleParams v = SpecVehicle();
-  for (std::string_view n : ComponentNames()) ComponentSwitch(v.components, n) = n == "rotor_h_force";
+  for (std::string_view n : ComponentNames()) v.components.Set(n, n == "rotor_h_force");
   for (RotorParams& r : v.rotors) {
     r.k_drag = 1e-4;
     r.position_B.setZero();
@@ -155,8 +156,8 @@ TEST(ModelComponents, HForceOpposesInPlaneAirflowOnly) {
   Vector12<double> x = Vector12<double>::Zero();
   x[3] = 2.0;  // forward at 2 m/s, axes vertical: all of it is in-plane
   x[5] = 3.0;  // axial flow: no H-force
-  const Vector5<double> u = (Vector5<double>() << 500, 400, 300, 0, 0).finished();
-  const auto w = m.ComponentWrenches(x, u, Vector5<double>::Zero(), Eigen::Vector3d::Zero()).front();
+  const Vector5d u = (Vector5d() << 500, 400, 300, 0, 0).finished();
+  const auto w = m.ComponentWrenches(x, u, Vector5d::Zero(), Eigen::Vector3d::Zero()).front();
   EXPECT_NEAR(w.F_B.x(), -1e-4 * (500 + 400 + 300) * 2.0, 1e-15);
   EXPECT_NEAR(w.F_B.z(), 0.0, 1e-15);
 }
@@ -207,16 +208,17 @@ TEST(Rotation, EulerQuaternionRoundTripsIncludingGimbalLockAnd180) {
 
 TEST(Actuators, MotorLagAsymmetricAndServoRateLimited) {
   const VehicleParams v = SpecVehicle();
-  const Vector5<double> u = (Vector5<double>() << 500, 500, 500, 0, 0).finished();
-  Vector5<double> cmd = (Vector5<double>() << 600, 400, 500, 0.01, 1.5).finished();
-  const Vector5<double> ud = ActuatorDynamics(v).Rates<double>(u, SaturateCommand(v, cmd));
+  const Vector5d u = (Vector5d() << 500, 500, 500, 0, 0).finished();
+  Vector5d cmd = (Vector5d() << 600, 400, 500, 0.01, 1.5).finished();
+  const ActuatorLayout layout(v);
+  const Vector5d ud = ActuatorDynamics(layout).Rates<double>(u, layout.Saturate(cmd));
   EXPECT_DOUBLE_EQ(ud[0], 100 / v.rotors[0].tau_up);
   EXPECT_DOUBLE_EQ(ud[1], -100 / v.rotors[1].tau_down);
   EXPECT_DOUBLE_EQ(ud[2], 0);
   EXPECT_DOUBLE_EQ(ud[3], 0.01 / v.tilt.tau);         // small error: linear lag
   EXPECT_DOUBLE_EQ(ud[4], v.tilt.rate_max);           // large error: rate limit
   cmd << 1e5, -3, 500, 3.0, -3.0;
-  const Vector5<double> s = SaturateCommand(v, cmd);
+  const Vector5d s = layout.Saturate(cmd);
   EXPECT_EQ(s[0], v.rotors[0].omega_max);
   EXPECT_EQ(s[1], v.rotors[1].omega_min);
   EXPECT_EQ(s[3], v.tilt.delta_max);

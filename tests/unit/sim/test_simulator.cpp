@@ -17,7 +17,7 @@ using test::SpecVehicle;
 struct Manoeuvre {
   Model<double> model{SpecVehicle(), {}};
   InitialConditions init;
-  Vector5<double> u;
+  Vector5d u;
   Manoeuvre() {
     const HoverTrim trim = SolveHoverTrim(model);
     u = trim.u;
@@ -97,7 +97,7 @@ TEST(SimulatorDopri, ZohRateDoesNotChangeConstantInputRun) {
 /// Actuators only: all forces off so the airframe stays at rest.
 Model<double> ActuatorTestModel() {
   VehicleParams v = SpecVehicle();
-  for (std::string_view n : ComponentNames()) ComponentSwitch(v.components, n) = false;
+  for (std::string_view n : ComponentNames()) v.components.Set(n, false);
   return Model<double>(v, {});
 }
 
@@ -105,8 +105,8 @@ TEST(SimulatorActuators, MotorFirstOrderLagUpAndDown) {
   const Model<double> m = ActuatorTestModel();
   const VehicleParams& v = m.vehicle();
   InitialConditions init;
-  init.actuators = (Vector5<double>() << 500, 500, 500, 0, 0).finished();
-  InputSchedule in = InputSchedule::Constant((Vector5<double>() << 600, 400, 500, 0, 0).finished());
+  init.actuators = (Vector5d() << 500, 500, 500, 0, 0).finished();
+  InputSchedule in = InputSchedule::Constant((Vector5d() << 600, 400, 500, 0, 0).finished());
   SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-4);
   o.ideal_actuators = false;
   o.duration = 0.1;
@@ -124,8 +124,8 @@ TEST(SimulatorActuators, ServoRateLimitThenLagAndRange) {
   const Model<double> m = ActuatorTestModel();
   const TiltServoParams& sv = m.vehicle().tilt;
   InitialConditions init;
-  init.actuators = Vector5<double>::Zero();
-  InputSchedule in = InputSchedule::Constant((Vector5<double>() << 0, 0, 0, 1.0, 3.0).finished());
+  init.actuators = Vector5d::Zero();
+  InputSchedule in = InputSchedule::Constant((Vector5d() << 0, 0, 0, 1.0, 3.0).finished());
   SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-4);
   o.ideal_actuators = false;
   o.duration = 1.5;
@@ -148,7 +148,7 @@ TEST(SimulatorTermination, GroundImpactNanAndLimits) {
   const Model<double> m(SpecVehicle(), {});
   InitialConditions init;
   init.x0[2] = -10;
-  InputSchedule off = InputSchedule::Constant(Vector5<double>::Zero());
+  InputSchedule off = InputSchedule::Constant(Vector5d::Zero());
   SimulationOptions o = FixedStep(IntegratorType::kRk4, 1e-3);
   o.duration = 3;
   o.input_rate = 100;
@@ -166,8 +166,8 @@ TEST(SimulatorTermination, GroundImpactNanAndLimits) {
   EXPECT_NEAR(r.t_final, 5 / 9.80665, 1e-3);
 
   struct NanAfterHalfSecond final : CommandSource {
-    Vector5<double> Command(double t, const Vector12<double>&) override {
-      return Vector5<double>::Constant(t < 0.5 ? 0.0 : std::nan(""));
+    InputVector<double> Command(double t, const Vector12<double>&) override {
+      return Vector5d::Constant(t < 0.5 ? 0.0 : std::nan(""));
     }
   } nan_source;
   o.termination.max_speed = 500;
@@ -189,7 +189,7 @@ TEST(SimulatorTermination, StepSizeUnderflow) {
 
 TEST(SimulatorOutput, SampleGridAndCommandHold) {
   const Model<double> m = ActuatorTestModel();
-  std::array<std::vector<ScheduleTerm>, 5> ch;
+  std::vector<std::vector<ScheduleTerm>> ch(5);
   ScheduleTerm ramp;
   ramp.type = ScheduleTerm::Type::kRamp;
   ramp.t_start = 0;

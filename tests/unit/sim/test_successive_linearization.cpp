@@ -34,7 +34,7 @@ struct Manoeuvre {
   Model<double> model{SpecVehicle(), {}};
   HoverTrim trim = SolveHoverTrim(model);
   InitialConditions init;
-  Vector5<double> u;
+  Vector5d u;
   /// With actuator dynamics the actuators start at the trim and lag towards the manoeuvre command.
   explicit Manoeuvre(bool ideal = true) : u(trim.u) {
     u[0] *= 1.02;
@@ -67,7 +67,7 @@ double MaxSampleError(const SimulationResult& r, const SimulationResult& ref) {
 // 18×18 Padé exponential is accurate to a few ulp of values ≤ 20.
 TEST(SuccessiveLinearization, FreeFallOneStepIsExactAtEverySample) {
   const Model<double> m(SpecVehicle(), {});
-  InputSchedule in = InputSchedule::Constant(Vector5<double>::Zero());
+  InputSchedule in = InputSchedule::Constant(Vector5d::Zero());
   SimulationOptions o = Sl(1.0, 1.0, 1.0);
   o.output_rate = 10;
   const SimulationResult r = Simulate(m, {}, in, WindField(), o);
@@ -88,7 +88,7 @@ TEST(SuccessiveLinearization, FreeFallOneStepIsExactAtEverySample) {
 // is constant and Ṗ = R V is linear in V, so the linearization in the Euler angles is exact as well.
 TEST(SuccessiveLinearization, TiltedFreeFallOneStepIsExact) {
   const Model<double> m(SpecVehicle(), {});
-  InputSchedule in = InputSchedule::Constant(Vector5<double>::Zero());
+  InputSchedule in = InputSchedule::Constant(Vector5d::Zero());
   InitialConditions init;
   const double deg = std::numbers::pi / 180;
   init.x0.segment<3>(6) << 30 * deg, 20 * deg, 45 * deg;
@@ -141,7 +141,7 @@ TEST(SuccessiveLinearization, StepEqualsExponentialEulerStep) {
   const HoverTrim trim = SolveHoverTrim(m);
   InitialConditions init;
   init.x0 << 0.3, -0.2, -1.0, 0.4, -0.3, 0.2, 0.1, -0.05, 0.2, 0.3, -0.2, 0.1;
-  const Vector5<double> u = trim.u + (Vector5<double>() << 10, -5, 3, 0.02, -0.01).finished();
+  const Vector5d u = trim.u + (Vector5d() << 10, -5, 3, 0.02, -0.01).finished();
   const Vector12<double> expected = ExponentialEulerStep(mad, init.x0, u, 0.02);
   for (bool ideal : {true, false}) {
     init.actuators = u;
@@ -206,11 +206,11 @@ TEST(SuccessiveLinearization, SecondOrderInAGust) {
 // any period (here 10 Hz for the motor, T = 8 τ_up). Tolerance 1e-9 rad/s on 500 rad/s (2e-12 rel).
 TEST(SuccessiveLinearization, ActuatorLagAndRateLimitAreIntegratedExactly) {
   VehicleParams v = SpecVehicle();
-  for (std::string_view n : ComponentNames()) ComponentSwitch(v.components, n) = false;
+  for (std::string_view n : ComponentNames()) v.components.Set(n, false);
   const Model<double> m(v, {});
   InitialConditions init;
-  init.actuators = Vector5<double>::Zero();
-  InputSchedule in = InputSchedule::Constant((Vector5<double>() << 500, 0, 0, 1.0, 0).finished());
+  init.actuators = Vector5d::Zero();
+  InputSchedule in = InputSchedule::Constant((Vector5d() << 500, 0, 0, 1.0, 0).finished());
   SimulationOptions o = Sl(10, 0.1, 10, false);
   o.output_rate = 100;  // servo: saturated until δ = 1 − τ δ̇_max = 0.564 rad, t = 0.129 s > 0.1 s
   const SimulationResult r = Simulate(m, init, in, WindField(), o);

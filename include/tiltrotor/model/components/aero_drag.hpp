@@ -28,7 +28,8 @@ template <typename T> T SkinFrictionCoefficient(const T& Re) { return SkinFricti
 
 template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
  public:
-  explicit AeroDrag(const AeroParams& p) : ForceMomentComponent<T>("aero_drag"), p_(p) {
+  AeroDrag(const VehicleParams& v, const EnvironmentParams&) : ForceMomentComponent<T>("aero_drag"), p_(v.aero) {
+    const AeroParams& p = v.aero;
     cd_area_ = p.cd.cwiseProduct(p.area);
     r_cp_ = p.center_of_pressure_B;
   }

@@ -9,7 +9,8 @@ namespace tiltrotor {
 
 template <typename T> class Gravity final : public ForceMomentComponent<T> {
  public:
-  Gravity(double mass, double gravity) : ForceMomentComponent<T>("gravity"), mg_(mass * gravity) {}
+  Gravity(const VehicleParams& v, const EnvironmentParams& env)
+      : ForceMomentComponent<T>("gravity"), mg_(v.mass * env.gravity) {}
 
  private:
   void DoCalcAndAdd(const ComponentInput<T>& in, Wrench<T>* w) const override {

@@ -25,9 +25,8 @@ Vector3<T> RotorAngularMomentum(const std::array<double, 3>& sigma_I_r,
 
 template <typename T> class RotorGyroscopic final : public ForceMomentComponent<T> {
  public:
-  explicit RotorGyroscopic(const std::array<RotorParams, 3>& rotors)
-      : ForceMomentComponent<T>("rotor_gyroscopic") {
-    for (int i = 0; i < 3; ++i) sigma_I_r_[i] = rotors[i].sigma * rotors[i].inertia;
+  RotorGyroscopic(const VehicleParams& v, const EnvironmentParams&) : ForceMomentComponent<T>("rotor_gyroscopic") {
+    for (int i = 0; i < 3; ++i) sigma_I_r_[i] = v.rotors[i].sigma * v.rotors[i].inertia;
   }
   const std::array<double, 3>& sigma_I_r() const { return sigma_I_r_; }
 

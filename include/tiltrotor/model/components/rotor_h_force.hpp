@@ -10,11 +10,10 @@ namespace tiltrotor {
 
 template <typename T> class RotorHForce final : public ForceMomentComponent<T> {
  public:
-  explicit RotorHForce(const std::array<RotorParams, 3>& rotors)
-      : ForceMomentComponent<T>("rotor_h_force") {
+  RotorHForce(const VehicleParams& v, const EnvironmentParams&) : ForceMomentComponent<T>("rotor_h_force") {
     for (int i = 0; i < 3; ++i) {
-      k_d_[i] = rotors[i].k_drag;
-      r_B_[i] = rotors[i].position_B;
+      k_d_[i] = v.rotors[i].k_drag;
+      r_B_[i] = v.rotors[i].position_B;
     }
   }
 

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Compare the outputs of two tiltrotor CLI builds on every shipped scenario, byte for byte: run
+#   scripts/compare-outputs.sh OLD/bin/tiltrotor NEW/bin/tiltrotor [WORKDIR]
+# from the repository root. For each configs/scenarios/*.yaml both binaries write trajectory.csv,
+# trajectory.mat and summary.json; the CSV and the summary (without wall_time_s, the only field that
+# measures the machine) must be identical, and the MAT-file's data too (its 128-byte header holds the
+# creation time). Also `evaluate` (every controller on every scenario) and a 20-run campaign.
+# Exit 0 if everything is identical, 1 otherwise (the differing files are listed).
+set -uo pipefail
+old=${1:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
+new=${2:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
+work=${3:-$(mktemp -d)}
+mkdir -p "$work"
+status=0
+strip_wall() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("wall_time_s",None); print(json.dumps(d,sort_keys=True))' "$1"; }
+same_mat() { cmp -s <(tail -c +129 "$1") <(tail -c +129 "$2"); }
+check_dir() {  # $1 old dir, $2 new dir, $3 label
+  local f
+  for f in "$1"/*; do
+    local b; b=$(basename "$f")
+    case "$b" in
+      *.json) [ "$(strip_wall "$f")" == "$(strip_wall "$2/$b")" ] || { echo "DIFFER: $3/$b"; status=1; } ;;
+      *.mat) same_mat "$f" "$2/$b" || { echo "DIFFER: $3/$b"; status=1; } ;;
+      *) [ -d "$f" ] && continue; cmp -s "$f" "$2/$b" || { echo "DIFFER: $3/$b"; status=1; } ;;
+    esac
+  done
+}
+for sc in configs/scenarios/*.yaml; do
+  name=$(basename "$sc" .yaml)
+  "$old" simulate "$sc" -o "$work/old/$name" -q >/dev/null 2>&1
+  "$new" simulate "$sc" -o "$work/new/$name" -q >/dev/null 2>&1
+  check_dir "$work/old/$name" "$work/new/$name" "$name"
+done
+"$old" evaluate -o "$work/old-evaluate" -q >/dev/null 2>&1
+"$new" evaluate -o "$work/new-evaluate" -q >/dev/null 2>&1
+for f in evaluation.csv evaluation.md; do
+  cmp -s "$work/old-evaluate/$f" "$work/new-evaluate/$f" || { echo "DIFFER: evaluate/$f"; status=1; }
+done
+"$old" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/old-sweep" -q >/dev/null 2>&1
+"$new" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/new-sweep" -q >/dev/null 2>&1
+for f in runs.csv aggregate.csv; do
+  cmp -s "$work/old-sweep/$f" "$work/new-sweep/$f" || { echo "DIFFER: sweep/$f"; status=1; }
+done
+[ $status -eq 0 ] && echo "identical: $(ls configs/scenarios/*.yaml | wc -l) scenarios, evaluate, a 20-run campaign (outputs in $work)"
+exit $status
