@@ -31,7 +31,8 @@ import pytest
 
 from conftest import CLI, SOURCE_DIR
 
-PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md"]
+PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md",
+         "airplane.md", "corridor.md"]
 PYTHON = "/usr/bin/python3"  # Debian's, with numpy and scipy (docs/python.md)
 TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
 
@@ -331,9 +332,76 @@ def check_report(run):
     assert any(b.lang == "sh" for _, b, _ in run.outputs), "docs/report.md runs no command"
 
 
+def check_airplane(run):
+    cruise, mp, hover, lin = (json.loads((run.dir / f).read_text())
+                              for f in ("cruise.json", "min-power.json", "hover.json", "cruise-lin.json"))
+    assert cruise["feasible"] and mp["feasible"] and hover["feasible"]
+    assert (cruise["mode"], mp["mode"], hover["mode"]) == ("airplane", "min-power", "min-power")
+    names = cruise["input_names"]
+    assert names == ["omega_l", "omega_r", "omega_b", "delta_l", "delta_r", "eta_l", "eta_r"]
+    u = dict(zip(names, cruise["input"]))
+    # "rotors at δ = 90°, tail stopped"
+    assert u["omega_b"] == 0 and u["delta_l"] == u["delta_r"] == pytest.approx(math.pi / 2, abs=1e-15)
+    near(cruise["alpha_deg"], run.stated(r"flies at α = ([\d.]+)°"), 2, "alpha")
+    near(u["omega_l"], run.stated(r"front rotors at ω = ([\d.]+) rad/s"), 1, "omega")
+    near(cruise["thrust_N"][0], run.stated(r"rad/s, ([\d.]+) N each"), 2, "thrust")
+    near(cruise["shaft_power_W"], run.stated(r"needs \*\*([\d.]+) W\*\* of shaft power"), 1, "cruise power")
+    near(hover["shaft_power_W"], run.stated(r"against \*\*([\d.]+) W\*\* in hover"), 1, "hover power")
+    assert 0.3 < cruise["shaft_power_W"] / hover["shaft_power_W"] < 0.36, "a third of hover"
+    m = dict(zip(mp["input_names"], mp["input"]))
+    near(math.degrees(m["delta_l"] + m["delta_r"]) / 2, run.stated(r"keeps the rotors at δ_c = ([\d.]+)°"), 1, "tilt")
+    near(mp["shaft_power_W"], run.stated(r"needs ([\d.]+) W \("), 2, "min power")
+    assert round(100 * (1 - mp["shaft_power_W"] / cruise["shaft_power_W"])) == run.stated(r"\(([\d]+) % less")
+    assert len(lin["A"]) == 12 and len(lin["A"][0]) + len(lin["B"][0]) == 19 and lin["input_names"] == names
+    out = run.script_out("python", "cruise-lin.json")
+    assert "B is 12 x 7 with inputs omega_l,omega_r,omega_b,delta_l,delta_r,eta_l,eta_r" in out, out
+
+
+def check_corridor(run):
+    c = json.loads((run.dir / "corridor" / "corridor.json").read_text())
+    for f in ("corridor/corridor.csv", "corridor/plots/corridor.png", "corridor/plots/corridor.svg"):
+        assert (run.dir / f).exists(), f
+    near(c["stall_speed_m_s"], run.stated(r"stall speed \*\*([\d.]+) m/s\*\*"), 2, "stall speed")
+    near(c["top_speed_m_s"], run.stated(r"top\s+speed \*\*([\d.]+) m/s\*\*"), 2, "top speed")
+    speeds = {s["airspeed_m_s"]: s for s in c["speeds"]}
+    def interval(V):
+        iv = speeds[V]["feasible_tilt_intervals_deg"]
+        assert len(iv) == 1, (V, iv)
+        return iv[0]
+    def stated_list(pattern):
+        return [float(x) for x in re.findall(r"\d+", re.search(pattern, run.text, re.S).group(1))]
+    # the upper edges: hover to 4 m/s, 5 m/s, 6-10 m/s, and every tilt from 11 m/s
+    assert (interval(0)[1], interval(4)[1]) == tuple(stated_list(r"corridor reaches δ_c = (\d+°–\d+°)"))
+    assert interval(5)[1] == run.stated(r"upper edge drops to (\d+)° at 5 m/s")
+    assert [interval(V)[1] for V in range(6, 11)] == stated_list(r"\((\d+°, \d+°, \d+°, \d+°\s+and \d+°) at 6–10")
+    eleven = int(run.stated(r"From (\d+) m/s every tilt up to 95°"))
+    assert all(interval(V) == [0, 95] for V in range(eleven, 14)) and interval(eleven - 1)[1] < 95
+    lower = stated_list(r"\((\d+° at 14 m/s, \d+° at 20 m/s, \d+° at 24) m/s\)")
+    assert [interval(V)[0] for V in (14, 20, 24)] == lower[0::2] and lower[1::2] == [14, 20, 24]
+    assert interval(25) == stated_list(r"still has a corridor \((\d+°–\d+°)")
+    # the min-power schedule and its power
+    mp = {V: s["min_power"] for V, s in speeds.items()}
+    for V, pattern in ((4, r"tilts steeply: (\d+)° at 4"), (8, r"(\d+)° at 8 m/s"), (10, r"(\d+)° at 10 m/s, then")):
+        assert round(mp[V]["collective_tilt_deg"]) == run.stated(pattern), V
+    assert all(abs(mp[V]["collective_tilt_deg"] - 70) < 4 for V in range(11, 25)), "about 70° through cruise"
+    near(mp[0]["shaft_power_W"], run.stated(r"falls from ([\d.]+) W in hover"), 1, "hover power")
+    least = min(mp, key=lambda V: mp[V]["shaft_power_W"])
+    assert least == run.stated(r"its least, [\d.]+ W at (\d+) m/s")
+    near(mp[least]["shaft_power_W"], run.stated(r"its least, ([\d.]+) W"), 1, "least power")
+    near(mp[least]["shaft_power_W"] / mp[0]["shaft_power_W"], run.stated(r"\(([\d.]+) of hover\)"), 2, "ratio")
+    near(mp[12]["shaft_power_W"], run.stated(r"is ([\d.]+) W at\s+12 m/s"), 1, "12 m/s")
+    near(mp[16]["shaft_power_W"], run.stated(r"and ([\d.]+) W at 16 m/s"), 1, "16 m/s")
+    about = float(re.search(r"Cost: about ([\d ]+) trims", run.text).group(1).replace(" ", ""))
+    assert abs(c["trims"] - about) <= 0.1 * about, f"{c['trims']} trims, the page says about {about:.0f}"
+    # the Python block prints the page's numbers
+    out = run.script_out("python", "corridor/corridor.json")
+    assert f"stall speed {c['stall_speed_m_s']:.4f} m/s, top speed {c['top_speed_m_s']:.4f} m/s" in out, out
+    assert len(out.strip().splitlines()) == len(c["speeds"]) + 1
+
+
 CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,
           "CONTROL.md": check_control, "python.md": check_python, "matlab.md": check_matlab,
-          "report.md": check_report}
+          "report.md": check_report, "airplane.md": check_airplane, "corridor.md": check_corridor}
 
 
 @pytest.mark.parametrize("name", PAGES)
