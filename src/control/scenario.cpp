@@ -18,7 +18,7 @@ VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& m
   VehicleParams v = plant;
   v.mass *= mismatch.mass_scale;
   v.inertia *= mismatch.inertia_scale;
-  for (RotorParams& r : v.rotors) r.k_T *= mismatch.thrust_coefficient_scale;
+  for (RotorParams& r : v.rotors) r.ScaleThrust(mismatch.thrust_coefficient_scale);
   v.Validate();
   return v;
 }

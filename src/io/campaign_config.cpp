@@ -31,6 +31,19 @@ void ShiftCom(Scenario& s, const Scenario& base, int axis, double d) {
     s.vehicle.rotors[i].position_B[axis] = base.vehicle.rotors[i].position_B[axis] - d;
   }
   s.vehicle.aero.center_of_pressure_B[axis] = base.vehicle.aero.center_of_pressure_B[axis] - d;
+  if (s.vehicle.wing && base.vehicle.wing)
+    s.vehicle.wing->r_ac_B[axis] = base.vehicle.wing->r_ac_B[axis] - d;
+}
+
+/// Rotor i's thrust (resp. torque) law = the base's × v: k_T, or every C_T of a propeller.
+void ScaleRotorLaw(Scenario& s, const Scenario& base, double v, bool thrust) {
+  for (int i = 0; i < 3; ++i) {
+    RotorParams& r = s.vehicle.rotors[i];
+    const RotorParams& b = base.vehicle.rotors[i];
+    (thrust ? r.k_T : r.k_Q) = thrust ? b.k_T : b.k_Q;
+    if (r.propeller && b.propeller) (thrust ? r.propeller->C_T : r.propeller->C_Q) = thrust ? b.propeller->C_T : b.propeller->C_Q;
+    thrust ? r.ScaleThrust(v) : r.ScaleTorque(v);
+  }
 }
 
 const std::vector<ParameterPath>& Paths() {
@@ -46,23 +59,19 @@ const std::vector<ParameterPath>& Paths() {
         [](Scenario& s, const Scenario& b, double v) { s.vehicle.mass = b.vehicle.mass * v; });
     add("vehicle.inertia_scale", "plant inertia matrix = base inertia x value", true, false,
         [](Scenario& s, const Scenario& b, double v) { s.vehicle.inertia = b.vehicle.inertia * v; });
-    add("vehicle.kT_scale", "every rotor's thrust coefficient = base k_T x value", true, false,
-        [](Scenario& s, const Scenario& b, double v) {
-          for (int i = 0; i < 3; ++i) s.vehicle.rotors[i].k_T = b.vehicle.rotors[i].k_T * v;
-        });
-    add("vehicle.kQ_scale", "every rotor's drag-torque coefficient = base k_Q x value", true, false,
-        [](Scenario& s, const Scenario& b, double v) {
-          for (int i = 0; i < 3; ++i) s.vehicle.rotors[i].k_Q = b.vehicle.rotors[i].k_Q * v;
-        });
+    add("vehicle.kT_scale", "every rotor's thrust law = base x value (k_T, or a propeller's C_T(J))", true, false,
+        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, true); });
+    add("vehicle.kQ_scale", "every rotor's drag-torque law = base x value (k_Q, or a propeller's C_Q(J))", true, false,
+        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, false); });
     static const std::string rotor_paths[3] = {"vehicle.rotors.left.kT_scale", "vehicle.rotors.right.kT_scale",
                                                "vehicle.rotors.back.kT_scale"};
     for (int i = 0; i < 3; ++i)
-      add(rotor_paths[i], "this rotor's thrust coefficient = base k_T x value (after vehicle.kT_scale)", true, false,
-          [i](Scenario& s, const Scenario&, double v) { s.vehicle.rotors[i].k_T *= v; });
+      add(rotor_paths[i], "this rotor's thrust law x value (after vehicle.kT_scale)", true, false,
+          [i](Scenario& s, const Scenario&, double v) { s.vehicle.rotors[i].ScaleThrust(v); });
     static const std::string com_paths[3] = {"vehicle.com_offset_m.x", "vehicle.com_offset_m.y",
                                              "vehicle.com_offset_m.z"};
     for (int a = 0; a < 3; ++a)
-      add(com_paths[a], "CoM displacement along this body axis [m]: rotor positions and the centre of pressure move by -value",
+      add(com_paths[a], "CoM displacement along this body axis [m]: rotor positions, the centre of pressure and the wing's r_ac move by -value",
           false, false, [a](Scenario& s, const Scenario& b, double v) { ShiftCom(s, b, a, v); });
     static const std::string wind_paths[3] = {"wind.constant_m_s.x", "wind.constant_m_s.y", "wind.constant_m_s.z"};
     for (int a = 0; a < 3; ++a)
@@ -95,7 +104,7 @@ const std::vector<ParameterPath>& Paths() {
         [](Scenario& s, const Scenario&, double v) { s.control->mismatch.mass_scale = v; });
     add("control.model_mismatch.inertia_scale", "controller's model inertia = nominal x value", true, true,
         [](Scenario& s, const Scenario&, double v) { s.control->mismatch.inertia_scale = v; });
-    add("control.model_mismatch.thrust_coefficient_scale", "controller's model k_T = nominal x value", true, true,
+    add("control.model_mismatch.thrust_coefficient_scale", "controller's model thrust law (k_T or C_T(J)) = nominal x value", true, true,
         [](Scenario& s, const Scenario&, double v) { s.control->mismatch.thrust_coefficient_scale = v; });
     return p;
   }();

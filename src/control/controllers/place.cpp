@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include "tiltrotor/control/lqr.hpp"
 
@@ -51,13 +52,21 @@ ControllerType PlaceType() {
               taken[static_cast<std::size_t>(best)] = true;
               po.desired_eigenvectors.col(j) = es.eigenvectors().col(best);
             }
+            // Channels that do not act at the design point (the elevons in hover: their columns of B
+            // are zero) make B rank-deficient. Then the poles are placed with the inputs B_s V_r that
+            // span B's column space (V_r: the right singular vectors of B_s's nonzero singular
+            // values) and mapped back, K_s = V_r K_r: no gain on what does nothing.
+            const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B_s, Eigen::ComputeThinV);
+            const bool deficient = svd.rank() < B_s.cols();
+            const Eigen::MatrixXd V_r = svd.matrixV().leftCols(svd.rank());
             PolePlacement pp;
             try {
-              pp = PlacePoles(A_s, B_s, poles, po);
+              pp = PlacePoles(A_s, deficient ? Eigen::MatrixXd(B_s * V_r) : B_s, poles, po);
             } catch (const std::invalid_argument& e) {
               throw ParameterError("poles_real_1_s", fmt::format("poles_real_1_s/poles_imag_1_s: {}", e.what()));
             }
-            const GainMatrix K = su.asDiagonal() * pp.K * sx.cwiseInverse().asDiagonal();
+            const Eigen::MatrixXd K_s = deficient ? Eigen::MatrixXd(V_r * pp.K) : pp.K;
+            const GainMatrix K = su.asDiagonal() * K_s * sx.cwiseInverse().asDiagonal();
             return std::make_unique<StateFeedback>("place", setup.vehicle, K, p, w.position_error_limit);
           }};
 }

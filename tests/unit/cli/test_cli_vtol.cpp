@@ -299,6 +299,52 @@ TEST(VtolCli, AnalyzeTheHoverTrimWithSevenInputs) {
   EXPECT_NE(bad.err.find("eta_l"), std::string::npos) << bad.err;
 }
 
+/// A closed-loop hover scenario of tt1-vtol (roll 30° at 30 m), written into `dir`.
+fs::path VtolHoverScenario(const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path f = dir / "vtol-roll30.yaml";
+  std::ofstream(f) << "name: vtol-roll30\nvehicle: " << TILTROTOR_SOURCE_DIR << "/" << kVtol << "\n"
+                   << "duration_s: 6\ninitial_state: {z: -30, phi_deg: 30}\n"
+                   << "control:\n  controller: " << TILTROTOR_SOURCE_DIR << "/configs/controllers/lqr.yaml\n"
+                   << "  reference: {type: setpoint, position_m: [0, 0, -30]}\n"
+                   << "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\n"
+                   << "termination: {ground_altitude_m: 0}\n";
+  return f;
+}
+
+TEST(VtolCli, EvaluateRunsAndSweepWithSevenInputs) {
+  // The hover controllers fly the seven-input vehicle: the elevons do nothing in hover (their
+  // columns of B are zero), so LQR gives them no gain, and pole placement places in B's column space.
+  const fs::path d = Scratch() / "evaluate7";
+  const fs::path scenario = VtolHoverScenario(d / "scenarios");
+  const CliResult ev = Cli(fmt::format("evaluate --scenarios-dir '{}' --controllers lqr,place,ndi,pid --runs -q -o '{}'",
+                                       (d / "scenarios").string(), (d / "ev").string()));
+  ASSERT_EQ(ev.code, 0) << ev.err;
+  const std::string table = Slurp(d / "ev" / "evaluation.csv");
+  for (const char* c : {"lqr", "place", "ndi", "pid"}) {
+    EXPECT_NE(table.find(fmt::format("\n{},vtol-roll30,true,", c)), std::string::npos) << c << " not stable:\n" << table;
+    const fs::path run = d / "ev" / "runs" / c / "vtol-roll30" / "trajectory.csv";
+    const std::vector<std::string> h = CsvHeader(run);
+    for (const std::string& name : {std::string("eta_l"), std::string("cmd_eta_r")})
+      EXPECT_NE(std::find(h.begin(), h.end(), name), h.end()) << c << ": " << name;
+    if (std::string(c) == "lqr" || std::string(c) == "place") {
+      const auto eta = static_cast<std::size_t>(std::find(h.begin(), h.end(), "cmd_eta_l") - h.begin());
+      for (const auto& row : CsvRows(run)) EXPECT_EQ(row[eta], 0.0) << c;
+    }
+  }
+  // A campaign on it: thrust-law and CoM perturbations of a propeller vehicle with a wing.
+  const fs::path campaign = d / "c.yaml";
+  std::ofstream(campaign) << "name: vtol\nbase: " << scenario.string() << "\nruns: 4\nseed: 3\n"
+                          << "parameters:\n  vehicle.kT_scale: {dist: uniform, low: 0.95, high: 1.05}\n"
+                          << "  vehicle.com_offset_m.x: {dist: uniform, low: -0.005, high: 0.005}\n"
+                          << "metrics: [stable, max_position_error_m]\npass:\n  stable: true\n";
+  const CliResult sw = Cli(fmt::format("sweep '{}' -o '{}' -q", campaign.string(), (d / "sweep").string()));
+  ASSERT_EQ(sw.code, 0) << sw.err;
+  const std::string runs = Slurp(d / "sweep" / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 5) << runs;  // header + 4 runs
+  EXPECT_EQ(runs.find(",false"), std::string::npos) << runs;
+}
+
 /// corridor.csv: airspeed, tilt, solved, feasible (the numeric prefix of each row; the last column is text).
 std::vector<std::array<double, 4>> CorridorCsv(const fs::path& csv, std::string* header) {
   std::ifstream in(csv);

@@ -9,6 +9,7 @@
 
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/model/rotor.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -147,6 +148,38 @@ TEST(Campaign, ParametersChangeTheRunScenario) {
     EXPECT_DOUBLE_EQ(s.vehicle.rotors[i].position_B.x(), c.base.vehicle.rotors[i].position_B.x() - 0.01);
   EXPECT_EQ(s.wind.constant_N.y(), 3.0);
   EXPECT_DOUBLE_EQ(s.initial.x0[7], 10 * M_PI / 180);
+}
+
+TEST(Campaign, ThrustScaleAndCoMShiftOfAPropellerVehicleWithAWing) {
+  // tt1-vtol: kT_scale scales the propeller's C_T(J) (its k_T is 0), kQ_scale its C_Q(J), and a CoM
+  // shift moves the wing's r_ac with the rotors.
+  const fs::path d = Dir();
+  const fs::path base = d / "vtol.yaml";
+  std::ofstream(base) << "name: vtol\nvehicle: " << TILTROTOR_SOURCE_DIR << "/configs/vehicles/tt1-vtol.yaml\n"
+                      << "duration_s: 1\ninitial_state: {z: -30}\n"
+                      << "inputs: {omega_l: {type: trim}, omega_r: {type: trim}, omega_b: {type: trim},"
+                      << " delta_l: {type: trim}, delta_r: {type: trim}, eta_l: 0, eta_r: 0}\n";
+  const fs::path f = d / "c.yaml";
+  std::ofstream(f) << "base: " << base.string() << "\nruns: 2\nseed: 1\nparameters:\n"
+                   << "  vehicle.kT_scale: 1.2\n  vehicle.kQ_scale: 0.9\n  vehicle.rotors.back.kT_scale: 0.5\n"
+                   << "  vehicle.com_offset_m.x: 0.01\n";
+  const Campaign c = LoadCampaign(f);
+  const Scenario s = MakeRunScenario(c, SampleParameters(c, 0), 5);
+  ASSERT_TRUE(s.vehicle.wing && c.base.vehicle.wing);
+  for (int i = 0; i < 3; ++i) {
+    const PropellerParams& p = *s.vehicle.rotors[i].propeller;
+    const PropellerParams& b = *c.base.vehicle.rotors[i].propeller;
+    const double kT = i == kBack ? 1.2 * 0.5 : 1.2;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_DOUBLE_EQ(p.C_T[static_cast<std::size_t>(k)], b.C_T[static_cast<std::size_t>(k)] * kT) << i << k;
+      EXPECT_DOUBLE_EQ(p.C_Q[static_cast<std::size_t>(k)], b.C_Q[static_cast<std::size_t>(k)] * 0.9) << i << k;
+    }
+  }
+  EXPECT_DOUBLE_EQ(s.vehicle.wing->r_ac_B.x(), c.base.vehicle.wing->r_ac_B.x() - 0.01);
+  EXPECT_DOUBLE_EQ(s.vehicle.wing->r_ac_B.z(), c.base.vehicle.wing->r_ac_B.z());
+  // The rotor model sees it: the static thrust at ω = 500 rad/s is 1.2 times the base's.
+  EXPECT_NEAR(RotorModel(s.vehicle.rotors[kLeft]).Thrust(500.0, 0.0, 1.225),
+              1.2 * RotorModel(c.base.vehicle.rotors[kLeft]).Thrust(500.0, 0.0, 1.225), 1e-12);
 }
 
 TEST(Campaign, CsvRowsReadBackExactly) {
