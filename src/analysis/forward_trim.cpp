@@ -253,11 +253,10 @@ struct ForwardTrimSolver::Nlp final : NlpProblem {
     hess = 0.5 * (H + H.transpose());
   }
 
-  NlpResult Solve(const Eigen::VectorXd& z0, const NlpMultipliers* warm, const std::array<bool, 3>& stopped) {
+  NlpResult Solve(const Eigen::VectorXd& z0, const NlpMultipliers* warm, const std::array<bool, 3>& stopped,
+                  int max_iterations) {
     const NlpBounds b = Bounds(spec_.rules, stopped);
-    // A warm start from a neighbour converges in a few iterations or not at all (then the caller
-    // tries another start); a cold start may need many.
-    solver_.set_max_iterations(warm ? kWarmIterations : kColdIterations);
+    solver_.set_max_iterations(max_iterations);
     Eigen::VectorXd start = z0.cwiseMax(b.x_lower).cwiseMin(b.x_upper);
     if (warm && warm->lambda.size() == m_) return solver_.Solve(*this, b, start, *warm);
     return solver_.Solve(*this, b, start);
@@ -476,11 +475,15 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
   nlp_->Configure(spec, wing_matters, veh.wing->stall_angle - spec.rules.stall_margin);
   Eigen::VectorXd z0;
   std::optional<NlpMultipliers> warm_mult;
+  std::array<bool, 3> start_stopped = warm ? warm->stopped : std::array<bool, 3>{};
   if (warm && warm->u.size() == layout.size()) {
     z0 = nlp_->Variables(warm->x[7], warm->x[6], warm->u);
     const int n = nlp_->NumVariables(), m = nlp_->NumConstraints();
     if (warm->mode == spec.mode && warm->multipliers.size() == m + 2 * n)
       warm_mult = NlpMultipliers{warm->multipliers.head(m), warm->multipliers.segment(m, n), warm->multipliers.tail(n)};
+  } else if (std::optional<ForwardTrim> air = AirplaneStart(spec, wing_matters)) {
+    z0 = nlp_->Variables(air->x[7], air->x[6], air->u);
+    start_stopped = air->stopped;
   } else {
     // Cold start: the level-fuselage multicopter trim (controls held at 0, limits not enforced),
     // with the tilts moved to the requested collective tilt for a corridor point.
@@ -511,14 +514,19 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
   // trim of least power is kept.
   constexpr double kIdleThrust = 0.1;
   const double hover_thrust = veh.mass * model_.environment().gravity / 3;
-  std::array<bool, 3> stopped = warm ? warm->stopped : std::array<bool, 3>{};
-  ForwardTrim best = Attempt(spec, z0, warm_mult ? &*warm_mult : nullptr, stopped);
+  std::array<bool, 3> stopped = start_stopped;
+  // A start from a neighbour (or from a converged trim, below) converges in a few iterations or not
+  // at all (then another start is tried); a cold start may need many.
+  ForwardTrim best = Attempt(spec, z0, warm_mult ? &*warm_mult : nullptr, stopped,
+                             warm_mult ? Nlp::kWarmIterations : Nlp::kColdIterations);
   int iterations = best.iterations;
   // The neighbour's stopped rotor may be needed here (infeasible without it), or may cost power here
   // (the min-power schedule: compare).
   if (stopped != std::array<bool, 3>{} && (!best.feasible || spec.mode == ForwardTrimMode::kMinPower)) {
     stopped = {};
-    const ForwardTrim t = Attempt(spec, z0, nullptr, stopped);
+    // (a rescue gets the full budget; a comparison with a feasible trim only a warm start's)
+    const ForwardTrim t =
+        Attempt(spec, z0, nullptr, stopped, best.feasible ? Nlp::kWarmIterations : Nlp::kColdIterations);
     iterations += t.iterations;
     if (t.feasible && (!best.feasible || t.shaft_power < best.shaft_power)) best = t;
   }
@@ -528,7 +536,7 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
       continue;
     std::array<bool, 3> more = best.stopped;
     more[static_cast<std::size_t>(i)] = true;
-    const ForwardTrim t = Attempt(spec, nlp_->Variables(best.x[7], best.x[6], best.u), nullptr, more);
+    const ForwardTrim t = Attempt(spec, nlp_->Variables(best.x[7], best.x[6], best.u), nullptr, more, Nlp::kWarmIterations);
     iterations += t.iterations;
     if (t.feasible && (!best.feasible || t.shaft_power < best.shaft_power)) best = t;
   }
@@ -536,12 +544,25 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
   return best;
 }
 
+std::optional<ForwardTrim> ForwardTrimSolver::AirplaneStart(const ForwardTrimSpec& spec, bool wing_matters) {
+  // A cold min-power trim where the wing carries the weight starts from the airplane trim (rotors
+  // at 90°, tail stopped), which lies near the cruise optimum; the multicopter trim lies far from it.
+  if (spec.mode != ForwardTrimMode::kMinPower || !wing_matters) return std::nullopt;
+  ForwardTrimSpec a = spec;
+  a.mode = ForwardTrimMode::kAirplane;
+  ForwardTrim t = Solve(a);
+  if (!t.converged) return std::nullopt;
+  t.stopped[kBack] = true;
+  return t;
+}
+
 ForwardTrim ForwardTrimSolver::Attempt(const ForwardTrimSpec& spec, const Eigen::VectorXd& z0,
-                                       const NlpMultipliers* warm, const std::array<bool, 3>& stopped) {
+                                       const NlpMultipliers* warm, const std::array<bool, 3>& stopped,
+                                       int max_iterations) {
   Eigen::VectorXd start = z0;
   for (int i = 0; i < 3; ++i)
     if (stopped[static_cast<std::size_t>(i)]) start[2 + model_.layout().omega(i)] = 0;
-  const NlpResult r = nlp_->Solve(start, warm, stopped);
+  const NlpResult r = nlp_->Solve(start, warm, stopped, max_iterations);
   const Eigen::VectorXd& z = r.x;
   ForwardTrim t = Evaluate(spec, TrimState<double>(spec, z[1], z[0]), nlp_->Input(z));
   t.solver = "ipopt";

@@ -112,11 +112,14 @@ class ForwardTrimSolver {
   /// A cold corridor trim by continuation in δ_c from the min-power trim; `direct` (the failed direct
   /// solve) is returned if that fails too.
   ForwardTrim CorridorByContinuation(const ForwardTrimSpec& spec, ForwardTrim direct);
+  /// The start of a cold min-power trim where the wing matters: the airplane trim, if it converges.
+  std::optional<ForwardTrim> AirplaneStart(const ForwardTrimSpec& spec, bool wing_matters);
   /// Ipopt did not converge, or the result is not a trim.
   static bool SolverFailed(const ForwardTrim& t);
-  /// One Ipopt solve from variables z0 (warm multipliers optional) with the rotors `stopped` held at 0.
+  /// One Ipopt solve from variables z0 (warm multipliers optional) with the rotors `stopped` held at 0,
+  /// at most `max_iterations` iterations.
   ForwardTrim Attempt(const ForwardTrimSpec& spec, const Eigen::VectorXd& z0, const struct NlpMultipliers* warm,
-                      const std::array<bool, 3>& stopped);
+                      const std::array<bool, 3>& stopped, int max_iterations);
   const Model<double>& model_;
   Model<AutoDiff16> ad_;
   double cl_max_ = 0, alpha_cl_max_ = 0;
