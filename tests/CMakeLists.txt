@@ -12,3 +12,12 @@ add_test(NAME InstallConsumer.FindPackageBuildsAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(InstallConsumer.FindPackageBuildsAndRuns PROPERTIES TIMEOUT 600)
+
+# No include points up a layer (scripts/check-layers.py, docs/ARCHITECTURE.md); the fixture proves the
+# check can fail (stdlib only: any python3 on PATH).
+add_test(NAME Layers.NoIncludePointsUp COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py
+                                               ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.FixtureWithAnUpwardIncludeFails
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${CMAKE_CURRENT_SOURCE_DIR}/layers-fixture)
+set_tests_properties(Layers.FixtureWithAnUpwardIncludeFails PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/model/upward.cpp:5: model \\(level 1\\) includes io \\(level 5\\)")
