@@ -98,7 +98,18 @@ int RunEvaluate(const EvaluateArgs& a) {
     std::cout << fmt::format("{} of {} runs stable; wrote {}/evaluation.md, evaluation.csv and evaluation.mat\n", stable,
                              rows.size(), a.output_dir);
   }
-  return 0;
+  // Exit codes (README): 2 if a row is an error (a controller or scenario that cannot be built, or a
+  // run that threw: the table is written and says so), 1 if a run ended early, else 0.
+  const auto error = std::find_if(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.status == "error"; });
+  if (error != rows.end()) {
+    const auto n = std::count_if(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.status == "error"; });
+    std::cerr << fmt::format("tiltrotor: evaluate: {} of {} rows are errors (NaN metrics, status error), the first: "
+                             "{} / {}: {}\n",
+                             n, rows.size(), error->controller, error->scenario, error->error);
+    return 2;
+  }
+  const bool early = std::any_of(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.status != "completed"; });
+  return early ? 1 : 0;
 }
 
 }  // namespace

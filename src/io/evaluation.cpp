@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "tiltrotor/io/config.hpp"
@@ -61,7 +63,17 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
   } catch (const std::exception& e) {
     row.status = "error";
     row.error = e.what();
-    row.metrics.unstable_reason = e.what();
+  }
+  if (row.status == "error") {
+    // Nothing was measured: every number is NaN (not 0, which would rank as the best run).
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    FlightMetrics& m = row.metrics;
+    m.stable = false;
+    m.unstable_reason = row.error;
+    for (double* x : {&m.settle_time_s, &m.overshoot_m, &m.rms_position_error_m, &m.max_position_error_m,
+                      &m.final_position_error_m, &m.rms_yaw_error_deg, &m.max_attitude_deg, &m.saturation_fraction,
+                      &m.max_saturation, &m.control_effort, &m.command_variation_per_s, &m.energy_J})
+      *x = nan;
   }
   return row;
 }
@@ -111,10 +123,19 @@ void WriteEvaluation(const std::filesystem::path& dir, const std::vector<Evaluat
   WriteMatFile(dir / "evaluation.mat", vars);
   WriteFileAtomic(dir / "evaluation.md", [&](std::ostream& os) {
     os << "# Controller evaluation\n\nOne row per (controller, scenario); the stability criterion is at the end.\n\n";
+    const auto errors = std::count_if(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.status == "error"; });
+    if (errors > 0)
+      os << fmt::format("**{} of {} rows are errors**: the run could not be built or failed (status `error`, every "
+                        "metric NaN; the reasons are below).\n\n",
+                        errors, rows.size());
     os << "| controller | scenario | stable | settle [s] | RMS pos. err. [m] | max pos. err. [m] | max attitude [deg] "
           "| saturation | status |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const EvaluationRow& r : rows) {
       const FlightMetrics& m = r.metrics;
+      if (r.status == "error") {
+        os << fmt::format("| {} | {} | **no** | – | – | – | – | – | error |\n", r.controller, r.scenario);
+        continue;
+      }
       os << fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.1f} | {:.1f} % | {} |\n", r.controller, r.scenario,
                         m.stable ? "yes" : "**no**", std::isnan(m.settle_time_s) ? "never" : fmt::format("{:.2f}", m.settle_time_s),
                         m.rms_position_error_m, m.max_position_error_m, m.max_attitude_deg,

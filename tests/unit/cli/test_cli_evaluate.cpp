@@ -129,6 +129,34 @@ TEST(CliEvaluate, QuietPrintsNothingAndRunsWritesEachRun) {
   EXPECT_TRUE(summary["metrics"]["stable"].get<bool>());
 }
 
+TEST(CliEvaluate, AnErrorRowHasNanMetricsAndExitsTwo) {
+  // A controller whose options cannot be built (here: a typo in a pole list) is a row with status
+  // `error`, its reason, and NaN for every metric (0 would rank it as the best run); the table is
+  // still written and says so at the top; the exit code is 2.
+  const fs::path dir = Scratch();
+  fs::create_directories(dir / "controllers");
+  fs::copy_file(fs::path(TILTROTOR_SOURCE_DIR) / "configs/controllers/lqr.yaml", dir / "controllers/lqr.yaml");
+  std::ofstream(dir / "controllers/broken.yaml") << "type: place\nrate_hz: 500\noptions: {poles_real_1_s: [-1, -2]}\n";
+  const CliResult r = Cli(fmt::format("evaluate --controllers-dir '{}' --scenarios hover-recovery-roll30 -q -o '{}'",
+                                      (dir / "controllers").string(), (dir / "out").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 rows are errors"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("broken / hover-recovery-roll30"), std::string::npos) << r.err;
+  const auto rows = TextRows(dir / "out" / "evaluation.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const auto& broken = rows[0][0] == "broken" ? rows[0] : rows[1];
+  const auto& lqr = rows[0][0] == "lqr" ? rows[0] : rows[1];
+  EXPECT_EQ(broken[2], "false");
+  for (std::size_t i = 3; i < 14; ++i) EXPECT_EQ(broken[i], "nan") << "column " << i;
+  EXPECT_EQ(broken[14], "error");
+  EXPECT_NE(broken[15].find("poles_real_1_s"), std::string::npos) << broken[15];
+  EXPECT_EQ(lqr[2], "true");
+  EXPECT_EQ(lqr[14], "completed");
+  const std::string md = Slurp(dir / "out" / "evaluation.md");
+  EXPECT_NE(md.find("**1 of 2 rows are errors**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| broken | hover-recovery-roll30 | **no** | – | – | – | – | – | error |"), std::string::npos) << md;
+}
+
 TEST(CliEvaluate, BadSelectionsAreUsageErrors) {
   const fs::path dir = Scratch();
   CliResult r = Cli(fmt::format("evaluate --controllers lqr,nope -o '{}'", dir.string()));
