@@ -89,6 +89,16 @@ wing:                                          # VTOL_SPEC §7
   C_n_p: -0.053
   C_n_r: -0.104
   C_n_eta_per_rad: -0.0033                     # vtolsim's Zagi block
+landing_gear:
+  # Not in VTOL_SPEC §7 (an extension, for take-off and landing on the ground plane of a scenario's
+  # termination.ground_altitude_m): two main legs under the front nacelles and a tail skid under the
+  # back rotor, 10 cm below the CoM (estimate, Convergence-class). With the CoM at 1/3 of the way
+  # from the front pair to the tail, each point carries m g / 3 = 3.27 N at rest.
+  points_m: [[0.12, -0.20, 0.10], [0.12, 0.20, 0.10], [-0.24, 0, 0.10]]
+  stiffness_N_m: 2000          # per point: a static sink of m g / (3 k) = 1.6 mm (estimate)
+  damping_N_s_m: 36            # per point: heave damping ratio 3c / (2 sqrt(3 k m)) = 0.70 (estimate)
+  friction: 0.5                # rubber feet on concrete or short grass (estimate)
+  friction_speed_m_s: 0.01     # friction regularisation (numerical, not physical)
 aero:
   # The fuselage only (the wing's drag is in the wing model): C_D*A = [0.005, 0.03, 0.03] m^2,
   # written as areas with C_D = 1 (VTOL_SPEC §7, estimate).
@@ -105,3 +115,4 @@ components:
   aero_drag: true                              # the fuselage
   rotor_h_force: false                         # off, as TT-1 (row 14 is optional)
   wing: true
+  ground_contact: true                         # the landing gear (only where a scenario has a ground)

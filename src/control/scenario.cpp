@@ -23,6 +23,12 @@ VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& m
   return v;
 }
 
+EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant) {
+  EnvironmentParams e = plant;
+  e.ground_altitude.reset();
+  return e;
+}
+
 ScenarioResult RunScenario(const Scenario& scenario) {
   const Model<double> model(scenario.vehicle, scenario.environment);
   const WindField wind(scenario.wind, scenario.options.duration);
@@ -35,7 +41,7 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   const ClosedLoopSpec& c = *scenario.control;
   ControllerSetup setup;
   setup.vehicle = ControllerModel(c.model ? *c.model : scenario.vehicle, c.mismatch);
-  setup.environment = scenario.environment;
+  setup.environment = ControllerEnvironment(scenario.environment);
   setup.rate = c.controller.rate;
   const std::unique_ptr<Controller> controller = MakeController(c.controller.type, setup, c.controller.options);
   ClosedLoop loop(*controller, *c.reference, c.sensor);

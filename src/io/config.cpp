@@ -36,7 +36,7 @@ std::string FormatWhat(const std::string& file, int line, int column, const std:
 // ---- vehicle schema ----------------------------------------------------------------------------------
 
 constexpr std::string_view kVehicleKeys[] = {"name", "description", "mass_kg", "inertia_kg_m2", "rotors", "tilt",
-                                             "elevons", "wing", "aero", "components"};
+                                             "elevons", "wing", "landing_gear", "aero", "components"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 constexpr std::string_view kRotorSetKeys[] = {"left", "right", "back"};  // kRotorNames order
 constexpr std::string_view kRotorKeys[] = {
@@ -230,6 +230,32 @@ WingParams ReadWing(const YamlValue& value, FieldLocations* locations) {
   return w;
 }
 
+constexpr std::string_view kLandingGearKeys[] = {"points_m", "stiffness_N_m", "damping_N_s_m", "friction",
+                                                 "friction_speed_m_s"};
+
+LandingGearParams ReadLandingGear(const YamlValue& value, FieldLocations* locations) {
+  const YamlMap m = value.Map(kLandingGearKeys);
+  locations->Add("landing_gear", value);
+  LandingGearParams g;
+  const YamlValue points = m.Require("points_m", "a list of contact points [x, y, z] in m (body FRD)");
+  locations->Add("landing_gear.points", points);
+  const std::vector<YamlValue> items = points.Items("a list of contact points [x, y, z] in m (body FRD)");
+  if (items.empty()) throw points.Error("landing gear needs at least one contact point [x, y, z] in m");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    locations->Add(fmt::format("landing_gear.points[{}]", i), items[i]);
+    g.points_B.push_back(items[i].Vector3({Sign::kAny, "a point: a list of 3 numbers [x, y, z] in m (body FRD)"}));
+  }
+  g.stiffness = RequireNumber(m, "stiffness_N_m", {Sign::kPositive, "a spring stiffness per point > 0 N/m"}, locations,
+                              "landing_gear.stiffness");
+  ReadNumber(m, "damping_N_s_m", {Sign::kNonNegative, "a damping per point >= 0 N s/m"}, &g.damping, locations,
+             "landing_gear.damping");
+  ReadNumber(m, "friction", {Sign::kNonNegative, "a Coulomb friction coefficient >= 0"}, &g.friction, locations,
+             "landing_gear.friction");
+  ReadNumber(m, "friction_speed_m_s", {Sign::kPositive, "a friction regularisation speed > 0 m/s"},
+             &g.friction_speed, locations, "landing_gear.friction_speed");
+  return g;
+}
+
 ElevonServoParams ReadElevons(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(kElevonKeys);
   locations->Add("elevons", value);
@@ -297,6 +323,10 @@ VehicleParams ParseVehicle(const YamlValue& value) {
     v.wing = ReadWing(*wing, &locations);
     v.components.Set("wing", true);  // a vehicle with a wing flies with it unless `components` says otherwise
   }
+  if (const auto gear = m.Find("landing_gear")) {
+    v.landing_gear = ReadLandingGear(*gear, &locations);
+    v.components.Set("ground_contact", true);  // as the wing: on unless `components` says otherwise
+  }
   if (const auto aero = m.Find("aero")) v.aero = ReadAero(*aero, &locations);
   if (const auto c = m.Find("components")) ReadComponents(*c, &v.components, &locations);
   try {
@@ -360,7 +390,7 @@ constexpr StateKey kStates[12] = {{kStateX, "a north position in m"},
                                   {kStateR, "a body yaw rate"}};
 
 constexpr std::string_view kTerminationKeys[] = {"ground_altitude_m", "max_speed_m_s", "max_rate_rad_s",
-                                                 "max_rate_deg_s", "max_distance_m"};
+                                                 "max_rate_deg_s", "max_distance_m", "touchdown_speed_max_m_s"};
 constexpr UnitKey kMaxRate[] = {{"max_rate_rad_s", 1.0, "rad/s"}, {"max_rate_deg_s", kDegToRad, "deg/s"}};
 constexpr std::string_view kActuatorsKeys[] = {"ideal"};
 constexpr std::string_view kIntegratorKeys[] = {"type", "dt_s", "rtol", "atol", "dt_min_s", "linearization_rate_hz"};
@@ -682,6 +712,8 @@ TerminationOptions ReadTermination(const YamlValue& value) {
   ReadNumber(m, "max_speed_m_s", {Sign::kPositive, "a speed limit > 0 m/s"}, &t.max_speed);
   ReadNumber(m, kMaxRate, {Sign::kPositive, "an angular-rate limit > 0"}, &t.max_rate);
   ReadNumber(m, "max_distance_m", {Sign::kPositive, "a distance limit > 0 m"}, &t.max_distance);
+  ReadNumber(m, "touchdown_speed_max_m_s", {Sign::kPositive, "a touchdown descent-speed limit > 0 m/s"},
+             &t.touchdown_speed_max);
   return t;
 }
 
@@ -745,6 +777,7 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
 
   if (const auto x0 = m.Find("initial_state")) s.initial.x0 = ReadInitialState(*x0);
   if (const auto t = m.Find("termination")) s.options.termination = ReadTermination(*t);
+  s.environment.ground_altitude = s.options.termination.ground_altitude;  // the plane landing gear stands on
   if (const auto w = m.Find("wind")) {
     const double altitude = -s.initial.x0[2] - s.options.termination.ground_altitude.value_or(0.0);
     s.wind = ReadWind(*w, std::max(altitude, 3.0));

@@ -125,7 +125,7 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
 }
 
 void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment) {
-  ControllerSetup setup{model, environment, config.rate};
+  ControllerSetup setup{model, ControllerEnvironment(environment), config.rate};
   try {
     (void)MakeController(config.type, setup, config.options);
   } catch (const ParameterError& e) {

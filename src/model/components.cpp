@@ -6,6 +6,7 @@
 
 #include "tiltrotor/model/components/aero_drag.hpp"
 #include "tiltrotor/model/components/gravity.hpp"
+#include "tiltrotor/model/components/ground_contact.hpp"
 #include "tiltrotor/model/components/rotor_gyroscopic.hpp"
 #include "tiltrotor/model/components/rotor_h_force.hpp"
 #include "tiltrotor/model/components/rotor_reaction.hpp"
@@ -37,6 +38,7 @@ const std::vector<ComponentType>& ComponentTypes() {
       Row<AeroDrag>("aero_drag", "body form drag and skin friction (MODEL_SPEC §3.5)", false, true),
       Row<RotorHForce>("rotor_h_force", "rotor in-plane drag -k_d omega v_perp (H-force)", false, true),
       Row<Wing>("wing", "wing and elevons: lift, drag, moments with the stall blend (VTOL_SPEC §3)", false, true),
+      Row<GroundContact>("ground_contact", "landing gear on the ground: spring-damper and friction per contact point", false, false),
   };
   return table;
 }

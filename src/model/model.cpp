@@ -45,6 +45,7 @@ ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& 
   using std::sin;
   ComponentInput<T> in;
   in.R_NB = R_NB;
+  in.z_N = z_N;
   in.v_NB_B = v_NB_B;
   in.w_NB_B = w_NB_B;
   in.v_WB_B = v_NB_B - R_NB.transpose() * wind_N;

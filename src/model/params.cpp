@@ -79,6 +79,10 @@ void VehicleParams::Validate() const {
     RequirePositive("elevons.rate_max", elevons->rate_max);
   }
   if (wing) wing->Validate("wing.");
+  if (landing_gear) landing_gear->Validate("landing_gear.");
+  if (components.On("ground_contact") && !landing_gear)
+    throw ParameterError("components.ground_contact",
+                         "the ground_contact component is on but the vehicle has no landing_gear");
   if (components.On("wing") && !wing)
     throw ParameterError("components.wing", "the wing component is on but the vehicle has no wing parameters");
   for (int j = 0; j < 3; ++j) {
@@ -102,12 +106,23 @@ void RotorParams::ScaleTorque(double s) {
     for (double& c : propeller->C_Q) c *= s;
 }
 
+void LandingGearParams::Validate(const std::string& prefix) const {
+  if (points_B.empty()) throw ParameterError(prefix + "points", "landing gear needs at least one contact point");
+  for (std::size_t i = 0; i < points_B.size(); ++i)
+    RequireFinite(fmt::format("{}points[{}]", prefix, i), points_B[i]);
+  RequirePositive(prefix + "stiffness", stiffness);
+  RequireNonNegative(prefix + "damping", damping);
+  RequireNonNegative(prefix + "friction", friction);
+  RequirePositive(prefix + "friction_speed", friction_speed);
+}
+
 void EnvironmentParams::Validate() const {
   RequireNonNegative("gravity", gravity);
   RequireFinite("origin_altitude", origin_altitude);
   if (origin_altitude < -1000 || origin_altitude > 20000)
     throw ParameterError("origin_altitude",
                          fmt::format("value {} m is outside the ISA model's range [-1000, 20000] m", origin_altitude));
+  if (ground_altitude) RequireFinite("ground_altitude", *ground_altitude);
 }
 
 }  // namespace tiltrotor

@@ -14,6 +14,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "tiltrotor/analysis/discretize.hpp"
+#include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/actuators.hpp"
 
 namespace tiltrotor {
@@ -119,17 +120,48 @@ struct EqualSteps {
 };
 
 /// Why a state ends the run, or nullopt.
+/// A touchdown that is a crash, for a vehicle with landing gear on the ground plane z_N = −ground:
+/// a point that is not gear (the CoM, a rotor hub) at or below the ground, or a gear point that
+/// meets the ground descending faster than touchdown_speed_max.
+std::optional<std::string> CrashOnGear(const SimState& s, double t, const VehicleParams& v, double ground,
+                                       double touchdown_speed_max) {
+  const Eigen::Matrix3d R = RotationFromQuaternion<double>(s.segment<4>(6).normalized());
+  const Eigen::Vector3d V = s.segment<3>(3), W = s.segment<3>(10);
+  const auto altitude = [&](const Eigen::Vector3d& r) { return -(s[2] + (R * r).z()); };
+  if (altitude(Eigen::Vector3d::Zero()) <= ground)
+    return fmt::format("ground impact at t = {:.6g} s: the CoM at altitude {:.4g} m reached the ground at {:.4g} m",
+                       t, altitude(Eigen::Vector3d::Zero()), ground);
+  for (int i = 0; i < 3; ++i)
+    if (altitude(v.rotors[i].position_B) <= ground)
+      return fmt::format("ground impact at t = {:.6g} s: the {} rotor's hub touched the ground at {:.4g} m", t,
+                         kRotorNames[i], ground);
+  for (std::size_t i = 0; i < v.landing_gear->points_B.size(); ++i) {
+    const Eigen::Vector3d& r = v.landing_gear->points_B[i];
+    const double descent = (R * (V + W.cross(r))).z();
+    if (altitude(r) < ground && descent > touchdown_speed_max)
+      return fmt::format("ground impact at t = {:.6g} s: hard landing, gear point {} met the ground at {:.4g} m/s "
+                         "(touchdown_speed_max {:.4g} m/s)",
+                         t, i, descent, touchdown_speed_max);
+  }
+  return std::nullopt;
+}
+
 std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, double t,
-                                                                  const TerminationOptions& term) {
+                                                                  const TerminationOptions& term,
+                                                                  const VehicleParams& vehicle) {
   if (!s.allFinite())
     return std::pair{SimStatus::kNanDetected,
                      fmt::format("non-finite state at t = {:.6g} s: [{:.6g}]", t, fmt::join(s.head<13>(), ", "))};
   const double altitude = -s[2];
-  if (term.ground_altitude && altitude < *term.ground_altitude)
+  if (term.ground_altitude && vehicle.landing_gear && vehicle.components.On("ground_contact")) {
+    if (auto crash = CrashOnGear(s, t, vehicle, *term.ground_altitude, term.touchdown_speed_max))
+      return std::pair{SimStatus::kGroundImpact, *std::move(crash)};
+  } else if (term.ground_altitude && altitude < *term.ground_altitude) {
     return std::pair{SimStatus::kGroundImpact,
                      fmt::format("ground impact at t = {:.6g} s: altitude {:.4g} m below the ground at {:.4g} m, "
                                  "speed {:.4g} m/s",
                                  t, altitude, *term.ground_altitude, s.segment<3>(3).norm())};
+  }
   // Squared norms against squared limits (checked after every step: no square roots unless one trips).
   const auto exceeds = [](const auto& v, double limit) { return v.squaredNorm() > limit * limit; };
   if (exceeds(s.segment<3>(3), term.max_speed))
@@ -217,7 +249,7 @@ class Runner {
     return Stop(s, t);
   }
   bool Stop(const SimState& s, double t) {
-    if (auto why = CheckTermination(s, t, opt_.termination)) {
+    if (auto why = CheckTermination(s, t, opt_.termination, model_.vehicle())) {
       result_.status = why->first;
       result_.reason = why->second;
       return true;
@@ -381,6 +413,7 @@ void SimulationOptions::Validate() const {
   positive("termination.max_speed", termination.max_speed);
   positive("termination.max_rate", termination.max_rate);
   positive("termination.max_distance", termination.max_distance);
+  positive("termination.touchdown_speed_max", termination.touchdown_speed_max);
   if (termination.ground_altitude && !std::isfinite(*termination.ground_altitude))
     throw std::invalid_argument("termination.ground_altitude: must be a finite number");
 }

@@ -40,6 +40,10 @@ struct ControllerConfig {
   std::map<std::string, SourceLocation> option_locations;  ///< each option's key
 };
 
+/// The environment of a controller's own model: the plant's without the ground (the controllers'
+/// models fly; ground contact is the plant's).
+EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant);
+
 /// How the controller's model of the vehicle differs from the plant: the controller is designed
 /// for mass × mass_scale, inertia × inertia_scale and every rotor's k_T × thrust_coefficient_scale.
 struct ModelMismatch {

@@ -49,6 +49,7 @@ template <typename T> struct RotorKinematics {
 /// Everything a component may read; built once per right-hand-side evaluation.
 template <typename T> struct ComponentInput {
   Matrix3<T> R_NB;                          ///< body → inertial rotation
+  T z_N;                                    ///< CoM position, z_N (down positive) [m]
   Vector3<T> v_NB_B;                        ///< inertial CoM velocity, B [m/s]
   Vector3<T> w_NB_B;                        ///< body angular velocity Ω, B [rad/s]
   Vector3<T> v_WB_B;                        ///< air-relative velocity v_a = V − R_NBᵀ w_N, B [m/s]

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "tiltrotor/math/types.hpp"
@@ -152,6 +153,19 @@ struct WingParams {
   void Validate(const std::string& prefix = "") const;
 };
 
+/// Landing gear (the ground_contact component): contact points, each a spring–damper that only
+/// pushes, along the ground normal, with regularised Coulomb friction in the ground plane.
+struct LandingGearParams {
+  std::vector<Eigen::Vector3d> points_B;  ///< contact points relative to the CoM, B (FRD) [m]; ≥ 1
+  double stiffness = 0;      ///< k per point [N/m], > 0
+  double damping = 0;        ///< c per point [N s/m], ≥ 0
+  double friction = 0.5;     ///< Coulomb coefficient μ [-], ≥ 0
+  double friction_speed = 0.05;  ///< v_ε of F_t = −μ F_n v_t/√(|v_t|² + v_ε²) [m/s], > 0
+
+  /// Throws ParameterError naming the field (`prefix` + name), its value and the violated constraint.
+  void Validate(const std::string& prefix = "") const;
+};
+
 /// Which force/moment components the vehicle uses, by name (the registry of model/components.cpp:
 /// ComponentNames(); each component is one file in model/components/). Default-constructed: every
 /// component at its registry default.
@@ -180,6 +194,8 @@ struct VehicleParams {
   std::optional<ElevonServoParams> elevons;
   /// The wing (VTOL_SPEC §3), used with components.wing.
   std::optional<WingParams> wing;
+  /// Landing gear, used with components.ground_contact.
+  std::optional<LandingGearParams> landing_gear;
   AeroParams aero{};
   ComponentSwitches components{};
 
@@ -194,6 +210,10 @@ struct EnvironmentParams {
   /// If true, the air data stay at their ISA values at the origin altitude (a constant-density
   /// atmosphere, e.g. for wind-tunnel comparisons); otherwise ISA at the vehicle's altitude.
   bool constant_atmosphere = false;
+  /// The ground plane for ground contact: its height above the inertial origin [m] (up positive, the
+  /// plane z_N = −ground_altitude); none: no ground (landing gear never touches). A scenario sets it
+  /// from `termination.ground_altitude_m`.
+  std::optional<double> ground_altitude;
 
   void Validate() const;
 };

@@ -61,7 +61,11 @@ struct IntegratorOptions {
 /// Conditions that end a run early. Each limit is checked after every integrator step.
 struct TerminationOptions {
   /// Ground height above the inertial origin [m] (up positive); impact when −z < ground. None: off.
+  /// For a vehicle with landing gear (ground_contact on) the gear stands on this ground, and only a
+  /// crash ends the run: the CoM or a rotor hub at the ground, or a gear point meeting it descending
+  /// faster than touchdown_speed_max.
   std::optional<double> ground_altitude;
+  double touchdown_speed_max = 2.0;  ///< gear descent speed at touchdown that is a crash [m/s]
   double max_speed = 500;       ///< |v_NB_B| limit [m/s]
   double max_rate = 200;        ///< |w_NB_B| limit [rad/s]
   double max_distance = 1e5;    ///< |p_NB_N| limit [m]

@@ -57,7 +57,10 @@ TEST(VtolCli, RhsAtTheW6Point) {
                            0.1010008342, -0.05, 0.02002502607, 2.711630874,  1.94212237,    -0.5952685952};
   for (int i = 0; i < 12; ++i) EXPECT_NEAR(xd[static_cast<std::size_t>(i)], want[i], std::max(1e-9 * std::abs(want[i]), 1e-12)) << i;
   ASSERT_TRUE(j["wrenches"].contains("wing"));
-  EXPECT_EQ(j["wrenches"].size(), 6u);  // gravity, rotor thrust, reaction, gyroscopic, body drag, wing
+  // gravity, rotor thrust, reaction, gyroscopic, body drag, wing, ground contact (zero: `rhs` has no ground)
+  EXPECT_EQ(j["wrenches"].size(), 7u);
+  for (const char* part : {"force_B", "moment_B"})
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(j["wrenches"]["ground_contact"][part][static_cast<std::size_t>(i)].get<double>(), 0.0);
   // The wing's lift at 16 m/s dominates its force; --disable wing removes it from the JSON and the RHS.
   EXPECT_LT(j["wrenches"]["wing"]["force_B"][2].get<double>(), -5);
   const CliResult off = Cli(fmt::format("rhs --vehicle {} --state {} --input {} --disable wing", kVtol, kW6State, kW6Input));

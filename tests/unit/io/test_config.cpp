@@ -964,7 +964,8 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
       VehicleWithLine(7, "    propeller: {diameter_m: 0.1778, C_T: [0.1167, 0.0144, -0.148], C_Q: [0.0088, 0.0129, -0.0216]}") +
       "elevons: {max_deg: 30}\n"
       "wing: {area_m2: 0.2, span_m: 0.76, efficiency: 0.8, C_L_alpha_per_rad: 3.3, C_D_p: 0.03, "
-      "stall_rate_per_rad: 50, stall_angle_deg: 15, C_N_90: 1.2}\n";
+      "stall_rate_per_rad: 50, stall_angle_deg: 15, C_N_90: 1.2}\n"
+      "landing_gear: {points_m: [[0, 0, 0.1]], stiffness_N_m: 1000}\n";
   const YAML::Node vehicle_base = YAML::Load(full_vehicle);
   std::set<std::string> vehicle_keys;
   const std::vector<std::pair<std::string, std::vector<std::string>>> vehicle_levels = {
@@ -976,6 +977,7 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
       {"wing", {"wing"}},
       {"tilt", {"tilt"}},
       {"elevons", {"elevons"}},
+      {"landing_gear", {"landing_gear"}},
       {"aero", {"aero"}},
       {"components", {"components"}}};
   for (const auto& [prefix, path] : vehicle_levels) {
