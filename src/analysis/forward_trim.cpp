@@ -44,6 +44,17 @@ template <typename T> Vector12<T> TrimState(const ForwardTrimSpec& spec, const T
   return x;
 }
 
+/// The level trim (analysis/trim.hpp) of the same flight condition, limits not enforced.
+TrimSpec LevelTrimSpec(const ForwardTrimSpec& spec) {
+  TrimSpec ts;
+  ts.speed = spec.airspeed;
+  ts.climb_rate = spec.climb_rate;
+  ts.psi = spec.psi;
+  ts.p_NB_N = spec.p_NB_N;
+  ts.enforce_limits = false;
+  return ts;
+}
+
 void ValidateSpec(const ForwardTrimSpec& s) {
   const auto finite = [](const char* name, double v) {
     if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("forward trim: {} = {} is not finite", name, v));
@@ -381,12 +392,7 @@ ForwardTrim ForwardTrimSolver::Solve(const ForwardTrimSpec& spec, const ForwardT
   ValidateSpec(spec);
   const ActuatorLayout& layout = model_.layout();
   if (spec.mode == ForwardTrimMode::kAirplane) {
-    TrimSpec ts;
-    ts.speed = spec.airspeed;
-    ts.climb_rate = spec.climb_rate;
-    ts.psi = spec.psi;
-    ts.p_NB_N = spec.p_NB_N;
-    ts.enforce_limits = false;
+    TrimSpec ts = LevelTrimSpec(spec);
     ts.tolerance = std::min(1e-10, spec.rules.residual_max);
     ts.fixed = {{layout[layout.tilt(kLeft)].name, std::numbers::pi / 2},
                 {layout[layout.tilt(kRight)].name, std::numbers::pi / 2},
@@ -487,12 +493,7 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
   } else {
     // Cold start: the level-fuselage multicopter trim (controls held at 0, limits not enforced),
     // with the tilts moved to the requested collective tilt for a corridor point.
-    TrimSpec ts;
-    ts.speed = spec.airspeed;
-    ts.climb_rate = spec.climb_rate;
-    ts.psi = spec.psi;
-    ts.p_NB_N = spec.p_NB_N;
-    ts.enforce_limits = false;
+    const TrimSpec ts = LevelTrimSpec(spec);
     InputVector<double> u = layout.Zero();
     double theta = 0;
     try {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Shared fixtures of the test suite: the MODEL_SPEC §2 example vehicle and a tight simulator.
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "tiltrotor/io/config.hpp"
@@ -16,6 +18,17 @@ using Vector5d = Eigen::Matrix<double, 5, 1>;
 namespace tiltrotor::test {
 
 inline std::string SourcePath(const std::string& rel) { return std::string(TILTROTOR_SOURCE_DIR) + "/" + rel; }
+
+/// `text` with lines (1-based) replaced, each by the given text (which may hold several lines).
+inline std::string ReplaceLines(const std::string& text, const std::map<int, std::string>& replacements) {
+  std::istringstream in(text);
+  std::string out, l;
+  for (int n = 1; std::getline(in, l); ++n) {
+    const auto it = replacements.find(n);
+    out += (it == replacements.end() ? l : it->second) + "\n";
+  }
+  return out;
+}
 
 /// The spec-example vehicle with its aero block switched off (MODEL_SPEC §11: "aero off unless stated").
 inline VehicleParams SpecVehicle() {

@@ -68,13 +68,7 @@ const char* const kBaseVehicle =
 
 /// kBaseVehicle with the given lines (1-based) replaced, each by one line of text.
 std::string VehicleWithLines(const std::map<int, std::string>& replacements) {
-  std::istringstream in(kBaseVehicle);
-  std::string out, l;
-  for (int n = 1; std::getline(in, l); ++n) {
-    const auto it = replacements.find(n);
-    out += (it == replacements.end() ? l : it->second) + "\n";
-  }
-  return out;
+  return test::ReplaceLines(kBaseVehicle, replacements);
 }
 std::string VehicleWithLine(int line, const std::string& text) { return VehicleWithLines({{line, text}}); }
 

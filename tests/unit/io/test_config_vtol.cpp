@@ -72,13 +72,7 @@ const char* const kVtolVehicle =
 
 /// kVtolVehicle with lines (1-based) replaced, each by the given text (which may hold several lines).
 std::string VtolWithLines(const std::map<int, std::string>& replacements) {
-  std::istringstream in(kVtolVehicle);
-  std::string out, l;
-  for (int n = 1; std::getline(in, l); ++n) {
-    const auto it = replacements.find(n);
-    out += (it == replacements.end() ? l : it->second) + "\n";
-  }
-  return out;
+  return test::ReplaceLines(kVtolVehicle, replacements);
 }
 std::string VtolWithLine(int line, const std::string& text) { return VtolWithLines({{line, text}}); }
 
