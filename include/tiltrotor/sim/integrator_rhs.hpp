@@ -23,12 +23,14 @@ struct IntegratorRhs {
   /// The actual actuator positions of an integrator state.
   InputVector<double> Actuators(const IntegratorState& s) const { return s.segment(13, model.num_inputs()); }
   /// u̇ of the actuators (zero with ideal actuators).
-  InputVector<double> ActuatorRate(const IntegratorState& s) const {
-    return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(Actuators(s), cmd);
+  InputVector<double> ActuatorRate(const IntegratorState& s) const { return ActuatorRate(Actuators(s)); }
+  InputVector<double> ActuatorRate(const InputVector<double>& u) const {
+    return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(u, cmd);
   }
   void operator()(const IntegratorState& s, IntegratorState& ds, double t) const {
-    const InputVector<double> ud = ActuatorRate(s);
-    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), Actuators(s), ud, wind.At(t));
+    const InputVector<double> u = Actuators(s);
+    const InputVector<double> ud = ActuatorRate(u);
+    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), u, ud, wind.At(t));
     ds.tail<kMaxInputs>().setZero();
     ds.segment(13, ud.size()) = ud;
   }
