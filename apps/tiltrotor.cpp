@@ -7,6 +7,7 @@
 
 #include "commands/common.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/mat.hpp"
 
 int main(int argc, char** argv) {
   using namespace tiltrotor;
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    (void)MatHeaderText();  // an invalid SOURCE_DATE_EPOCH is refused before anything runs
     for (const cli::Command& c : commands)
       if (c.app->parsed()) return c.run();
   } catch (const cli::UsageError& e) {

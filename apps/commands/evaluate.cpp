@@ -80,6 +80,7 @@ int RunEvaluate(const EvaluateArgs& a) {
     scenarios.push_back(std::move(sc));
   }
   if (scenarios.empty()) throw UsageError(fmt::format("evaluate: no closed-loop scenario in '{}'", a.scenarios_dir));
+  CheckOutputDirectory(a.output_dir);
 
   std::vector<EvaluationRow> rows;
   Progress progress(static_cast<long>(configs.size() * scenarios.size()), "runs", a.quiet);

@@ -2,6 +2,7 @@
 // `tiltrotor simulate`: a scenario file, or a constant input from the command line.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -21,6 +22,31 @@ struct SimulateArgs {
   bool ideal = false;
   bool quiet = false;
 };
+
+/// The command-line flag of a SimulationOptions field (ParameterError::field()) and its value, if it
+/// was given; an error about a field that was not given is about a count the flags changed, and
+/// then names --duration (or --integrator, which switches the counted quantity).
+std::optional<std::string> FlagOf(const SimulateArgs& a, const std::string& field) {
+  const std::pair<const char*, std::optional<double>> flags[] = {
+      {"duration", a.duration},       {"input_rate", a.input_rate},
+      {"output_rate", a.output_rate}, {"integrator.dt", a.dt},
+      {"integrator.rtol", a.rtol},    {"integrator.atol", a.atol},
+      {"integrator.linearization_rate", a.linearization_rate}, {"termination.ground_altitude", a.ground_altitude}};
+  const auto given = [&](const char* name) -> std::optional<double> {
+    for (const auto& [f, v] : flags)
+      if (name == std::string_view(f)) return v;
+    return std::nullopt;
+  };
+  const auto flag = [](std::string name) {
+    name = name.substr(name.find('.') + 1);  // integrator.dt -> dt
+    std::replace(name.begin(), name.end(), '_', '-');
+    return "--" + name;
+  };
+  if (const auto v = given(field.c_str())) return fmt::format("{} {:g}", flag(field), *v);
+  if (a.duration) return fmt::format("--duration {:g}", *a.duration);
+  if (!a.integrator.empty()) return "--integrator " + a.integrator;
+  return std::nullopt;
+}
 
 int RunSimulate(const SimulateArgs& a) {
   Scenario sc;
@@ -50,12 +76,14 @@ int RunSimulate(const SimulateArgs& a) {
   if (!a.wind.empty()) sc.wind.constant_N = ParseVector("--wind", a.wind, 3);
   try {
     o.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("simulate: {}", e.what()));
+  } catch (const ParameterError& e) {
+    const std::optional<std::string> flag = FlagOf(a, e.field());
+    throw UsageError(fmt::format("simulate: {}{}", flag ? *flag + ": " : "", e.what()));
   }
   if (sc.control && a.input_rate)
     throw UsageError("simulate: --input-rate does not apply to a closed-loop scenario (the controller's rate_hz is the "
                      "command rate)");
+  CheckOutputDirectory(a.output_dir);
   const ScenarioResult result = RunScenario(sc);
   const SimulationResult& r = result.simulation;
   WriteScenarioOutputs(a.output_dir, result, ScenarioDescriptionJson(sc));

@@ -53,7 +53,10 @@ std::unique_ptr<Controller> MakeController(const std::string& type, const Contro
 
 ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor)
     : controller_(controller), reference_(reference), sensor_(sensor), rng_(sensor.seed) {
-  if (sensor.delay_steps < 0) throw ParameterError("delay_steps", fmt::format("value {} must be >= 0", sensor.delay_steps));
+  if (sensor.delay_steps < 0 || sensor.delay_steps > kMaxSensorDelaySteps)
+    throw ParameterError("delay_steps",
+                         fmt::format("value {} must be in [0, {}] (kMaxSensorDelaySteps)", sensor.delay_steps,
+                                     kMaxSensorDelaySteps));
   for (int i = 0; i < 12; ++i)
     if (!(sensor.noise_std[i] >= 0))
       throw ParameterError(fmt::format("noise_std[{}]", i), fmt::format("value {} must be >= 0", sensor.noise_std[i]));

@@ -550,10 +550,11 @@ std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, int channel, const
   return terms;
 }
 
-InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, TrimResolver* trim, double* rate) {
+InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, TrimResolver* trim, double* rate,
+                         FieldLocations* locations) {
   const ChannelKeys keys(layout, {"rate_hz"});
   const YamlMap m = keys.Map(value);
-  ReadNumber(m, "rate_hz", {Sign::kPositive, "a command update rate > 0 Hz"}, rate);
+  ReadNumber(m, "rate_hz", {Sign::kPositive, "a command update rate > 0 Hz"}, rate, locations, "input_rate");
   std::vector<std::vector<ScheduleTerm>> channels(static_cast<std::size_t>(layout.size()));
   for (int i = 0; i < layout.size(); ++i)
     if (const auto given = m.FindOneOf(keys.Spellings(i)))
@@ -591,7 +592,8 @@ std::optional<InputVector<double>> ReadInitialActuators(const YamlValue& value, 
   return u;
 }
 
-WindParams ReadWind(const YamlValue& value, double default_altitude) {
+/// The `wind:` mapping of a run of `duration` [s] (the turbulence it generates is bounded).
+WindParams ReadWind(const YamlValue& value, double default_altitude, double duration) {
   const YamlMap m = value.Map(kWindKeys);
   WindParams w;
   ReadVector3(m, "constant_m_s",
@@ -651,7 +653,15 @@ WindParams ReadWind(const YamlValue& value, double default_altitude) {
     double airspeed = 0;
     if (ReadNumber(t, "airspeed_m_s", {Sign::kPositive, "a convection airspeed > 0 m/s"}, &airspeed))
       tp.airspeed = airspeed;
-    ReadNumber(t, "sample_rate_hz", {Sign::kPositive, "a sample rate > 0 Hz"}, &tp.sample_rate);
+    FieldLocations locations;
+    locations.Add("turbulence", *turbulence);
+    ReadNumber(t, "sample_rate_hz", {Sign::kPositive, "a sample rate > 0 Hz"}, &tp.sample_rate, &locations,
+               "turbulence.sample_rate");
+    try {
+      CheckTurbulenceSamples(tp, duration);
+    } catch (const ParameterError& e) {
+      throw locations.Translate(e);
+    }
     if (const auto seed = t.Find("seed")) tp.seed = seed->Unsigned("a random seed: an integer >= 0");
     w.turbulence = tp;
   }
@@ -674,27 +684,34 @@ Vector12<double> ReadInitialState(const YamlValue& value) {
   return x;
 }
 
-TerminationOptions ReadTermination(const YamlValue& value) {
+// The readers of SimulationOptions' parts record where each field was given, under its name in
+// SimulationOptions::Validate()'s errors.
+
+TerminationOptions ReadTermination(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(kTerminationKeys);
   TerminationOptions t;
   if (const auto g = m.Find("ground_altitude_m"); g && !g->IsNull())
     t.ground_altitude = g->Number({Sign::kAny, "a ground height above the origin in m, or null (no ground)"});
-  ReadNumber(m, "max_speed_m_s", {Sign::kPositive, "a speed limit > 0 m/s"}, &t.max_speed);
-  ReadNumber(m, kMaxRate, {Sign::kPositive, "an angular-rate limit > 0"}, &t.max_rate);
-  ReadNumber(m, "max_distance_m", {Sign::kPositive, "a distance limit > 0 m"}, &t.max_distance);
+  ReadNumber(m, "max_speed_m_s", {Sign::kPositive, "a speed limit > 0 m/s"}, &t.max_speed, locations,
+             "termination.max_speed");
+  ReadNumber(m, kMaxRate, {Sign::kPositive, "an angular-rate limit > 0"}, &t.max_rate, locations,
+             "termination.max_rate");
+  ReadNumber(m, "max_distance_m", {Sign::kPositive, "a distance limit > 0 m"}, &t.max_distance, locations,
+             "termination.max_distance");
   return t;
 }
 
-IntegratorOptions ReadIntegrator(const YamlValue& value) {
+IntegratorOptions ReadIntegrator(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(kIntegratorKeys);
   IntegratorOptions o;
   if (const auto type = m.Find("type"))
     o.type = static_cast<IntegratorType>(type->Choice(IntegratorTypeNames(), "integrator type"));
-  ReadNumber(m, "dt_s", {Sign::kPositive, "a time step > 0 s"}, &o.dt);
-  ReadNumber(m, "rtol", {Sign::kPositive, "a relative tolerance > 0"}, &o.rtol);
-  ReadNumber(m, "atol", {Sign::kPositive, "an absolute tolerance > 0"}, &o.atol);
-  ReadNumber(m, "dt_min_s", {Sign::kPositive, "a minimum step > 0 s"}, &o.dt_min);
-  ReadNumber(m, "linearization_rate_hz", {Sign::kPositive, "a linearization rate > 0 Hz"}, &o.linearization_rate);
+  ReadNumber(m, "dt_s", {Sign::kPositive, "a time step > 0 s"}, &o.dt, locations, "integrator.dt");
+  ReadNumber(m, "rtol", {Sign::kPositive, "a relative tolerance > 0"}, &o.rtol, locations, "integrator.rtol");
+  ReadNumber(m, "atol", {Sign::kPositive, "an absolute tolerance > 0"}, &o.atol, locations, "integrator.atol");
+  ReadNumber(m, "dt_min_s", {Sign::kPositive, "a minimum step > 0 s"}, &o.dt_min, locations, "integrator.dt_min");
+  ReadNumber(m, "linearization_rate_hz", {Sign::kPositive, "a linearization rate > 0 Hz"}, &o.linearization_rate,
+             locations, "integrator.linearization_rate");
   return o;
 }
 
@@ -716,14 +733,13 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
     const std::string text =
         vehicle.String("a vehicle file path (relative to this file) or a vehicle mapping");
     const std::filesystem::path path = (base_dir / text).lexically_normal();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw vehicle.Error(fmt::format("value {} names the vehicle file '{}', which does not exist",
-                                      vehicle.Text(), path.string()));
+    if (const auto why = NotAFile(path))
+      throw vehicle.Error(fmt::format("value {} names the vehicle file '{}', {}", vehicle.Text(), path.string(), *why));
     s.vehicle = LoadVehicleFile(path, "vehicle file referenced at " + vehicle.Where());
   }
 
-  s.options.duration = RequireNumber(m, "duration_s", {Sign::kPositive, "a duration > 0 s"});
+  FieldLocations options_at;  // where each SimulationOptions field was given (for its Validate())
+  s.options.duration = RequireNumber(m, "duration_s", {Sign::kPositive, "a duration > 0 s"}, &options_at, "duration");
 
   if (const auto env = m.Find("environment")) {
     FieldLocations locations;
@@ -744,10 +760,10 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   }
 
   if (const auto x0 = m.Find("initial_state")) s.initial.x0 = ReadInitialState(*x0);
-  if (const auto t = m.Find("termination")) s.options.termination = ReadTermination(*t);
+  if (const auto t = m.Find("termination")) s.options.termination = ReadTermination(*t, &options_at);
   if (const auto w = m.Find("wind")) {
     const double altitude = -s.initial.x0[2] - s.options.termination.ground_altitude.value_or(0.0);
-    s.wind = ReadWind(*w, std::max(altitude, 3.0));
+    s.wind = ReadWind(*w, std::max(altitude, 3.0), s.options.duration);
   }
 
   TrimResolver trim(s.vehicle, s.environment, s.initial.x0);
@@ -756,7 +772,7 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   if (inputs && control)
     throw control->Error("a scenario has either 'inputs' (open loop) or 'control' (closed loop), not both");
   const ActuatorLayout layout(s.vehicle);
-  if (inputs) s.inputs = ReadInputs(*inputs, layout, &trim, &s.options.input_rate);
+  if (inputs) s.inputs = ReadInputs(*inputs, layout, &trim, &s.options.input_rate, &options_at);
   else s.inputs = InputSchedule(std::vector<std::vector<ScheduleTerm>>(static_cast<std::size_t>(layout.size())));
   if (control) {
     s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, s.environment);
@@ -767,14 +783,23 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   if (const auto a = m.Find("actuators"))
     if (const auto ideal = a->Map(kActuatorsKeys).Find("ideal"))
       s.options.ideal_actuators = ideal->Bool("true or false");
-  if (const auto i = m.Find("integrator")) s.options.integrator = ReadIntegrator(*i);
+  if (const auto i = m.Find("integrator")) s.options.integrator = ReadIntegrator(*i, &options_at);
   if (const auto o = m.Find("output"))
-    ReadNumber(o->Map(kOutputKeys), "rate_hz", {Sign::kPositive, "an output rate > 0 Hz"},
-               &s.options.output_rate);
+    ReadNumber(o->Map(kOutputKeys), "rate_hz", {Sign::kPositive, "an output rate > 0 Hz"}, &s.options.output_rate,
+               &options_at, "output_rate");
   try {
     s.options.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw root.Error(fmt::format("invalid simulation options: {}", e.what()));
+  } catch (const ParameterError& e) {
+    // A count over its bound names the rate or step that sets it; one left at its default is not
+    // in the file, so the error is at the duration, the other factor.
+    if (s.control && e.field() == "input_rate") {
+      if (const SourceLocation& at = s.control->controller.rate_location; !at.file.empty())
+        throw ConfigError(at.file, at.line, at.column, at.key,
+                          fmt::format("value {:g} is invalid: {}", s.control->controller.rate,
+                                      e.message()));
+    }
+    if (!options_at.Contains(e.field())) options_at.Add(e.field(), m.Require("duration_s", ""));
+    throw options_at.Translate(e);
   }
   return s;
 }

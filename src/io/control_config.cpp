@@ -20,7 +20,7 @@ constexpr std::string_view kMetricKeys[] = {"settle_position_m", "settle_yaw_deg
 
 SourceLocation LocationOf(const YamlValue& v) {
   const YAML::Mark mark = v.node().Mark();
-  return {v.document().file, mark.line + 1, mark.column + 1};
+  return {v.document().file, mark.line + 1, mark.column + 1, v.path()};
 }
 
 /// One option value as the controller will read it: a number, a list of numbers or a string.
@@ -53,14 +53,16 @@ ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string&
     m.Find("type")->Choice(names, "controller type");
   }
   if (const auto d = m.Find("description")) c.description = d->String("a description (text)");
-  ReadNumber(m, "rate_hz", {Sign::kPositive, "a control rate > 0 Hz"}, &c.rate);
+  if (const auto rate = ReadNumber(m, "rate_hz", {Sign::kPositive, "a control rate > 0 Hz"}, &c.rate))
+    c.rate_location = LocationOf(*rate);
   if (const auto opts = m.Find("options")) {
     if (!opts->IsMap()) opts->FailType("not a mapping", "a mapping of option names to values");
     for (const auto& kv : opts->node()) {
       const std::string key = kv.first.as<std::string>();
       const YamlValue v(value.document(), kv.second, opts->ChildPath(key), kv.first.Mark());
       c.options.Set(key, ReadOptionValue(v));
-      c.option_locations[key] = {value.document().file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+      c.option_locations[key] = {value.document().file, kv.first.Mark().line + 1, kv.first.Mark().column + 1,
+                                 v.path()};
     }
   }
   return c;
@@ -76,10 +78,8 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
   } else {
     const std::string text = ctrl.String("a controller file path (relative to this file) or a mapping");
     const std::filesystem::path path = (scenario_file.parent_path() / text).lexically_normal();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw ctrl.Error(fmt::format("value {} names the controller file '{}', which does not exist", ctrl.Text(),
-                                   path.string()));
+    if (const auto why = NotAFile(path))
+      throw ctrl.Error(fmt::format("value {} names the controller file '{}', {}", ctrl.Text(), path.string(), *why));
     spec.controller = LoadControllerFile(path, "controller file referenced at " + ctrl.Where());
   }
   spec.reference = ReadReference(m.Require("reference", "a reference trajectory mapping (docs/references.md)"));
@@ -90,7 +90,15 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
       if (sd.size() != 12) throw n->Error(fmt::format("expected 12 standard deviations (one per state), got {}", sd.size()));
       spec.sensor.noise_std = Eigen::Map<const Vector12<double>>(sd.data());
     }
-    if (const auto d = sm.Find("delay_steps")) spec.sensor.delay_steps = static_cast<int>(d->Unsigned("a whole number of control periods >= 0"));
+    if (const auto d = sm.Find("delay_steps")) {
+      const std::string expected =
+          fmt::format("a whole number of control periods in [0, {}] (kMaxSensorDelaySteps: one stored state each)",
+                      kMaxSensorDelaySteps);
+      const std::uint64_t steps = d->Unsigned(expected);
+      if (steps > static_cast<std::uint64_t>(kMaxSensorDelaySteps))
+        throw d->Error(fmt::format("value {} is out of range: expected {}", d->Text(), expected));
+      spec.sensor.delay_steps = static_cast<int>(steps);
+    }
     if (const auto d = sm.Find("seed")) spec.sensor.seed = d->Unsigned("a seed (integer >= 0)");
   }
   FieldLocations mismatch_locations;

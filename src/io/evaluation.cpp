@@ -76,7 +76,7 @@ std::vector<std::string> EvaluationColumns() {
 }
 
 void WriteEvaluation(const std::filesystem::path& dir, const std::vector<EvaluationRow>& rows) {
-  std::filesystem::create_directories(dir);
+  CreateOutputDirectory(dir);
   const std::vector<std::string> columns = EvaluationColumns();  // controller, scenario, the numbers, status, reason
   if (columns.size() != kNumbers + 4) throw std::logic_error("WriteEvaluation: the columns and Numbers() disagree");
   WriteFileAtomic(dir / "evaluation.csv", [&](std::ostream& os) {

@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <stdexcept>
 
@@ -89,10 +92,31 @@ VarPtr MakeVar(const std::string& name, const MatValue& value) { return std::vis
 
 }  // namespace
 
+std::string MatHeaderText() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    const std::string_view s(epoch);
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty() || v < 0)
+      throw std::invalid_argument(fmt::format("SOURCE_DATE_EPOCH '{}' is not a whole number of seconds since "
+                                              "1970-01-01 00:00 UTC: set it to one (e.g. $(git log -1 --format=%ct)) "
+                                              "or unset it",
+                                              s));
+    t = static_cast<std::time_t>(v);
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char when[64];
+  std::strftime(when, sizeof when, "%a %b %d %H:%M:%S %Y UTC", &utc);
+  return fmt::format("MATLAB 5.0 MAT-file, Created by: tiltrotor with libmatio {} on {}", MATIO_VERSION_STR, when);
+}
+
 void WriteMatFile(const std::filesystem::path& file, const std::vector<MatField>& variables) {
   CheckNames(variables, "variable");
+  const std::string header = MatHeaderText();
   WritePathAtomic(file, [&](const std::filesystem::path& tmp) {
-    mat_t* mat = Mat_CreateVer(tmp.c_str(), nullptr, MAT_FT_MAT5);
+    mat_t* mat = Mat_CreateVer(tmp.c_str(), header.c_str(), MAT_FT_MAT5);
     if (!mat) throw std::runtime_error(fmt::format("cannot create MAT-file '{}'", tmp.string()));
     try {
       for (const MatField& v : variables) {

@@ -3,8 +3,12 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <linux/magic.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <cmath>
 #include <stdexcept>
@@ -14,6 +18,39 @@
 #include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
+
+void CheckOutputDirectory(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](std::string_view why) {
+    throw OutputPathError(fmt::format("output directory '{}': {}: choose another output directory (-o DIR)",
+                                      dir.string(), why));
+  };
+  if (dir.empty()) fail("the path is empty");
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec).lexically_normal();
+  if (ec) fail(ec.message());
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    fail(existing == fs::absolute(dir, ec).lexically_normal()
+             ? std::string("it is a file, not a directory")
+             : fmt::format("'{}' is a file, not a directory", existing.string()));
+  struct statfs fsinfo {};
+  if (::statfs(existing.c_str(), &fsinfo) == 0 &&
+      (fsinfo.f_type == PROC_SUPER_MAGIC || fsinfo.f_type == SYSFS_MAGIC))
+    fail(fmt::format("'{}' is on a virtual file system (/proc or /sys), which holds no files", existing.string()));
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    fail(fmt::format("'{}' is not writable ({})", existing.string(), std::strerror(errno)));
+}
+
+void CreateOutputDirectory(const std::filesystem::path& dir) {
+  CheckOutputDirectory(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw OutputPathError(fmt::format("output directory '{}': cannot create it ({}): choose another output "
+                                      "directory (-o DIR)",
+                                      dir.string(), ec.message()));
+}
 
 void WritePathAtomic(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& tmp)>& writer) {
@@ -167,7 +204,7 @@ nlohmann::json ScenarioDescriptionJson(const Scenario& scenario) {
 }
 
 void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {
-  std::filesystem::create_directories(dir);
+  CreateOutputDirectory(dir);
   const TrajectoryTable table = MakeTrajectoryTable(result);
   WriteFileAtomic(dir / "trajectory.csv", [&](std::ostream& os) { WriteCsv(os, table); });
   // trajectory.mat: one n×1 variable per CSV column, the whole table as `data` and the names as

@@ -103,6 +103,14 @@ YamlDocument ParseYamlText(const std::string& text, std::string name, std::strin
   return doc;
 }
 
+std::optional<std::string> NotAFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  if (std::filesystem::is_directory(path, ec)) return "which is a directory, not a file";
+  if (std::filesystem::exists(path, ec)) return "which is not a regular file";
+  return "which does not exist";
+}
+
 YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note) {
   const std::string suffix = note.empty() ? "" : " (" + note + ")";
   std::error_code ec;

@@ -52,6 +52,10 @@ struct YamlDocument {
   YAML::Node root;
 };
 
+/// Why `path`, named by a config file, cannot be read as a file: "which does not exist" or "which is
+/// a directory, not a file"; nullopt for a regular file (or a link to one).
+std::optional<std::string> NotAFile(const std::filesystem::path& path);
+
 /// Read and parse a file. Throws ConfigError if it does not exist, cannot be read or is not valid
 /// YAML (located at yaml-cpp's parser mark).
 YamlDocument ParseYamlFile(const std::filesystem::path& file, std::string note = {});
@@ -158,6 +162,8 @@ class FieldLocations {
  public:
   /// Record that `field` was read from `value` (a later record for the same field replaces it).
   void Add(const std::string& field, const YamlValue& value);
+  /// Whether `field` was recorded.
+  bool Contains(const std::string& field) const { return values_.contains(field); }
   /// The ConfigError for a ParameterError: at the recorded value of its field (a list element for
   /// `field[i]`), else at the nearest recorded parent (`rotors.left`, then the root).
   ConfigError Translate(const ParameterError& e) const;

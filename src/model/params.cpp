@@ -4,6 +4,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
+#include <utility>
+
+#include "tiltrotor/math/atmosphere.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -27,6 +31,12 @@ template <typename Derived> void RequireFinite(const std::string& field, const E
 
 void VehicleParams::Validate() const {
   RequirePositive("mass", mass);
+  // Derived quantities must be finite too (docs/limits.md): a finite but huge number can overflow
+  // in the model's first product and turn every result into NaN.
+  if (!std::isfinite(mass * Isa::kG0))
+    throw ParameterError("mass", fmt::format("value {} kg gives a weight m g0 = {} N at standard gravity: expected a "
+                                             "mass whose weight is a finite number (< {:.3g} kg)",
+                                             mass, mass * Isa::kG0, std::numeric_limits<double>::max() / Isa::kG0));
   RequireFinite("inertia", inertia);
   if (!inertia.isApprox(inertia.transpose(), 1e-12))
     throw ParameterError("inertia", "the inertia tensor must be symmetric");
@@ -41,6 +51,9 @@ void VehicleParams::Validate() const {
     throw ParameterError("inertia", fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 violate the "
                                                 "triangle inequality (largest must be <= sum of the others)",
                                                 I[0], I[1], I[2]));
+  if (!std::isfinite(1 / I[0]))
+    throw ParameterError("inertia", fmt::format("the smallest principal moment {:.6g} kg m^2 has no finite inverse",
+                                                I[0]));
   for (int i = 0; i < 3; ++i) {
     const RotorParams& r = rotors[i];
     const std::string p = fmt::format("rotors.{}.", kRotorNames[i]);
@@ -53,6 +66,15 @@ void VehicleParams::Validate() const {
     RequirePositive(p + "omega_max", r.omega_max);
     if (r.omega_min >= r.omega_max)
       throw ParameterError(p + "omega_min", fmt::format("value {} must be < omega_max = {}", r.omega_min, r.omega_max));
+    // Static thrust at full speed (sea-level density for a propeller) and the rotor's momentum.
+    const double k_T = r.propeller ? r.propeller->StaticThrustCoefficient(Isa::kP0 / (Isa::kR * Isa::kT0)) : r.k_T;
+    for (const auto& [what, v] : {std::pair{"thrust", k_T * r.omega_max * r.omega_max},
+                                  std::pair{"drag torque", r.k_Q * r.omega_max * r.omega_max},
+                                  std::pair{"angular momentum", r.inertia * r.omega_max}})
+      if (!std::isfinite(v))
+        throw ParameterError(p + "omega_max", fmt::format("value {} rad/s gives a {} of {} at full speed: expected "
+                                                          "a speed at which thrust, torque and momentum are finite",
+                                                          r.omega_max, what, v));
     RequirePositive(p + "tau_up", r.tau_up);
     RequirePositive(p + "tau_down", r.tau_down);
     RequireNonNegative(p + "k_drag", r.k_drag);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/model/wind.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "tiltrotor/model/params.hpp"
 
 /// @file
 /// Dryden turbulence generation (MIL-F-8785C forms, Taylor's frozen-field hypothesis ξ = V τ).
@@ -47,8 +51,6 @@ namespace {
 constexpr double kCalmWind = 1e-6;
 /// Default convection speed floor [m/s] (also the speed used in calm air).
 constexpr double kMinDefaultAirspeed = 1.0;
-/// Most turbulence samples generated for one field (24 bytes each: 2.4 GB).
-constexpr double kMaxSamples = 1e8;
 constexpr double kMetresPerFoot = 0.3048;
 
 std::string Str(double x) {
@@ -118,10 +120,7 @@ void Validate(const WindParams& p, double duration) {
               "a finite positive correlation time with a finite inverse", Str(t_corr));
     }
   }
-  if (duration * t.sample_rate > kMaxSamples) {
-    Invalid("WindField duration × WindParams.turbulence.sample_rate", "<= " + Str(kMaxSamples),
-            Str(duration * t.sample_rate));
-  }
+  CheckTurbulenceSamples(t, duration);
 }
 
 /// Shaping filter ẋ = A x + b n, y = c·x of a unit-variance process (n: unit white noise).
@@ -226,6 +225,16 @@ TurbulenceParams LowAltitudeTurbulence(double w20, double altitude_agl) {
   p.sigma = {sigma_uv, sigma_uv, sigma_w};
   p.scale_length = {l_uv, l_uv, h_m};
   return p;
+}
+
+void CheckTurbulenceSamples(const TurbulenceParams& t, double duration) {
+  const double samples = std::ceil(duration * t.sample_rate) + 1;
+  if (!(samples <= kMaxTurbulenceSamples))
+    throw ParameterError("turbulence.sample_rate",
+                         fmt::format("the turbulence sample rate {:g} Hz gives {:.3g} turbulence samples over the "
+                                     "duration {:g} s; the limit is {:g} (24 bytes each, 2.4 GB): shorten the "
+                                     "duration or lower the rate",
+                                     t.sample_rate, samples, duration, kMaxTurbulenceSamples));
 }
 
 WindField::WindField(const WindParams& params, double duration) : params_(params) {

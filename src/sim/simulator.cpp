@@ -106,7 +106,8 @@ class SuccessiveLinearization {
   Augmented M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
 };
 
-/// The fewest equal steps no longer than h_max [s] that cover [a, b].
+/// The fewest equal steps no longer than h_max [s] that cover [a, b]. The count is bounded by
+/// SimulationOptions::Validate() (kMaxSimulationSteps), so it fits a long.
 struct EqualSteps {
   EqualSteps(double a_, double b_, double h_max)
       : a(a_), b(b_), n(std::max(1L, static_cast<long>(std::ceil((b_ - a_) / h_max - 1e-9)))),
@@ -368,7 +369,7 @@ IntegratorType IntegratorTypeFromName(std::string_view name) {
 
 void SimulationOptions::Validate() const {
   auto positive = [](const char* field, double v) {
-    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument(fmt::format("{}: value {} must be > 0", field, v));
+    if (!(std::isfinite(v) && v > 0)) throw ParameterError(field, fmt::format("value {} must be > 0", v));
   };
   positive("duration", duration);
   positive("input_rate", input_rate);
@@ -382,7 +383,29 @@ void SimulationOptions::Validate() const {
   positive("termination.max_rate", termination.max_rate);
   positive("termination.max_distance", termination.max_distance);
   if (termination.ground_altitude && !std::isfinite(*termination.ground_altitude))
-    throw std::invalid_argument("termination.ground_altitude: must be a finite number");
+    throw ParameterError("termination.ground_altitude", "must be a finite number");
+  // The counts the run derives from the duration, in floating point (an integer would overflow
+  // first), against their bounds; the error is the field of the rate or step that sets the count.
+  const auto bounded = [this](const char* field, std::string_view value, double count, std::string_view what,
+                              double limit, std::string_view why) {
+    if (!(count <= limit))
+      throw ParameterError(field, fmt::format("{} gives {:.3g} {} over the duration {:g} s; the limit is {:g} ({}): "
+                                              "shorten the duration or {}",
+                                              value, count, what, duration, limit, why,
+                                              field == std::string_view("integrator.dt") ? "take a larger step"
+                                                                                          : "lower the rate"));
+  };
+  const std::string_view cpu = "about 15 minutes of CPU";
+  bounded("input_rate", fmt::format("the command rate {:g} Hz", input_rate), std::ceil(duration * input_rate),
+          "command updates", kMaxSimulationSteps, cpu);
+  if (integrator.type == IntegratorType::kRk4 || integrator.type == IntegratorType::kHeun)
+    bounded("integrator.dt", fmt::format("the step {:g} s", integrator.dt), std::ceil(duration / integrator.dt),
+            "integrator steps", kMaxSimulationSteps, cpu);
+  if (integrator.type == IntegratorType::kSuccessiveLinearization)
+    bounded("integrator.linearization_rate", fmt::format("the linearization rate {:g} Hz", integrator.linearization_rate),
+            std::ceil(duration * integrator.linearization_rate), "linearizations", kMaxSimulationSteps, cpu);
+  bounded("output_rate", fmt::format("the output rate {:g} Hz", output_rate), std::floor(duration * output_rate) + 2,
+          "output samples", kMaxOutputSamples, "about 3 GB of memory");
 }
 
 SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,

@@ -80,9 +80,13 @@ std::unique_ptr<Controller> MakeController(const std::string& type, const Contro
 
 /// How the controller sees the state: the true state plus optional white noise (standard deviation
 /// per state, SI) and a delay of whole control periods.
+/// Most control periods of sensor delay: 1e6, one stored 12-state (96 bytes) each, 96 MB at the
+/// bound (1000 s of delay at 1 kHz); docs/limits.md.
+inline constexpr int kMaxSensorDelaySteps = 1'000'000;
+
 struct SensorParams {
   Vector12<double> noise_std = Vector12<double>::Zero();
-  int delay_steps = 0;
+  int delay_steps = 0;  ///< in [0, kMaxSensorDelaySteps]
   std::uint64_t seed = 1;
 };
 

@@ -27,6 +27,7 @@ struct SourceLocation {
   std::string file;
   int line = 0;
   int column = 0;
+  std::string key;  ///< the dotted key path written there, if any
 };
 
 /// A controller configuration (configs/controllers/NAME.yaml).
@@ -37,6 +38,7 @@ struct ControllerConfig {
   double rate = 250;        ///< control rate [Hz]: the command is held (ZOH) for 1/rate
   ControllerOptions options;
   SourceLocation location;                             ///< the configuration itself
+  SourceLocation rate_location;  ///< the rate_hz value (empty file: not given, the default)
   std::map<std::string, SourceLocation> option_locations;  ///< each option's key
 };
 

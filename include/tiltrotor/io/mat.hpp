@@ -38,7 +38,13 @@ struct MatField {
   MatValue value;
 };
 
-/// Write `variables` to `file` (MAT v5) atomically. Throws std::invalid_argument (naming it) for an
+/// The MAT-file header's descriptive text: "MATLAB 5.0 MAT-file, Created by: tiltrotor with libmatio
+/// 1.5.23 on Thu Jan 01 00:00:00 1970 UTC", the time being SOURCE_DATE_EPOCH when it is set
+/// (reproducible-builds.org), else now, so that two runs with it set write identical files. Throws
+/// std::invalid_argument if SOURCE_DATE_EPOCH is set but not a whole number of seconds >= 0.
+std::string MatHeaderText();
+
+/// Write `variables` to `file` (MAT v5) atomically, with the header MatHeaderText(). Throws std::invalid_argument (naming it) for an
 /// invalid or repeated variable/field name, before anything is written; std::runtime_error naming
 /// the file if libmatio cannot create or write it (the temporary file is then removed).
 void WriteMatFile(const std::filesystem::path& file, const std::vector<MatField>& variables);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,17 @@
 #include "tiltrotor/control/scenario.hpp"
 
 namespace tiltrotor {
+
+/// An output directory that cannot hold results: an input error (the CLI's exit code 2).
+struct OutputPathError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+/// Check, before anything runs and without creating anything, that `dir` can become an output
+/// directory: not empty, not a file, its nearest existing ancestor a writable directory on a real
+/// file system (not /proc or /sys). Throws OutputPathError saying what is wrong and what to do.
+void CheckOutputDirectory(const std::filesystem::path& dir);
+/// CheckOutputDirectory, then create `dir` (and its parents); a failure is an OutputPathError.
+void CreateOutputDirectory(const std::filesystem::path& dir);
 
 /// Write `file` atomically: `writer` creates the file at the temporary path `tmp` next to it (e.g. with
 /// a library that opens files by name), which is then renamed into place. Throws what `writer`

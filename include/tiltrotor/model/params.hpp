@@ -19,11 +19,14 @@ namespace tiltrotor {
 class ParameterError : public std::invalid_argument {
  public:
   ParameterError(std::string field, std::string message)
-      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+      : std::invalid_argument(field + ": " + message), field_(std::move(field)), message_(std::move(message)) {}
   const std::string& field() const { return field_; }
+  /// what() without the leading "field: ".
+  const std::string& message() const { return message_; }
 
  private:
   std::string field_;
+  std::string message_;
 };
 
 /// Rotor indices, the order of every per-rotor array: left front, right front, back (tail).

@@ -41,6 +41,13 @@ struct TurbulenceParams {
 /// std::invalid_argument for a negative or non-finite w20 or a non-finite altitude.
 TurbulenceParams LowAltitudeTurbulence(double w20, double altitude_agl);
 
+/// Most turbulence samples one wind field generates (duration × sample_rate + 1): 1e8, 24 bytes each,
+/// 2.4 GB at the bound (139 hours at the default 200 Hz); docs/limits.md.
+inline constexpr double kMaxTurbulenceSamples = 1e8;
+/// Throws ParameterError (field `turbulence.sample_rate`, naming the count and the bound) if the
+/// turbulence `t` over [0, duration] [s] takes more than kMaxTurbulenceSamples samples.
+void CheckTurbulenceSamples(const TurbulenceParams& t, double duration);
+
 struct WindParams {
   Eigen::Vector3d constant_N{0, 0, 0};  ///< mean wind, NED [m/s] (velocity of the air mass)
   std::vector<GustParams> gusts;

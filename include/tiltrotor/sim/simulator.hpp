@@ -67,6 +67,18 @@ struct TerminationOptions {
   double max_distance = 1e5;    ///< |p_NB_N| limit [m]
 };
 
+/// Bounds on the work of one run (docs/limits.md). SimulationOptions::Validate() computes every
+/// count in floating point from the options and refuses one above its bound before anything is
+/// allocated, so no count overflows an integer and no run asks for unbounded time or memory.
+/// Most integrator steps (RK4/Heun: duration / dt), command updates (duration × input_rate) or
+/// linearizations (successive linearization: duration × linearization_rate) of one run: 1e9, about
+/// 15 minutes of CPU for the RK4 plant (≈ 0.7–1 µs a step) and 11.6 days of flight at dt = 1 ms.
+inline constexpr double kMaxSimulationSteps = 1e9;
+/// Most logged samples of one run (duration × output_rate + 2): 1e6, 2.8 hours at 100 Hz. A sample
+/// takes about 3 KB of memory while the outputs are written (the log, the table and the .mat
+/// columns), ≈ 3 GB at the bound, and about 1.7 KB of CSV.
+inline constexpr double kMaxOutputSamples = 1e6;
+
 struct SimulationOptions {
   double duration = 10;        ///< [s]
   double input_rate = 500;     ///< command update (ZOH) rate [Hz]
@@ -75,7 +87,10 @@ struct SimulationOptions {
   IntegratorOptions integrator{};
   TerminationOptions termination{};
 
-  /// Throws std::invalid_argument naming the field, value and constraint.
+  /// Throws ParameterError naming the field (`duration`, `input_rate`, `output_rate`,
+  /// `integrator.dt`, ..., as in this struct), the value and the constraint, including the bounds
+  /// kMaxSimulationSteps and kMaxOutputSamples on the counts derived from the duration (the message
+  /// names the derived count and the bound).
   void Validate() const;
 };
 
