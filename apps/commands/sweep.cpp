@@ -221,11 +221,16 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
   }
 #endif
   const fs::path dir = a.output_dir;
-  fs::create_directories(dir);
+  if (a.only && (*a.only < 0 || *a.only >= c.runs))
+    throw UsageError(fmt::format("sweep: --only {}: expected a run index in [0, {})", *a.only, c.runs));
+  const Shard shard = ResolveShard(a.shard);
+  // Everything is checked before a file is touched: the directory can hold results, no other sweep
+  // writes there (the lock, held to the end), and a --resume journal is of this campaign.
+  CreateOutputDirectory(dir);
+  const DirectoryLock lock(dir);
 
   if (a.only) {
     const long i = *a.only;
-    if (i < 0 || i >= c.runs) throw UsageError(fmt::format("sweep: --only {}: expected a run index in [0, {})", i, c.runs));
     ScenarioResult result;
     const RunRecord r = RunCampaignIndex(c, i, &result);
     WriteFileAtomic(dir / "runs.csv", [&](std::ostream& os) { os << CsvHeaderLine(header) << "\n" << CsvRowLine(header, r) << "\n"; });
@@ -252,20 +257,25 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
     }
   } stop_on_error{mpi.size};
 #endif
-  const Shard shard = ResolveShard(a.shard);
   std::vector<long> indices;
   for (long i = shard.index; i < c.runs; i += shard.count) indices.push_back(i);
-  // Results of an earlier run in this directory would be stale: remove them before anything runs,
-  // so an interrupted campaign never leaves complete-looking result files behind.
-  for (const char* f : {"runs.csv", "runs.mat", "aggregate.json", "aggregate.md", "campaign.json"}) fs::remove(dir / f);
-  Journal journal(dir / ".journal", header, shard.Text(), a.resume);
+  Journal::Contents resumed;
+  if (a.resume) resumed = Journal::Read(dir / ".journal", header, shard.Text());
   std::set<long> done;
   std::vector<RunRecord> all;
-  for (const RunRecord& r : journal.finished()) {
+  for (const RunRecord& r : resumed.finished) {
     if (r.run % shard.count != shard.index) continue;
     done.insert(r.run);
     all.push_back(r);
   }
+  if (!a.quiet && resumed.dropped > 0)
+    std::cerr << fmt::format("sweep: resuming: {} journal line{} failed the checksum (edited, or of another "
+                             "campaign) or repeated a run: {} run again\n",
+                             resumed.dropped, resumed.dropped == 1 ? "" : "s", resumed.dropped == 1 ? "it is" : "they are");
+  // Results of an earlier run in this directory would be stale: remove them before anything runs,
+  // so an interrupted campaign never leaves complete-looking result files behind.
+  for (const char* f : {"runs.csv", "runs.mat", "aggregate.json", "aggregate.md", "campaign.json"}) fs::remove(dir / f);
+  Journal journal(dir / ".journal", header, shard.Text(), all);
   std::vector<long> todo;
   for (const long i : indices)
     if (!done.count(i)) todo.push_back(i);
@@ -324,6 +334,7 @@ Command RegisterSweepMerge(CLI::App& parent) {
   m->add_option("-o,--output", *out, "Output directory")->required();
   return {m, [dirs, out] {
             std::vector<fs::path> paths(dirs->begin(), dirs->end());
+            CheckOutputDirectory(*out);
             try {
               MergeCampaignResults(paths, *out);
             } catch (const std::runtime_error& e) {

@@ -2,13 +2,16 @@
 // Campaigns: running runs (TBB), the result files, the journal and the merge of shards.
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -153,6 +156,7 @@ CampaignHeader MakeHeader(const Campaign& c) {
     h.boolean_metrics.push_back(boolean);
   }
   h.worst_by = c.worst_by;
+  h.build = BuildId();
   return h;
 }
 
@@ -164,7 +168,8 @@ nlohmann::json CampaignHeader::ToJson() const {
           {"parameters", parameters},
           {"metrics", metrics},
           {"boolean_metrics", boolean_metrics},
-          {"worst_by", worst_by}};
+          {"worst_by", worst_by},
+          {"build", build}};
 }
 
 CampaignHeader CampaignHeader::FromJson(const nlohmann::json& j) {
@@ -177,6 +182,7 @@ CampaignHeader CampaignHeader::FromJson(const nlohmann::json& j) {
   h.metrics = j.at("metrics").get<std::vector<std::string>>();
   h.boolean_metrics = j.at("boolean_metrics").get<std::vector<bool>>();
   h.worst_by = j.at("worst_by").get<std::string>();
+  h.build = j.value("build", std::string("(not recorded)"));
   return h;
 }
 
@@ -332,7 +338,7 @@ std::string AggregateMarkdown(const CampaignHeader& h, const nlohmann::json& a) 
 
 void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vector<RunRecord> runs,
                           const nlohmann::json& extra) {
-  fs::create_directories(dir);
+  CreateOutputDirectory(dir);
   std::sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
   nlohmann::json info = h.ToJson();
   info.update(extra);
@@ -389,6 +395,10 @@ void MergeCampaignResults(const std::vector<fs::path>& dirs, const fs::path& out
       throw std::runtime_error(fmt::format("'{}' holds another campaign (fingerprint {}) than '{}' ({})", d.string(),
                                            HexFingerprint(h.fingerprint), dirs.front().string(),
                                            HexFingerprint(header->fingerprint)));
+    if (header && h.build != header->build)
+      throw std::runtime_error(fmt::format("'{}' was run by another build ('{}') than '{}' ('{}'): results of "
+                                           "different builds may differ in the last bits; run every shard with one build",
+                                           d.string(), h.build, dirs.front().string(), header->build));
     if (!header) header = h;
     for (RunRecord& r : rows) {
       if (from.count(r.run))
@@ -409,48 +419,114 @@ void MergeCampaignResults(const std::vector<fs::path>& dirs, const fs::path& out
   WriteCampaignResults(out, *header, std::move(all));
 }
 
-// ---- journal ----------------------------------------------------------------------------------
+// ---- lock and journal ---------------------------------------------------------------------------
 
-Journal::Journal(const fs::path& file, const CampaignHeader& header, const std::string& shard, bool resume)
-    : header_(header) {
-  fs::create_directories(file.parent_path());
-  const std::string first =
-      fmt::format("# tiltrotor sweep journal v1 fingerprint={} shard={}\n{}\n", HexFingerprint(header.fingerprint),
-                  shard, CsvHeaderLine(header));
-  std::error_code ec;
-  if (resume && fs::exists(file, ec)) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    if (text.compare(0, first.size(), first) != 0)
-      throw std::runtime_error(fmt::format("'{}' is the journal of another campaign, shard or run count: "
-                                           "cannot --resume (remove it or use another output directory)",
-                                           file.string()));
-    // Whole lines only: a line is complete when its newline was written (one write per line).
-    std::size_t pos = first.size(), good = pos;
-    std::set<long> seen;
-    while (true) {
-      const std::size_t nl = text.find('\n', pos);
-      if (nl == std::string::npos) break;
-      try {
-        RunRecord r = ParseCsvRowLine(header_, text.substr(pos, nl - pos));
-        if (r.run >= 0 && r.run < header_.runs && seen.insert(r.run).second) finished_.push_back(std::move(r));
-      } catch (const std::exception&) {
-        break;  // a damaged line: everything from here on is dropped and re-run
-      }
-      pos = nl + 1;
-      good = pos;
-    }
-    fd_ = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-    if (fd_ < 0 || ::ftruncate(fd_, static_cast<off_t>(good)) != 0)
-      throw std::runtime_error(fmt::format("cannot open '{}' for appending", file.string()));
-    return;
+const std::string& BuildId() {
+  static const std::string id = TILTROTOR_BUILD_ID;
+  return id;
+}
+
+DirectoryLock::DirectoryLock(const fs::path& dir) {
+  const fs::path file = dir / ".lock";
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw OutputPathError(fmt::format("output directory '{}': cannot create its lock file '{}' ({})", dir.string(),
+                                      file.string(), std::strerror(errno)));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::ifstream in(file);
+    std::string holder;
+    std::getline(in, holder);
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputPathError(fmt::format("output directory '{}' is in use by another sweep ({}, holding '{}'): wait for "
+                                      "it to finish or choose another output directory",
+                                      dir.string(), holder.empty() ? "pid unknown" : holder, file.string()));
   }
-  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot create '{}'", file.string()));
-  if (::write(fd_, first.data(), first.size()) != static_cast<ssize_t>(first.size()) || ::fsync(fd_) != 0)
-    throw std::runtime_error(fmt::format("cannot write '{}'", file.string()));
+  const std::string holder = fmt::format("pid {}\n", static_cast<long>(::getpid()));
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size()))
+    throw OutputPathError(fmt::format("output directory '{}': cannot write its lock file '{}' ({})", dir.string(),
+                                      file.string(), std::strerror(errno)));
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock; the file stays (removing it would race a new holder)
+}
+
+namespace {
+
+std::string JournalHead(const CampaignHeader& h, const std::string& shard) {
+  return fmt::format("# tiltrotor sweep journal v2 fingerprint={} build={} shard={}\n{}\n",
+                     HexFingerprint(h.fingerprint), h.build, shard, CsvHeaderLine(h));
+}
+
+/// A journal line without its newline: the CSV row, " #" and the row's checksum.
+std::string JournalLine(const CampaignHeader& h, const std::string& row) {
+  return fmt::format("{} #{}", row, HexFingerprint(Fnv1a(HexFingerprint(h.fingerprint) + "," + row)));
+}
+
+void WriteAll(int fd, const std::string& text, const fs::path& file) {
+  if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", file.string(), std::strerror(errno)));
+}
+
+}  // namespace
+
+Journal::Contents Journal::Read(const fs::path& file, const CampaignHeader& header, const std::string& shard) {
+  Contents c;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return c;
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const std::string head = JournalHead(header, shard);
+  if (text.compare(0, head.size(), head) != 0) {
+    const std::string found = text.substr(0, text.find('\n'));
+    throw OutputPathError(fmt::format("'{}' is the journal of another campaign, build, shard or run count: cannot "
+                                      "--resume (it starts '{}', this campaign's would be '{}'); nothing was changed: "
+                                      "run without --resume to start afresh, or use another output directory",
+                                      file.string(), found, head.substr(0, head.find('\n'))));
+  }
+  // Whole lines only: a line is complete when its newline was written (one write per line).
+  std::set<long> seen;
+  for (std::size_t pos = head.size(), nl; (nl = text.find('\n', pos)) != std::string::npos; pos = nl + 1) {
+    const std::string line = text.substr(pos, nl - pos);
+    const std::size_t mark = line.rfind(" #");
+    try {
+      if (mark == std::string::npos || JournalLine(header, line.substr(0, mark)) != line)
+        throw std::runtime_error("checksum");
+      RunRecord r = ParseCsvRowLine(header, line.substr(0, mark));
+      if (r.run < 0 || r.run >= header.runs || !seen.insert(r.run).second) throw std::runtime_error("run");
+      c.finished.push_back(std::move(r));
+    } catch (const std::exception&) {
+      ++c.dropped;  // not trusted: the run is done again
+    }
+  }
+  return c;
+}
+
+Journal::Journal(const fs::path& file, const CampaignHeader& header, const std::string& shard,
+                 const std::vector<RunRecord>& finished)
+    : header_(header) {
+  CreateOutputDirectory(file.parent_path());
+  std::string text = JournalHead(header, shard);
+  for (const RunRecord& r : finished) text += JournalLine(header, CsvRowLine(header, r)) + "\n";
+  const fs::path tmp = file.parent_path() / fmt::format(".journal.tmp-{}", static_cast<long>(::getpid()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot create '{}': {}", tmp.string(), std::strerror(errno)));
+  try {
+    WriteAll(fd, text, tmp);
+    if (::fsync(fd) != 0) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+    ::close(fd);
+    fs::rename(tmp, file);
+  } catch (...) {
+    ::close(fd);
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fd_ = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open '{}' for appending", file.string()));
 }
 
 Journal::~Journal() {
@@ -458,9 +534,9 @@ Journal::~Journal() {
 }
 
 void Journal::Append(const RunRecord& r) {
-  const std::string line = CsvRowLine(header_, r) + "\n";
+  const std::string line = JournalLine(header_, CsvRowLine(header_, r)) + "\n";
   // One write(2) per line on an O_APPEND descriptor: a crash leaves whole lines and at most one
-  // partial last line, which a resume cuts off.
+  // partial last line, which a resume drops.
   if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()) || ::fdatasync(fd_) != 0)
     throw std::runtime_error("cannot append to the sweep journal");
 }

@@ -143,14 +143,6 @@ std::vector<std::string_view> MetricNames() {
   return n;
 }
 
-std::uint64_t Fnv1a(std::string_view s, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (const unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 constexpr std::string_view kCampaignKeys[] = {"name", "description", "base", "runs", "seed",
                                               "parameters", "metrics", "pass", "worst_by"};
 constexpr std::string_view kDistKeys[] = {"dist", "low", "high", "mean", "sigma", "values", "count"};
@@ -306,6 +298,15 @@ std::span<const ParameterPathInfo> CampaignParameterPaths() {
 
 std::span<const MetricInfo> CampaignMetrics() { return kMetrics; }
 
+std::uint64_t Fnv1a(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
 std::uint64_t SplitMix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
@@ -336,11 +337,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
   if (const auto d = m.Find("description")) c.description = d->String("a description (text)");
   const YamlValue base = m.Require("base", "the base scenario file (relative to this file)");
   const std::filesystem::path base_path = file.parent_path() / base.String("a scenario file");
-  {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(base_path, ec))
-      throw base.Error(fmt::format("base scenario '{}' does not exist", base_path.string()));
-  }
+  if (const auto why = NotAFile(base_path))
+    throw base.Error(fmt::format("value {} names the base scenario '{}', {}", base.Text(), base_path.string(), *why));
   c.base = LoadScenario(base_path);
   const YamlValue runs = m.Require("runs", "a number of runs >= 1");
   const std::uint64_t n = runs.Unsigned("a number of runs >= 1");

@@ -79,6 +79,8 @@ Campaign LoadCampaign(const std::filesystem::path& file);
 /// Set the run count and refresh the fingerprint (`--runs`).
 void SetCampaignRuns(Campaign& campaign, long runs);
 
+/// FNV-1a-64 of the bytes of `s` (the campaign fingerprint and the journal's row checksums).
+std::uint64_t Fnv1a(std::string_view s);
 /// The SplitMix64 finaliser (Steele, Lea, Flood 2014).
 std::uint64_t SplitMix64(std::uint64_t x);
 /// Run `index`'s seed: SplitMix64(master + 0x9E3779B97F4A7C15 · (index + 1)), i.e. the
@@ -123,10 +125,30 @@ struct CampaignHeader {
   std::vector<std::string> parameters, metrics;
   std::vector<bool> boolean_metrics;
   std::string worst_by;
+  /// The build that ran it (BuildId()); sweep-merge refuses shards of different builds.
+  std::string build;
   nlohmann::json ToJson() const;
   static CampaignHeader FromJson(const nlohmann::json& j);
 };
 CampaignHeader MakeHeader(const Campaign& campaign);
+/// This build of tiltrotor: version, compiler, build type, -march=native or not and the git commit
+/// at configure time, e.g. "tiltrotor 0.1.0 GNU 12.2.0 Release native 06a28bb". Results of two
+/// builds may differ in the last bits, so their shards are not merged.
+const std::string& BuildId();
+
+/// An advisory lock (flock(2)) on DIR/.lock while the object lives, so that an output directory
+/// holds one campaign at a time; the file holds the holder's pid.
+class DirectoryLock {
+ public:
+  /// Throws OutputPathError (naming the holder's pid) when another process holds the lock.
+  explicit DirectoryLock(const std::filesystem::path& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 /// runs.csv's header line and one run's row (no newline); numbers with 17 significant digits so
 /// they read back exactly.
@@ -143,23 +165,33 @@ void WriteCampaignResults(const std::filesystem::path& dir, const CampaignHeader
 /// The aggregate (aggregate.json content) of a set of runs.
 nlohmann::json AggregateRuns(const CampaignHeader& header, const std::vector<RunRecord>& runs);
 
-/// The journal DIR/.journal: a header line, then one CSV row per finished run, each appended with a
-/// single write and fsync'd. Open creates/truncates it (fresh) or reads the whole lines of an
-/// existing one (resume; a trailing partial line is cut off).
+/// The journal DIR/.journal: two header lines (version, campaign fingerprint, build, shard; the CSV
+/// columns), then one line per finished run, each appended with a single write and fdatasync'd:
+/// its CSV row, " #" and a checksum, FNV-1a-64 of the fingerprint and the row, so a row of another
+/// campaign or an edited row is detected and re-run.
 class Journal {
  public:
-  Journal(const std::filesystem::path& file, const CampaignHeader& header, const std::string& shard, bool resume);
+  /// What --resume keeps of an existing journal: the rows of runs of this campaign whose checksum
+  /// holds, each run once, and how many lines were dropped (damaged, edited, foreign, duplicated).
+  struct Contents {
+    std::vector<RunRecord> finished;
+    long dropped = 0;
+  };
+  /// Read `file` for --resume without changing anything (no file: nothing finished). Throws
+  /// OutputPathError if it is the journal of another campaign, build, shard or run count.
+  static Contents Read(const std::filesystem::path& file, const CampaignHeader& header, const std::string& shard);
+  /// Write the journal afresh (atomically: a temporary, fsync'd, renamed) with `finished` (the rows
+  /// a resume keeps), then append to it.
+  Journal(const std::filesystem::path& file, const CampaignHeader& header, const std::string& shard,
+          const std::vector<RunRecord>& finished = {});
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
-  /// The runs already in the journal (resume), by run index, no duplicates.
-  const std::vector<RunRecord>& finished() const { return finished_; }
   void Append(const RunRecord& r);
 
  private:
   CampaignHeader header_;
   int fd_ = -1;
-  std::vector<RunRecord> finished_;
 };
 
 /// Read a results directory's header and rows (campaign.json + runs.csv).

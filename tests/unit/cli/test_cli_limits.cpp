@@ -138,7 +138,7 @@ TEST(CliLimits, OutputDirectoriesThatCannotHoldResultsAreInputErrors) {
   };
   for (const Case& c : cases) {
     for (const std::string& command : std::vector<std::string>{
-             sim,
+             sim, "sweep configs/campaigns/tt1-open-loop-sweep.yaml --runs 2 -q -o ",
           "evaluate --controllers lqr --scenarios hover-recovery-roll30 -q -o "}) {
       const auto start = std::chrono::steady_clock::now();
       const CliResult r = Cli(command + c.output);

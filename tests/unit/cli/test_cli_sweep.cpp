@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <map>
 #include <thread>
 
 #include "cli_support.hpp"
@@ -171,8 +173,118 @@ TEST(CliSweep, KilledCampaignResumesWithoutLostOrDuplicatedRuns) {
   ExpectSameResults(out, d / "clean");
   // --resume with another run count: the journal is refused.
   const CliResult other = Cli(fmt::format("sweep {} -o '{}' --runs 10 --resume -q", kCampaign, out_s));
-  EXPECT_EQ(other.code, 1);
+  EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("journal of another campaign"), std::string::npos) << other.err;
+}
+
+/// The result files of a campaign directory and their bytes.
+std::map<std::string, std::string> ResultFiles(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const char* f : {"runs.csv", "runs.mat", "aggregate.json", "aggregate.md", "campaign.json", ".journal"})
+    files[f] = Slurp(dir / f);
+  return files;
+}
+
+TEST(CliSweep, ARefusedResumeTouchesNoFile) {
+  const fs::path out = Scratch() / "c";
+  ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 4 -q", kCampaign, out.string())).code, 0);
+  const auto before = ResultFiles(out);
+  for (const auto& [name, bytes] : before) EXPECT_FALSE(bytes.empty()) << name;
+  // Another run count is another campaign: refused (it deleted runs.csv, runs.mat, aggregate.* and
+  // campaign.json before refusing), with exit 2 (an input error, not a failed run).
+  const CliResult r = Cli(fmt::format("sweep {} -o '{}' --runs 5 --resume -q", kCampaign, out.string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is the journal of another campaign, build, shard or run count: cannot --resume"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nothing was changed"), std::string::npos) << r.err;
+  EXPECT_EQ(ResultFiles(out), before);
+}
+
+TEST(CliSweep, ASecondWriterIsRefusedNamingTheHolder) {
+  const fs::path out = Scratch() / "shared";
+  const std::string campaign = fmt::format("{}/{}", TILTROTOR_SOURCE_DIR, kCampaign);
+  const std::string out_s = out.string();
+  std::vector<const char*> argv{TILTROTOR_CLI, "sweep", campaign.c_str(), "-o", out_s.c_str(), "--runs", "5000",
+                                "--threads", "1", "-q", nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, TILTROTOR_CLI, nullptr, nullptr, const_cast<char**>(argv.data()), environ), 0);
+  const auto start = std::chrono::steady_clock::now();
+  while (Lines(Slurp(out / ".journal")).size() < 3 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto head = Lines(Slurp(out / ".journal"));
+  ASSERT_GE(head.size(), 3u) << "the first sweep did not start";
+  // Both exited 0 before, and a later resume mixed the two campaigns' rows under one header.
+  for (const char* resume : {"", " --resume"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const CliResult second = Cli(fmt::format("sweep {} -o '{}' --runs 3 -q{}", kCampaign, out_s, resume));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+    EXPECT_EQ(second.code, 2) << resume;
+    EXPECT_NE(second.err.find(fmt::format("output directory '{}' is in use by another sweep (pid {}", out_s, pid)),
+              std::string::npos)
+        << second.err;
+  }
+  const auto journal = Lines(Slurp(out / ".journal"));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_GE(journal.size(), 3u);
+  EXPECT_EQ(std::vector<std::string>(journal.begin(), journal.begin() + 2),
+            std::vector<std::string>(head.begin(), head.begin() + 2));  // still the first campaign's journal
+  EXPECT_NE(journal[0].find("fingerprint="), std::string::npos);
+  // Once the holder is gone, the directory is free again.
+  EXPECT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 3 -q", kCampaign, out_s)).code, 0);
+}
+
+TEST(CliSweep, EditedOrForeignJournalRowsAreRunAgain) {
+  const fs::path d = Scratch();
+  const fs::path out = d / "c";
+  ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 6 --threads 1 -q", kCampaign, out.string())).code, 0);
+  ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 7 --threads 1 -q", kCampaign, (d / "other").string())).code, 0);
+  const std::string clean = Slurp(out / "runs.csv");
+  auto journal = Lines(Slurp(out / ".journal"));
+  const auto foreign = Lines(Slurp(d / "other" / ".journal"));
+  ASSERT_EQ(journal.size(), 2u + 6u);
+  ASSERT_EQ(foreign.size(), 2u + 7u);
+  // Run 2's row edited (its pass verdict flipped, the checksum kept) and run 3's row taken from the
+  // 7-run campaign (the same row, another campaign's checksum).
+  std::string& edited = journal[2 + 2];
+  ASSERT_EQ(edited.rfind("2,", 0), 0u) << edited;
+  const std::size_t verdict = edited.find(",true,") != std::string::npos ? edited.find(",true,") : edited.find(",false,");
+  ASSERT_NE(verdict, std::string::npos) << edited;
+  const bool passed = edited.compare(verdict, 6, ",true,") == 0;
+  edited.replace(verdict, passed ? 6 : 7, passed ? ",false," : ",true,");
+  ASSERT_EQ(foreign[2 + 3].rfind("3,", 0), 0u);
+  ASSERT_NE(foreign[2 + 3], journal[2 + 3]);  // the checksums differ
+  journal[2 + 3] = foreign[2 + 3];
+  {
+    std::ofstream f(out / ".journal", std::ios::trunc);
+    for (const std::string& line : journal) f << line << "\n";
+  }
+  const CliResult r = Cli(fmt::format("sweep {} -o '{}' --runs 6 --resume", kCampaign, out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming: 2 journal lines failed the checksum"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("resuming: 4 of 6 runs already done"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(out / "runs.csv"), clean);  // the edited verdict was not trusted
+  EXPECT_EQ(Lines(Slurp(out / ".journal")).size(), 2u + 6u);
+}
+
+TEST(CliSweep, MergeRefusesShardsOfAnotherBuild) {
+  const fs::path d = Scratch();
+  for (const char* shard : {"0/2", "1/2"})
+    ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 4 --shard {} -q", kCampaign,
+                              (d / fmt::format("s{}", shard[0])).string(), shard)).code, 0);
+  nlohmann::json info = nlohmann::json::parse(Slurp(d / "s1" / "campaign.json"));
+  const std::string build = info["build"].get<std::string>();
+  EXPECT_EQ(build.rfind("tiltrotor 0.", 0), 0u) << build;
+  info["build"] = "tiltrotor 0.0.1 GNU 10.0.0 Debug generic 000000000000";
+  std::ofstream(d / "s1" / "campaign.json", std::ios::trunc) << info.dump(2) << "\n";
+  const CliResult m = Cli(fmt::format("sweep-merge '{}' '{}' -o '{}'", (d / "s0").string(), (d / "s1").string(),
+                                      (d / "merged").string()));
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find(fmt::format("was run by another build ('tiltrotor 0.0.1 GNU 10.0.0 Debug generic 000000000000') "
+                                   "than '{}' ('{}')", (d / "s0").string(), build)),
+            std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(d / "merged"));
 }
 
 TEST(CliSweep, ClosedLoopPassFollowsTheCriteria) {
