@@ -72,11 +72,11 @@ struct TerminationOptions {
 /// allocated, so no count overflows an integer and no run asks for unbounded time or memory.
 /// Most integrator steps (RK4/Heun: duration / dt), command updates (duration × input_rate) or
 /// linearizations (successive linearization: duration × linearization_rate) of one run: 1e9, about
-/// 15 minutes of CPU for the RK4 plant (≈ 0.7–1 µs a step) and 11.6 days of flight at dt = 1 ms.
+/// 15 minutes of CPU for the RK4 plant (≈ 0.9 µs a step) and 11.6 days of flight at dt = 1 ms.
 inline constexpr double kMaxSimulationSteps = 1e9;
 /// Most logged samples of one run (duration × output_rate + 2): 1e6, 2.8 hours at 100 Hz. A sample
 /// takes about 3 KB of memory while the outputs are written (the log, the table and the .mat
-/// columns), ≈ 3 GB at the bound, and about 1.7 KB of CSV.
+/// columns; measured 3.0 KB), ≈ 3 GB at the bound, and about 1 KB of CSV.
 inline constexpr double kMaxOutputSamples = 1e6;
 
 struct SimulationOptions {
