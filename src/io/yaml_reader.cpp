@@ -2,6 +2,7 @@
 #include "yaml_reader.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
 #include <cctype>
@@ -96,6 +97,11 @@ YamlDocument ParseYamlText(const std::string& text, std::string name, std::strin
   const std::string suffix = doc.note.empty() ? "" : " (" + doc.note + ")";
   try {
     doc.root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says "bad file"
+    throw ConfigError(doc.file, e.mark.line + 1, e.mark.column + 1, "",
+                      fmt::format("malformed YAML: lists or mappings nest deeper than {} levels here (the YAML "
+                                  "reader's limit): a config file needs a few levels{}",
+                                  e.depth(), suffix));
   } catch (const YAML::Exception& e) {
     throw ConfigError(doc.file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                       e.mark.column >= 0 ? e.mark.column + 1 : 0, "", "malformed YAML: " + e.msg + suffix);

@@ -119,12 +119,13 @@ struct EqualSteps {
   double h;     ///< step length [s]
 };
 
-/// Why a state ends the run, or nullopt.
-std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, double t,
+/// Why a state (with m actuator channels) ends the run, or nullopt.
+std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, int m, double t,
                                                                   const TerminationOptions& term) {
-  if (!s.allFinite())
+  if (!s.head(13 + m).allFinite())  // both parts: the non-finite value may be in either
     return std::pair{SimStatus::kNanDetected,
-                     fmt::format("non-finite state at t = {:.6g} s: [{:.6g}]", t, fmt::join(s.head<13>(), ", "))};
+                     fmt::format("non-finite state at t = {:.6g} s: body [{:.6g}], actuators [{:.6g}]", t,
+                                 fmt::join(s.head<13>(), ", "), fmt::join(s.segment(13, m), ", "))};
   const double altitude = -s[2];
   if (term.ground_altitude && altitude < *term.ground_altitude)
     return std::pair{SimStatus::kGroundImpact,
@@ -218,7 +219,7 @@ class Runner {
     return Stop(s, t);
   }
   bool Stop(const SimState& s, double t) {
-    if (auto why = CheckTermination(s, t, opt_.termination)) {
+    if (auto why = CheckTermination(s, model_.num_inputs(), t, opt_.termination)) {
       result_.status = why->first;
       result_.reason = why->second;
       return true;

@@ -132,8 +132,8 @@ TEST(CliLimits, OutputDirectoriesThatCannotHoldResultsAreInputErrors) {
   };
   const std::vector<Case> cases{
       {"''", "output directory '': the path is empty: choose another output directory (-o DIR)"},
-      {"'" + file.string() + "'", fmt::format("output directory '{}': it is a file, not a directory", file.string())},
-      {"'" + (file / "sub").string() + "'", fmt::format("'{}' is a file, not a directory", file.string())},
+      {fmt::format("'{}'", file.string()), fmt::format("output directory '{}': it is a file, not a directory", file.string())},
+      {fmt::format("'{}'", (file / "sub").string()), fmt::format("'{}' is a file, not a directory", file.string())},
       {"/proc/tiltrotor-out", "output directory '/proc/tiltrotor-out': '/proc' is on a virtual file system"},
   };
   for (const Case& c : cases) {
@@ -165,6 +165,14 @@ TEST(CliLimits, AReferencedPathThatIsADirectoryIsNamedSo) {
   ExpectRefused(fmt::format("simulate '{}' -o '{}'", c.string(), out.string()), out,
                 {fmt::format("c.yaml:4:15: key 'control.controller': value ctrl.yaml names the controller file '{}', "
                              "which is a directory, not a file", (d / "ctrl.yaml").string())});
+}
+
+TEST(CliLimits, DeepNestingIsNamedAsSuch) {
+  const fs::path d = Scratch(), out = d / "out";
+  // 200 000 nested lists: yaml-cpp stops at its depth limit and said "malformed YAML: bad file".
+  std::ofstream(d / "deep.yaml") << "vehicle: " << std::string(200000, '[') << std::string(200000, ']') << "\n";
+  ExpectRefused(fmt::format("simulate '{}' -o '{}'", (d / "deep.yaml").string(), out.string()), out,
+                {"deep.yaml:1:", "malformed YAML: lists or mappings nest deeper than ", " levels here (the YAML reader's limit)"});
 }
 
 TEST(CliLimits, MatFilesAreByteIdenticalWithSourceDateEpoch) {

@@ -173,6 +173,8 @@ TEST(SimulatorTermination, GroundImpactNanAndLimits) {
   o.termination.max_speed = 500;
   r = Simulate(m, init, nan_source, WindField(), o);
   EXPECT_EQ(r.status, SimStatus::kNanDetected);
+  EXPECT_NE(r.reason.find("actuators ["), std::string::npos) << r.reason;  // both parts are listed
+  EXPECT_NE(r.reason.find("nan"), std::string::npos) << r.reason;          // and the NaN among them
   EXPECT_NEAR(r.t_final, 0.5, 1.5e-3);
   EXPECT_TRUE(r.samples.back().x.allFinite());  // the last written sample is the last finite one
 }
