@@ -14,6 +14,7 @@ PACKAGES=(
   python3-numpy python3-matplotlib python3-scipy python3-pandas
   python3-pybind11 pybind11-dev python3-pytest python3-yaml
   chromium python3-pil  # `tiltrotor report` is tested in headless Chromium (python/tests/test_report.py)
+  clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan, UBSan
 )
 # `tiltrotor report` bundles its web front-end with Node.js and npm at build time. Install Debian's
 # only where they are absent: a NodeSource `nodejs` already ships npm, and Debian's npm conflicts with it.
