@@ -385,7 +385,7 @@ rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic terms); wind: c
       .def_property_readonly("columns", [](const Result& r) { return r.table.columns; },
                              "column names of to_numpy(), as in trajectory.csv (a closed loop adds ref_x_N ... ref_psi)")
       .def_property_readonly("status", [](const Result& r) { return std::string(ToString(r.sim().status)); },
-                             "'completed', 'ground_impact', 'nan_detected', 'state_limit_exceeded' or 'step_size_underflow'")
+                             "'completed', 'ground_impact', 'nan_detected', 'state_limit_exceeded', 'step_size_underflow' or 'interrupted'")
       .def_property_readonly("reason", [](const Result& r) { return r.sim().reason; })
       .def_property_readonly("t_final", [](const Result& r) { return r.sim().t_final; })
       .def_property_readonly("final_state", [](const Result& r) { return Vector12<double>(r.sim().final_state); })

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -84,6 +85,13 @@ int RunSimulate(const SimulateArgs& a) {
     throw UsageError("simulate: --input-rate does not apply to a closed-loop scenario (the controller's rate_hz is the "
                      "command rate)");
   CheckOutputDirectory(a.output_dir);
+  // Ctrl-C or SIGTERM ends the run after its current step and writes what was computed (status
+  // interrupted, exit 1); a second signal kills at once.
+  for (const int sig : {SIGINT, SIGTERM})
+    std::signal(sig, [](int s) {
+      RequestInterrupt();
+      std::signal(s, SIG_DFL);
+    });
   const ScenarioResult result = RunScenario(sc);
   const SimulationResult& r = result.simulation;
   WriteScenarioOutputs(a.output_dir, result, ScenarioDescriptionJson(sc));

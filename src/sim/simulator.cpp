@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <atomic>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <chrono>
@@ -20,6 +21,10 @@ namespace tiltrotor {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
+
+/// Set by RequestInterrupt() (from a signal handler: a lock-free atomic), read after every step.
+std::atomic<bool> g_interrupt{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 using SimState = IntegratorState;
 using Rhs = IntegratorRhs;
@@ -216,6 +221,12 @@ class Runner {
   /// Returns true if the run must stop; s and t are then the terminal state and time.
   bool AfterStep(const SimState& s, double t) {
     ++result_.steps;
+    if (g_interrupt.load(std::memory_order_relaxed)) {
+      result_.status = SimStatus::kInterrupted;
+      result_.reason = fmt::format("interrupted at t = {:.6g} s of {:.6g} s; the data up to then are kept", t,
+                                   opt_.duration);
+      return true;
+    }
     return Stop(s, t);
   }
   bool Stop(const SimState& s, double t) {
@@ -350,9 +361,13 @@ const char* ToString(SimStatus s) {
     case SimStatus::kGroundImpact: return "ground_impact";
     case SimStatus::kStepSizeUnderflow: return "step_size_underflow";
     case SimStatus::kStateLimitExceeded: return "state_limit_exceeded";
+    case SimStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
+
+void RequestInterrupt() noexcept { g_interrupt.store(true, std::memory_order_relaxed); }
+void ClearInterrupt() noexcept { g_interrupt.store(false, std::memory_order_relaxed); }
 
 const std::vector<std::string_view>& IntegratorTypeNames() {
   static const std::vector<std::string_view> names{"rk4", "heun", "dopri5", "successive-linearization"};

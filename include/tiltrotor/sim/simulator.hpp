@@ -94,9 +94,16 @@ struct SimulationOptions {
   void Validate() const;
 };
 
-enum class SimStatus { kCompleted, kNanDetected, kGroundImpact, kStepSizeUnderflow, kStateLimitExceeded };
-/// "completed", "nan_detected", "ground_impact", "step_size_underflow", "state_limit_exceeded".
+enum class SimStatus { kCompleted, kNanDetected, kGroundImpact, kStepSizeUnderflow, kStateLimitExceeded, kInterrupted };
+/// "completed", "nan_detected", "ground_impact", "step_size_underflow", "state_limit_exceeded",
+/// "interrupted".
 const char* ToString(SimStatus s);
+
+/// Ask every running Simulate() to stop after its current integrator step with status
+/// kInterrupted, keeping the samples computed so far (the CLI's SIGINT/SIGTERM handler calls it;
+/// async-signal-safe). The request holds for later runs too, until ClearInterrupt().
+void RequestInterrupt() noexcept;
+void ClearInterrupt() noexcept;
 
 /// One logged sample.
 struct Sample {

@@ -4,6 +4,12 @@
 // file:line and key (or the flag), the value, the count and the bound, and nothing written; output
 // directories that cannot hold results are input errors (exit 2); .mat files are reproducible.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <fstream>
@@ -11,6 +17,8 @@
 #include <thread>
 
 #include "cli_support.hpp"
+
+extern char** environ;
 
 namespace tiltrotor {
 namespace {
@@ -20,16 +28,28 @@ using namespace test;  // NOLINT: test helpers
 const std::string kVehicle = std::string(TILTROTOR_SOURCE_DIR) + "/configs/vehicles/tt1.yaml";
 const std::string kLqr = std::string(TILTROTOR_SOURCE_DIR) + "/configs/controllers/lqr.yaml";
 
-/// A refused run: exit 2 well within a second (a run of the refused size would take hours or all the
+/// A CLI run and the CPU time it took [s] (user + system of the finished children: unlike the wall
+/// time it does not grow when the machine is busy).
+std::pair<CliResult, double> TimedCli(const std::string& args) {
+  const auto cpu = [] {
+    rusage u{};
+    ::getrusage(RUSAGE_CHILDREN, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
+  const double before = cpu();
+  CliResult r = Cli(args);
+  return {std::move(r), cpu() - before};
+}
+
+/// A refused run: exit 2 within 1 s of CPU (a run of the refused size would take hours or all the
 /// memory), every `expect` in the message, nothing at `out`.
 void ExpectRefused(const std::string& args, const fs::path& out, const std::vector<std::string>& expect) {
-  const auto start = std::chrono::steady_clock::now();
-  const CliResult r = Cli(args);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto [r, cpu_seconds] = TimedCli(args);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
   for (const std::string& e : expect) EXPECT_NE(r.err.find(e), std::string::npos) << args << "\nmissing: " << e << "\n" << r.err;
   EXPECT_FALSE(fs::exists(out)) << args;
-  EXPECT_LT(seconds, 1.0) << args;
+  EXPECT_LT(cpu_seconds, 1.0) << args;
 }
 
 /// A scenario file `name` in `dir`: the TT-1 30 m up for `duration_s`, plus `extra` YAML lines.
@@ -140,12 +160,10 @@ TEST(CliLimits, OutputDirectoriesThatCannotHoldResultsAreInputErrors) {
     for (const std::string& command : std::vector<std::string>{
              sim, "sweep configs/campaigns/tt1-open-loop-sweep.yaml --runs 2 -q -o ",
           "evaluate --controllers lqr --scenarios hover-recovery-roll30 -q -o "}) {
-      const auto start = std::chrono::steady_clock::now();
-      const CliResult r = Cli(command + c.output);
+      const auto [r, cpu_seconds] = TimedCli(command + c.output);
       EXPECT_EQ(r.code, 2) << command << c.output << "\n" << r.err;  // was 1, a raw `filesystem error`
       EXPECT_NE(r.err.find(c.expect), std::string::npos) << command << c.output << "\n" << r.err;
-      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0)
-          << "refused before the runs";
+      EXPECT_LT(cpu_seconds, 1.0) << "refused before the runs";
     }
   }
   EXPECT_EQ(Slurp(file), "keep me\n");
@@ -173,6 +191,33 @@ TEST(CliLimits, DeepNestingIsNamedAsSuch) {
   std::ofstream(d / "deep.yaml") << "vehicle: " << std::string(200000, '[') << std::string(200000, ']') << "\n";
   ExpectRefused(fmt::format("simulate '{}' -o '{}'", (d / "deep.yaml").string(), out.string()), out,
                 {"deep.yaml:1:", "malformed YAML: lists or mappings nest deeper than ", " levels here (the YAML reader's limit)"});
+}
+
+TEST(CliLimits, AnInterruptWritesWhatWasComputed) {
+  const fs::path out = Scratch() / "out";
+  // 20000 s of closed-loop flight (about 20 s of CPU), interrupted after 1 s.
+  const std::string scenario = std::string(TILTROTOR_SOURCE_DIR) + "/configs/scenarios/hover-recovery-roll30.yaml";
+  const std::string out_s = out.string();
+  std::vector<const char*> argv{TILTROTOR_CLI, "simulate", scenario.c_str(), "--duration", "20000", "--output-rate", "10", "-q", "-o",
+                                out_s.c_str(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, TILTROTOR_CLI, nullptr, nullptr, const_cast<char**>(argv.data()), environ), 0);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of ending the run";
+  EXPECT_EQ(WEXITSTATUS(status), 1);  // a run that ended early, with its data
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_NE(summary["reason"].get<std::string>().find("interrupted at t = "), std::string::npos) << summary["reason"];
+  const double t_final = summary["t_final"].get<double>();
+  EXPECT_GT(t_final, 0.0);
+  EXPECT_LT(t_final, 20000.0);
+  const auto rows = CsvRows(out / "trajectory.csv");
+  ASSERT_EQ(rows.size(), summary["samples"].get<std::size_t>());
+  EXPECT_NEAR(rows.back()[0], t_final, 1e-9);  // the log ends where the run stopped
+  EXPECT_TRUE(fs::exists(out / "trajectory.mat"));
 }
 
 TEST(CliLimits, MatFilesAreByteIdenticalWithSourceDateEpoch) {
