@@ -27,13 +27,13 @@ void CheckOutputDirectory(const std::filesystem::path& dir) {
   };
   if (dir.empty()) fail("the path is empty");
   std::error_code ec;
-  fs::path existing = fs::absolute(dir, ec).lexically_normal();
+  const fs::path target = fs::absolute(dir, ec).lexically_normal();
   if (ec) fail(ec.message());
+  fs::path existing = target;  // the nearest existing ancestor (or target itself)
   while (!fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
   if (!fs::is_directory(existing, ec))
-    fail(existing == fs::absolute(dir, ec).lexically_normal()
-             ? std::string("it is a file, not a directory")
-             : fmt::format("'{}' is a file, not a directory", existing.string()));
+    fail(existing == target ? std::string("it is a file, not a directory")
+                            : fmt::format("'{}' is a file, not a directory", existing.string()));
   struct statfs fsinfo {};
   if (::statfs(existing.c_str(), &fsinfo) == 0 &&
       (fsinfo.f_type == PROC_SUPER_MAGIC || fsinfo.f_type == SYSFS_MAGIC))
