@@ -16,6 +16,23 @@ execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT _git_commit)
   set(_git_commit "no-git")
+else()
+  # Configure again when HEAD moves (a commit, a checkout), so the id names the commit that is built.
+  execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --absolute-git-dir --symbolic-full-name HEAD
+                  --path-format=absolute --git-common-dir
+                  OUTPUT_VARIABLE _git_paths OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  string(REPLACE "\n" ";" _git_paths "${_git_paths}")
+  list(LENGTH _git_paths _n)
+  if(_n EQUAL 3)
+    list(GET _git_paths 0 _git_dir)
+    list(GET _git_paths 1 _git_ref)
+    list(GET _git_paths 2 _git_common)
+    foreach(_f "${_git_dir}/HEAD" "${_git_common}/${_git_ref}" "${_git_common}/packed-refs")
+      if(EXISTS "${_f}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_f}")
+      endif()
+    endforeach()
+  endif()
 endif()
 if(TILTROTOR_NATIVE)
   set(_march "native")
