@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <atomic>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <chrono>
@@ -21,6 +22,10 @@ namespace tiltrotor {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
+
+/// Set by RequestInterrupt() (from a signal handler: a lock-free atomic), read after every step.
+std::atomic<bool> g_interrupt{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 using SimState = IntegratorState;
 using Rhs = IntegratorRhs;
@@ -107,7 +112,8 @@ class SuccessiveLinearization {
   Augmented M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
 };
 
-/// The fewest equal steps no longer than h_max [s] that cover [a, b].
+/// The fewest equal steps no longer than h_max [s] that cover [a, b]. The count is bounded by
+/// SimulationOptions::Validate() (kMaxSimulationSteps), so it fits a long.
 struct EqualSteps {
   EqualSteps(double a_, double b_, double h_max)
       : a(a_), b(b_), n(std::max(1L, static_cast<long>(std::ceil((b_ - a_) / h_max - 1e-9)))),
@@ -119,7 +125,6 @@ struct EqualSteps {
   double h;     ///< step length [s]
 };
 
-/// Why a state ends the run, or nullopt.
 /// A touchdown that is a crash, for a vehicle with landing gear on the ground plane z_N = −ground:
 /// a point that is not gear (the CoM, a rotor hub) at or below the ground, or a gear point that
 /// meets the ground descending faster than touchdown_speed_max.
@@ -146,12 +151,14 @@ std::optional<std::string> CrashOnGear(const SimState& s, double t, const Vehicl
   return std::nullopt;
 }
 
-std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, double t,
+/// Why a state (with m actuator channels) ends the run, or nullopt.
+std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, int m, double t,
                                                                   const TerminationOptions& term,
                                                                   const VehicleParams& vehicle) {
-  if (!s.allFinite())
+  if (!s.head(13 + m).allFinite())  // both parts: the non-finite value may be in either
     return std::pair{SimStatus::kNanDetected,
-                     fmt::format("non-finite state at t = {:.6g} s: [{:.6g}]", t, fmt::join(s.head<13>(), ", "))};
+                     fmt::format("non-finite state at t = {:.6g} s: body [{:.6g}], actuators [{:.6g}]", t,
+                                 fmt::join(s.head<13>(), ", "), fmt::join(s.segment(13, m), ", "))};
   const double altitude = -s[2];
   if (term.ground_altitude && vehicle.landing_gear && vehicle.components.On("ground_contact")) {
     if (auto crash = CrashOnGear(s, t, vehicle, *term.ground_altitude, term.touchdown_speed_max))
@@ -246,10 +253,16 @@ class Runner {
   /// Returns true if the run must stop; s and t are then the terminal state and time.
   bool AfterStep(const SimState& s, double t) {
     ++result_.steps;
+    if (g_interrupt.load(std::memory_order_relaxed)) {
+      result_.status = SimStatus::kInterrupted;
+      result_.reason = fmt::format("interrupted at t = {:.6g} s of {:.6g} s; the data up to then are kept", t,
+                                   opt_.duration);
+      return true;
+    }
     return Stop(s, t);
   }
   bool Stop(const SimState& s, double t) {
-    if (auto why = CheckTermination(s, t, opt_.termination, model_.vehicle())) {
+    if (auto why = CheckTermination(s, model_.num_inputs(), t, opt_.termination, model_.vehicle())) {
       result_.status = why->first;
       result_.reason = why->second;
       return true;
@@ -380,9 +393,13 @@ const char* ToString(SimStatus s) {
     case SimStatus::kGroundImpact: return "ground_impact";
     case SimStatus::kStepSizeUnderflow: return "step_size_underflow";
     case SimStatus::kStateLimitExceeded: return "state_limit_exceeded";
+    case SimStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
+
+void RequestInterrupt() noexcept { g_interrupt.store(true, std::memory_order_relaxed); }
+void ClearInterrupt() noexcept { g_interrupt.store(false, std::memory_order_relaxed); }
 
 const std::vector<std::string_view>& IntegratorTypeNames() {
   static const std::vector<std::string_view> names{"rk4", "heun", "dopri5", "successive-linearization"};
@@ -400,7 +417,7 @@ IntegratorType IntegratorTypeFromName(std::string_view name) {
 
 void SimulationOptions::Validate() const {
   auto positive = [](const char* field, double v) {
-    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument(fmt::format("{}: value {} must be > 0", field, v));
+    if (!(std::isfinite(v) && v > 0)) throw ParameterError(field, fmt::format("value {} must be > 0", v));
   };
   positive("duration", duration);
   positive("input_rate", input_rate);
@@ -415,7 +432,29 @@ void SimulationOptions::Validate() const {
   positive("termination.max_distance", termination.max_distance);
   positive("termination.touchdown_speed_max", termination.touchdown_speed_max);
   if (termination.ground_altitude && !std::isfinite(*termination.ground_altitude))
-    throw std::invalid_argument("termination.ground_altitude: must be a finite number");
+    throw ParameterError("termination.ground_altitude", "must be a finite number");
+  // The counts the run derives from the duration, in floating point (an integer would overflow
+  // first), against their bounds; the error is the field of the rate or step that sets the count.
+  const auto bounded = [this](const char* field, std::string_view value, double count, std::string_view what,
+                              double limit, std::string_view why) {
+    if (!(count <= limit))
+      throw ParameterError(field, fmt::format("{} gives {:.3g} {} over the duration {:g} s; the limit is {:g} ({}): "
+                                              "shorten the duration or {}",
+                                              value, count, what, duration, limit, why,
+                                              field == std::string_view("integrator.dt") ? "take a larger step"
+                                                                                          : "lower the rate"));
+  };
+  const std::string_view cpu = "about 15 minutes of CPU";
+  bounded("input_rate", fmt::format("the command rate {:g} Hz", input_rate), std::ceil(duration * input_rate),
+          "command updates", kMaxSimulationSteps, cpu);
+  if (integrator.type == IntegratorType::kRk4 || integrator.type == IntegratorType::kHeun)
+    bounded("integrator.dt", fmt::format("the step {:g} s", integrator.dt), std::ceil(duration / integrator.dt),
+            "integrator steps", kMaxSimulationSteps, cpu);
+  if (integrator.type == IntegratorType::kSuccessiveLinearization)
+    bounded("integrator.linearization_rate", fmt::format("the linearization rate {:g} Hz", integrator.linearization_rate),
+            std::ceil(duration * integrator.linearization_rate), "linearizations", kMaxSimulationSteps, cpu);
+  bounded("output_rate", fmt::format("the output rate {:g} Hz", output_rate), std::floor(duration * output_rate) + 2,
+          "output samples", kMaxOutputSamples, "about 3 GB of memory");
 }
 
 SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,
