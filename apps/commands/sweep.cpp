@@ -3,6 +3,8 @@
 // combine shard directories into the results of a single run.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -306,6 +308,14 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
                              agg["passed"].get<long>(), all.size(), 100 * agg["success_rate"].get<double>(),
                              100 * agg["success_rate_wilson95"][0].get<double>(),
                              100 * agg["success_rate_wilson95"][1].get<double>(), dir.string());
+  }
+  // A run that could not be built (or threw) is a configuration error: exit 2, after writing the results.
+  const auto error = std::find_if(all.begin(), all.end(), [](const RunRecord& r) { return r.status == "error"; });
+  if (error != all.end()) {
+    const auto n = std::count_if(all.begin(), all.end(), [](const RunRecord& r) { return r.status == "error"; });
+    std::cerr << fmt::format("tiltrotor: sweep: {} of {} runs are errors (NaN metrics, status error), the first: run {}: {}\n",
+                             n, all.size(), error->run, error->reason);
+    return 2;
   }
   return 0;
 }

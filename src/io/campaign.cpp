@@ -300,6 +300,10 @@ namespace {
 std::string AggregateMarkdown(const CampaignHeader& h, const nlohmann::json& a) {
   std::string s = fmt::format("# Campaign {}\n\n", h.name);
   const long n = a["runs"].get<long>();
+  if (const auto e = a["status_counts"].find("error"); e != a["status_counts"].end())
+    s += fmt::format("**{} of {} runs are errors**: the run could not be built or failed (status `error`, every "
+                     "metric NaN; `tiltrotor sweep --only RUN` prints a run's reason).\n\n",
+                     e->get<long>(), n);
   s += fmt::format("{} of {} planned runs{}.\n\n", n, h.runs, a["complete"].get<bool>() ? "" : " (incomplete)");
   if (n > 0) {
     const auto& ci = a["success_rate_wilson95"];

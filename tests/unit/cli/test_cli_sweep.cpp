@@ -340,5 +340,23 @@ TEST(CliSweep, BadCampaignFailsBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(d / "out"));  // nothing ran, nothing was written
 }
 
+TEST(CliSweep, ErrorRunsHaveNanMetricsAndExitTwo) {
+  // Runs whose scenario cannot be built (a sampled mass whose weight overflows) are errors: NaN
+  // metrics, status error, the results still written and saying so, exit 2 with the first reason.
+  const fs::path d = Scratch();
+  const fs::path c = d / "c.yaml";
+  std::ofstream(c) << "name: bad\nbase: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/tt1-open-loop.yaml\n"
+                   << "runs: 3\nseed: 1\nparameters:\n  vehicle.mass_kg: {dist: uniform, low: 1e308, high: 1.5e308}\n"
+                   << "metrics: [final_distance_m]\n";
+  const CliResult r = Cli(fmt::format("sweep '{}' -o '{}' -q", c.string(), (d / "out").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("3 of 3 runs are errors"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("weight m g0 = inf N"), std::string::npos) << r.err;
+  const std::vector<std::string> lines = Lines(Slurp(d / "out" / "runs.csv"));
+  ASSERT_EQ(lines.size(), 4u);
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_NE(lines[i].find(",error,nan,false,"), std::string::npos) << lines[i];
+  EXPECT_NE(Slurp(d / "out" / "aggregate.md").find("**3 of 3 runs are errors**"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tiltrotor
