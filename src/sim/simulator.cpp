@@ -151,17 +151,18 @@ std::optional<std::string> CrashOnGear(const SimState& s, double t, const Vehicl
   return std::nullopt;
 }
 
-/// Why a state (with m actuator channels) ends the run, or nullopt.
+/// Why a state (with m actuator channels) ends the run, or nullopt. `on_gear`: the vehicle if it
+/// stands on landing gear (components.ground_contact on), else nullptr.
 std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, int m, double t,
                                                                   const TerminationOptions& term,
-                                                                  const VehicleParams& vehicle) {
+                                                                  const VehicleParams* on_gear) {
   if (!s.head(13 + m).allFinite())  // both parts: the non-finite value may be in either
     return std::pair{SimStatus::kNanDetected,
                      fmt::format("non-finite state at t = {:.6g} s: body [{:.6g}], actuators [{:.6g}]", t,
                                  fmt::join(s.head<13>(), ", "), fmt::join(s.segment(13, m), ", "))};
   const double altitude = -s[2];
-  if (term.ground_altitude && vehicle.landing_gear && vehicle.components.On("ground_contact")) {
-    if (auto crash = CrashOnGear(s, t, vehicle, *term.ground_altitude, term.touchdown_speed_max))
+  if (term.ground_altitude && on_gear) {
+    if (auto crash = CrashOnGear(s, t, *on_gear, *term.ground_altitude, term.touchdown_speed_max))
       return std::pair{SimStatus::kGroundImpact, *std::move(crash)};
   } else if (term.ground_altitude && altitude < *term.ground_altitude) {
     return std::pair{SimStatus::kGroundImpact,
@@ -191,6 +192,8 @@ class Runner {
   Runner(const Model<double>& model, CommandSource& commands, const WindField& wind, const SimulationOptions& opt)
       : model_(model), commands_(commands), opt_(opt), rhs_{model, wind, opt.ideal_actuators, {}} {
     if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
+    const VehicleParams& v = model.vehicle();
+    if (v.landing_gear && v.components.On("ground_contact")) on_gear_ = &v;  // once, not per step
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
     result_.input_names = model.layout().names();
     const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
@@ -262,7 +265,7 @@ class Runner {
     return Stop(s, t);
   }
   bool Stop(const SimState& s, double t) {
-    if (auto why = CheckTermination(s, model_.num_inputs(), t, opt_.termination, model_.vehicle())) {
+    if (auto why = CheckTermination(s, model_.num_inputs(), t, opt_.termination, on_gear_)) {
       result_.status = why->first;
       result_.reason = why->second;
       return true;
@@ -373,6 +376,7 @@ class Runner {
   const Model<double>& model_;
   CommandSource& commands_;
   const SimulationOptions& opt_;
+  const VehicleParams* on_gear_ = nullptr;  ///< the vehicle if it stands on landing gear (CheckTermination)
   Rhs rhs_;
   Rk4 rk4_;
   Heun heun_;
