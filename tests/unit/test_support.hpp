@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Shared fixtures of the test suite: the MODEL_SPEC §2 example vehicle and a tight simulator.
+#include <gtest/gtest.h>
+
 #include <map>
 #include <sstream>
 #include <string>
@@ -18,6 +20,19 @@ using Vector5d = Eigen::Matrix<double, 5, 1>;
 namespace tiltrotor::test {
 
 inline std::string SourcePath(const std::string& rel) { return std::string(TILTROTOR_SOURCE_DIR) + "/" + rel; }
+
+/// `p.Validate(prefix)` throws a ParameterError for `prefix + field` whose message gives the value
+/// (the parameter structs' Validate(prefix): PropellerParams, WingParams, ...).
+template <typename Params>
+void ExpectRejected(const Params& p, const std::string& field, const std::string& prefix = "") {
+  try {
+    p.Validate(prefix);
+    ADD_FAILURE() << field << ": not rejected";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), prefix + field);
+    EXPECT_NE(std::string(e.what()).find(prefix + field + ": value "), std::string::npos) << e.what();
+  }
+}
 
 /// `text` with lines (1-based) replaced, each by the given text (which may hold several lines).
 inline std::string ReplaceLines(const std::string& text, const std::map<int, std::string>& replacements) {

@@ -12,12 +12,15 @@
 #include <random>
 #include <string>
 
+#include "../test_support.hpp"
 #include "scalar_agreement.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
 namespace {
+
+using test::ExpectRejected;
 
 using AD = AutoDiff16;
 using test::ExpectSameValue;
@@ -229,15 +232,6 @@ TEST(PropellerInflow, AxialInflowAtTheHub) {
 
 // ---- PropellerParams::Validate ----
 
-void ExpectRejected(const PropellerParams& p, const std::string& field, const std::string& prefix = "") {
-  try {
-    p.Validate(prefix);
-    ADD_FAILURE() << field << ": not rejected";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), prefix + field);
-    EXPECT_NE(std::string(e.what()).find(prefix + field + ": value "), std::string::npos) << e.what();
-  }
-}
 
 TEST(PropellerValidate, AcceptsTt1VtolRejectsEveryBound) {
   EXPECT_NO_THROW(Tt1VtolPropeller().Validate());

@@ -14,12 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "scalar_agreement.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
 namespace {
+
+using test::ExpectRejected;
 
 using AD = AutoDiff16;
 using test::ExpectSameValue;
@@ -512,15 +515,6 @@ TEST(WingValidate, AcceptsTt1VtolAndBoundaryValues) {
   EXPECT_NEAR(Tt1VtolWing().aspect_ratio(), 2.888, 1e-3);  // §7
 }
 
-void ExpectRejected(const WingParams& p, const std::string& field, const std::string& prefix = "") {
-  try {
-    p.Validate(prefix);
-    ADD_FAILURE() << field << ": not rejected";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), prefix + field);
-    EXPECT_NE(std::string(e.what()).find(prefix + field + ": value "), std::string::npos) << e.what();
-  }
-}
 
 TEST(WingValidate, RejectsEveryBound) {
   const auto with = [](const std::function<void(WingParams&)>& change) {
