@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                                           cli::RegisterAnalyze(app), cli::RegisterTrim(app), cli::RegisterCorridor(app),
                                           cli::RegisterEvaluate(app),
                                           cli::RegisterPlot(app), cli::RegisterReport(app), cli::RegisterSweep(app),
-                                          cli::RegisterSweepMerge(app)};
+                                          cli::RegisterSweepMerge(app), cli::RegisterSitl(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

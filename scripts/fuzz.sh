@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fuzz the YAML loaders (vehicle, scenario, controller, campaign) with libFuzzer for SECONDS
+# Fuzz the YAML loaders (vehicle, scenario, controller, campaign, SITL servo map) and the SITL
+# servo-packet decoder with libFuzzer for SECONDS
 # (default 60), with ASan + UBSan (float-cast-overflow included) on the loaders' code; fails on any
 # crash, sanitizer report, leak, hang (> 10 s per input) or out-of-memory (> 2 GB). Needs ./build
 # (scripts/build.sh) and clang-14 with libclang-rt-14-dev (scripts/setup.sh installs both). The
@@ -29,6 +30,9 @@ seed 00 configs/vehicles
 seed 01 configs/scenarios
 seed 02 configs/controllers
 seed 03 configs/campaigns
+seed 04 configs/sitl
+# A 16-servo packet (magic 18458, 1200 Hz, frame 1, every output at 1500 us) for the decoder.
+{ printf '\x05\x1a\x48\xb0\x04\x01\x00\x00\x00'; for _ in $(seq 16); do printf '\xdc\x05'; done; } >"$work/corpus/05-packet"
 # -detect_leaks: LeakSanitizer at exit of every run; -timeout/-rss_limit_mb: a hang or memory blow-up
 # is a finding. The corpus grows in $work/corpus (scratch, rebuilt from configs/ on every call).
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -56,5 +56,6 @@ Command RegisterPlot(CLI::App& parent);
 Command RegisterReport(CLI::App& parent);
 Command RegisterSweep(CLI::App& parent);
 Command RegisterSweepMerge(CLI::App& parent);
+Command RegisterSitl(CLI::App& parent);
 
 }  // namespace tiltrotor::cli

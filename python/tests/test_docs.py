@@ -32,7 +32,7 @@ import pytest
 from conftest import CLI, SOURCE_DIR
 
 PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md",
-         "airplane.md", "corridor.md"]
+         "airplane.md", "corridor.md", "ardupilot.md"]
 PYTHON = "/usr/bin/python3"  # Debian's, with numpy and scipy (docs/python.md)
 TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
 
@@ -399,9 +399,37 @@ def check_corridor(run):
     assert len(out.strip().splitlines()) == len(c["speeds"]) + 1
 
 
+def check_ardupilot(run):
+    out = run.out("python3 examples/sitl_fake_autopilot.py results/sitl-demo")
+    # at rest on the gear: exactly 1 s after 1200 frames, the accelerometer reads 1 g up (the page's claim)
+    m = re.search(r"at rest on the gear: t = ([\d.]+) s, accel_body = \[([^\]]+)\]", out)
+    assert m, out
+    assert float(m.group(1)) == 1.0
+    ax, ay, az = (float(v) for v in m.group(2).split(","))
+    g = run.stated(r"\[0, 0, −(9\.80665)\] m/s² \(to 1e-3")
+    assert abs(ax) < 1e-3 and abs(ay) < 1e-3 and abs(az + g) < 1e-3, (ax, ay, az)
+    m = re.search(r"after 1\.5 s at 1900 us: t = ([\d.]+) s, altitude ([\d.]+) m, climbing at ([\d.-]+) m/s", out)
+    assert m and float(m.group(1)) == 2.5 and float(m.group(2)) > 0.5 and float(m.group(3)) > 0.5, out
+    summary = json.loads((run.dir / "results/sitl-demo/summary.json").read_text())
+    assert summary["status"] == "completed", summary["reason"]
+    stats = summary["sitl"]["stats"]
+    assert stats["frames"] == 3000 and stats["bad_datagrams"] == 0 and stats["restarts"] == 0, stats
+    assert f"server: completed, {stats['frames']} frames" in out
+    rows = csv_rows(run.dir / "results/sitl-demo/trajectory.csv")
+    assert [k for k in rows[0] if k.startswith("pwm_")] == [f"pwm_{i}" for i in range(1, 17)]
+    assert rows[0]["pwm_5"] == "1000" and rows[-1]["pwm_5"] == "1900", (rows[0]["pwm_5"], rows[-1]["pwm_5"])
+    assert (run.dir / "results/sitl-demo/plots/tilts.png").exists()
+    # the table of outputs on the page is the shipped map's
+    outputs = {o["servo"]: o["channel"] for o in summary["sitl"]["outputs"]}
+    for servo, channel in re.findall(r"^\| (\d) \| \w+ \(\d+[^|]*\| `(\w+)` \|", run.text, re.M):
+        assert outputs[int(servo)] == channel, (servo, channel)
+    assert len(outputs) == 7
+
+
 CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,
           "CONTROL.md": check_control, "python.md": check_python, "matlab.md": check_matlab,
-          "report.md": check_report, "airplane.md": check_airplane, "corridor.md": check_corridor}
+          "report.md": check_report, "airplane.md": check_airplane, "corridor.md": check_corridor,
+          "ardupilot.md": check_ardupilot}
 
 
 @pytest.mark.parametrize("name", PAGES)

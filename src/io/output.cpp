@@ -203,9 +203,9 @@ nlohmann::json ScenarioDescriptionJson(const Scenario& scenario) {
           {"integrator", ToString(scenario.options.integrator.type)}};
 }
 
-void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {
+void WriteTrajectoryOutputs(const std::filesystem::path& dir, const TrajectoryTable& table,
+                            const nlohmann::json& summary) {
   CreateOutputDirectory(dir);
-  const TrajectoryTable table = MakeTrajectoryTable(result);
   WriteFileAtomic(dir / "trajectory.csv", [&](std::ostream& os) { WriteCsv(os, table); });
   // trajectory.mat: one n×1 variable per CSV column, the whole table as `data` and the names as
   // `columns` (a 1×k cell), so `load trajectory.mat; plot(t, -z)` works in MATLAB/Octave.
@@ -216,9 +216,13 @@ void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult
   vars.push_back({"columns", table.columns});
   vars.push_back({"data", table.data});
   WriteMatFile(dir / "trajectory.mat", vars);
+  WriteFileAtomic(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << "\n"; });
+}
+
+void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult& result, const nlohmann::json& extra) {
   nlohmann::json summary = ScenarioSummary(result);
   summary.update(extra);
-  WriteFileAtomic(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << "\n"; });
+  WriteTrajectoryOutputs(dir, MakeTrajectoryTable(result), summary);
 }
 
 }  // namespace tiltrotor

@@ -187,10 +187,13 @@ std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState
   return std::nullopt;
 }
 
-class Runner {
+}  // namespace
+
+class Simulation::Impl {
  public:
-  Runner(const Model<double>& model, CommandSource& commands, const WindField& wind, const SimulationOptions& opt)
-      : model_(model), commands_(commands), opt_(opt), rhs_{model, wind, opt.ideal_actuators, {}} {
+  Impl(const Model<double>& model, const WindField& wind, const SimulationOptions& opt, const InitialConditions& init)
+      : model_(model), opt_(opt), init_actuators_(init.actuators), rhs_{model, wind, opt.ideal_actuators, {}},
+        wall0_(std::chrono::steady_clock::now()) {
     if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
     const VehicleParams& v = model.vehicle();
     if (v.landing_gear && v.components.On("ground_contact")) on_gear_ = &v;  // once, not per step
@@ -200,57 +203,71 @@ class Runner {
     for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
     if (opt.duration - out_times_.back() > 1e-12) out_times_.push_back(opt.duration);
     result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
+    s_.head<13>() = QuaternionStateFromEulerState(init.x0);
   }
 
-  SimulationResult Run(const InitialConditions& init) {
-    const auto wall0 = std::chrono::steady_clock::now();
+  bool Hold(const InputVector<double>& cmd, double t_end) {
+    if (stopped_) return false;
+    if (!(t_end <= opt_.duration + 1e-12))
+      throw std::invalid_argument(fmt::format("Simulation::Hold: t_end = {:.6g} s is beyond the duration {:.6g} s",
+                                              t_end, opt_.duration));
     const int m = model_.num_inputs();
-    SimState s = SimState::Zero();
-    s.head<13>() = QuaternionStateFromEulerState(init.x0);
-    double t = 0;
-    const long n_in = static_cast<long>(std::ceil(opt_.duration * opt_.input_rate - 1e-9));
-    bool stopped = false;
-    for (long k = 0; k < n_in && !stopped; ++k) {
-      const SimState s_before = s;
-      cmd_ = commands_.Command(t, EulerStateFromQuaternionState(s.head<13>()));
-      if (cmd_.size() != m)
-        throw std::invalid_argument(fmt::format("command source gave {} values at t = {:.6g} s; the vehicle has {} "
-                                                "actuator channels ({})",
-                                                cmd_.size(), t, m, fmt::join(model_.layout().names(), ", ")));
-      rhs_.cmd = model_.layout().Saturate(cmd_);
-      if (k == 0) s.segment(13, m) = init.actuators ? model_.layout().Saturate(*init.actuators) : rhs_.cmd;
-      if (opt_.ideal_actuators) {
-        // Jump rule (MODEL_SPEC §2): rotor/airframe momentum exchange is internal, so H is conserved.
-        const Vector3<double> dh = model_.RotorMomentum(rhs_.cmd) - model_.RotorMomentum(rhs_.Actuators(s));
-        s.segment<3>(10) -= model_.inertia_inverse() * dh;
-        s.segment(13, m) = rhs_.cmd;
-      }
-      if (Stop(s, t)) {  // e.g. a non-finite command: keep the last finite state in the log
-        if (s_before.allFinite()) Record(t, s_before);
-        stopped = true;
-        break;
-      }
-      RecordDue(t, s);  // a sample at an update instant shows the new command (and post-jump state)
-      const double t_end = std::min(static_cast<double>(k + 1) / opt_.input_rate, opt_.duration);
-      switch (opt_.integrator.type) {
-        case IntegratorType::kRk4: stopped = IntegrateFixedStep(rk4_, s, t, t_end); break;
-        case IntegratorType::kHeun: stopped = IntegrateFixedStep(heun_, s, t, t_end); break;
-        case IntegratorType::kDopri5: stopped = IntegrateDopri(s, t, t_end); break;
-        case IntegratorType::kSuccessiveLinearization: stopped = IntegrateSuccessiveLinearization(s, t, t_end); break;
-      }
+    const SimState s_before = s_;
+    cmd_ = cmd;
+    if (cmd_.size() != m)
+      throw std::invalid_argument(fmt::format("command source gave {} values at t = {:.6g} s; the vehicle has {} "
+                                              "actuator channels ({})",
+                                              cmd_.size(), t_, m, fmt::join(model_.layout().names(), ", ")));
+    rhs_.cmd = model_.layout().Saturate(cmd_);
+    if (first_hold_) {
+      s_.segment(13, m) = init_actuators_ ? model_.layout().Saturate(*init_actuators_) : rhs_.cmd;
+      first_hold_ = false;
     }
-    if (!stopped) {
+    if (opt_.ideal_actuators) {
+      // Jump rule (MODEL_SPEC §2): rotor/airframe momentum exchange is internal, so H is conserved.
+      const Vector3<double> dh = model_.RotorMomentum(rhs_.cmd) - model_.RotorMomentum(rhs_.Actuators(s_));
+      s_.segment<3>(10) -= model_.inertia_inverse() * dh;
+      s_.segment(13, m) = rhs_.cmd;
+    }
+    if (Stop(s_, t_)) {  // e.g. a non-finite command: keep the last finite state in the log
+      if (s_before.allFinite()) Record(t_, s_before);
+      stopped_ = true;
+      return false;
+    }
+    RecordDue(t_, s_);  // a sample at an update instant shows the new command (and post-jump state)
+    switch (opt_.integrator.type) {
+      case IntegratorType::kRk4: stopped_ = IntegrateFixedStep(rk4_, s_, t_, t_end); break;
+      case IntegratorType::kHeun: stopped_ = IntegrateFixedStep(heun_, s_, t_, t_end); break;
+      case IntegratorType::kDopri5: stopped_ = IntegrateDopri(s_, t_, t_end); break;
+      case IntegratorType::kSuccessiveLinearization: stopped_ = IntegrateSuccessiveLinearization(s_, t_, t_end); break;
+    }
+    return !stopped_;
+  }
+
+  SimulationResult Finish() {
+    if (!stopped_) {
       result_.status = SimStatus::kCompleted;
-      result_.reason = fmt::format("reached the end of the run at t = {:.6g} s", t);
+      result_.reason = fmt::format("reached the end of the run at t = {:.6g} s", t_);
     }
-    result_.t_final = t;
-    result_.final_state = EulerStateFromQuaternionState(s.head<13>());
-    if (result_.samples.empty() || result_.samples.back().t < t) {
-      if (s.allFinite()) Record(t, s);
+    result_.t_final = t_;
+    result_.final_state = EulerStateFromQuaternionState(s_.head<13>());
+    if (result_.samples.empty() || result_.samples.back().t < t_) {
+      if (s_.allFinite()) Record(t_, s_);
     }
-    result_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    result_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+    stopped_ = true;
     return std::move(result_);
   }
+
+  double time() const { return t_; }
+  bool stopped() const { return stopped_; }
+  const SimState& state() const { return s_; }
+  const Model<double>& model() const { return model_; }
+  InputVector<double> ActuatorRate() const { return rhs_.ActuatorRate(s_); }
+  const WindField& wind() const { return rhs_.wind; }
+  const std::vector<Sample>& samples() const { return result_.samples; }
+  SimStatus status() const { return result_.status; }
+  const std::string& reason() const { return result_.reason; }
 
  private:
   /// Returns true if the run must stop; s and t are then the terminal state and time.
@@ -374,10 +391,15 @@ class Runner {
   }
 
   const Model<double>& model_;
-  CommandSource& commands_;
-  const SimulationOptions& opt_;
+  const SimulationOptions opt_;
+  const std::optional<InputVector<double>> init_actuators_;
   const VehicleParams* on_gear_ = nullptr;  ///< the vehicle if it stands on landing gear (CheckTermination)
   Rhs rhs_;
+  std::chrono::steady_clock::time_point wall0_;
+  SimState s_ = SimState::Zero();
+  double t_ = 0;
+  bool first_hold_ = true;
+  bool stopped_ = false;
   Rk4 rk4_;
   Heun heun_;
   std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization
@@ -388,7 +410,6 @@ class Runner {
   SimulationResult result_;
 };
 
-}  // namespace
 
 const char* ToString(SimStatus s) {
   switch (s) {
@@ -404,6 +425,7 @@ const char* ToString(SimStatus s) {
 
 void RequestInterrupt() noexcept { g_interrupt.store(true, std::memory_order_relaxed); }
 void ClearInterrupt() noexcept { g_interrupt.store(false, std::memory_order_relaxed); }
+bool InterruptRequested() noexcept { return g_interrupt.load(std::memory_order_relaxed); }
 
 const std::vector<std::string_view>& IntegratorTypeNames() {
   static const std::vector<std::string_view> names{"rk4", "heun", "dopri5", "successive-linearization"};
@@ -461,14 +483,58 @@ void SimulationOptions::Validate() const {
           "output samples", kMaxOutputSamples, "about 3 GB of memory");
 }
 
-SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,
-                          const WindField& wind, const SimulationOptions& options) {
+namespace {
+void ValidateRun(const Model<double>& model, const InitialConditions& init, const SimulationOptions& options) {
   options.Validate();
   if (!init.x0.allFinite()) throw std::invalid_argument("initial state: all 12 values must be finite");
   if (init.actuators) model.layout().RequireSize(*init.actuators, "initial actuators");
   if (std::abs(std::cos(init.x0[7])) < 1e-12)
     throw std::invalid_argument("initial state: theta = ±90 deg is not representable in Z-Y-X Euler angles");
-  return Runner(model, commands, wind, options).Run(init);
+}
+}  // namespace
+
+Simulation::Simulation(const Model<double>& model, const WindField& wind, const SimulationOptions& options,
+                       const InitialConditions& init) {
+  ValidateRun(model, init, options);
+  impl_ = std::make_unique<Impl>(model, wind, options, init);
+}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+bool Simulation::Hold(const InputVector<double>& cmd, double t_end) { return impl_->Hold(cmd, t_end); }
+SimulationResult Simulation::Finish() { return impl_->Finish(); }
+double Simulation::time() const { return impl_->time(); }
+bool Simulation::stopped() const { return impl_->stopped(); }
+SimStatus Simulation::status() const { return impl_->status(); }
+const std::string& Simulation::reason() const { return impl_->reason(); }
+const IntegratorState& Simulation::state() const { return impl_->state(); }
+Vector12<double> Simulation::EulerState() const { return EulerStateFromQuaternionState(impl_->state().head<13>()); }
+InputVector<double> Simulation::actuators() const {
+  return impl_->state().segment(13, impl_->model().num_inputs());
+}
+Eigen::Vector3d Simulation::wind_N() const { return impl_->wind().At(impl_->time()); }
+const std::vector<Sample>& Simulation::samples() const { return impl_->samples(); }
+
+Eigen::Vector3d Simulation::SpecificForce_B() const {
+  const Model<double>& model = impl_->model();
+  const std::vector<Wrench<double>> w =
+      model.ComponentWrenches(EulerState(), actuators(), impl_->ActuatorRate(), wind_N());
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < w.size(); ++i)
+    if (model.components()[i]->name() != std::string_view("gravity")) f += w[i].F_B;
+  return f / model.vehicle().mass;
+}
+
+SimulationResult Simulate(const Model<double>& model, const InitialConditions& init, CommandSource& commands,
+                          const WindField& wind, const SimulationOptions& options) {
+  Simulation sim(model, wind, options, init);
+  const long n_in = static_cast<long>(std::ceil(options.duration * options.input_rate - 1e-9));
+  for (long k = 0; k < n_in; ++k) {
+    const double t_end = std::min(static_cast<double>(k + 1) / options.input_rate, options.duration);
+    if (!sim.Hold(commands.Command(sim.time(), sim.EulerState()), t_end)) break;
+  }
+  return sim.Finish();
 }
 
 }  // namespace tiltrotor

@@ -3,9 +3,12 @@
 // Shared fixtures of the test suite: the MODEL_SPEC §2 example vehicle and a tight simulator.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/model/model.hpp"
@@ -32,6 +35,31 @@ void ExpectRejected(const Params& p, const std::string& field, const std::string
     EXPECT_EQ(e.field(), prefix + field);
     EXPECT_NE(std::string(e.what()).find(prefix + field + ": value "), std::string::npos) << e.what();
   }
+}
+
+/// Expects `load` to throw a ConfigError (and nothing else) at `file`:`line` about `key`, whose message
+/// starts with "FILE:LINE:COL: key 'KEY': " and contains each of `pieces` (the value as written and what
+/// was expected). Returns the message.
+inline std::string ExpectConfigError(const std::function<void()>& load, const std::filesystem::path& file, int line,
+                                     const std::string& key, const std::vector<std::string>& pieces) {
+  try {
+    load();
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.file(), file.string()) << what;
+    EXPECT_EQ(e.line(), line) << what;
+    EXPECT_EQ(e.key(), key) << what;
+    EXPECT_EQ(what.rfind(file.string() + ":" + std::to_string(line) + ":", 0), 0u) << what;
+    EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
+    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
+    return what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected a ConfigError at " << file << ":" << line << " about '" << key
+                  << "', got another exception: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "expected a ConfigError at " << file << ":" << line << " about '" << key << "', the file loaded";
+  return {};
 }
 
 /// `text` with lines (1-based) replaced, each by the given text (which may hold several lines).

@@ -61,6 +61,12 @@ nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle);
 /// `evaluate --runs`, `sweep --only` and Python's Result.write.
 nlohmann::json ScenarioDescriptionJson(const Scenario& scenario);
 
+/// Create `dir` if needed and write DIR/trajectory.csv and DIR/trajectory.mat from `table` (as
+/// WriteScenarioOutputs describes) and DIR/summary.json, each atomically: for a run that adds columns
+/// of its own (`tiltrotor sitl`: the PWM of every servo output).
+void WriteTrajectoryOutputs(const std::filesystem::path& dir, const TrajectoryTable& table,
+                            const nlohmann::json& summary);
+
 /// Create `dir` if needed and write DIR/trajectory.csv, DIR/trajectory.mat (MAT v5: one n×1
 /// variable per CSV column, `data` = the whole table, `columns` = the names as a cell) and
 /// DIR/summary.json, each atomically.

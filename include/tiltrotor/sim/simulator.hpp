@@ -6,6 +6,7 @@
 /// input update. The integrator carries a unit quaternion; outputs use the 12-state Euler interface.
 /// Also the thesis's discrete simulator, corrected: successive linearization (exponential Euler,
 /// MODEL_SPEC §8) of the Euler-angle model; see docs/successive-linearization.md.
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/model/wind.hpp"
 #include "tiltrotor/sim/input_schedule.hpp"
+#include "tiltrotor/sim/integrator_rhs.hpp"
 
 namespace tiltrotor {
 
@@ -108,6 +110,9 @@ const char* ToString(SimStatus s);
 /// async-signal-safe). The request holds for later runs too, until ClearInterrupt().
 void RequestInterrupt() noexcept;
 void ClearInterrupt() noexcept;
+/// Whether RequestInterrupt() was called (and not cleared): for loops outside Simulate() that wait,
+/// such as the SITL server's.
+bool InterruptRequested() noexcept;
 
 /// One logged sample.
 struct Sample {
@@ -137,6 +142,46 @@ struct SimulationResult {
 struct InitialConditions {
   Vector12<double> x0 = Vector12<double>::Zero();
   std::optional<InputVector<double>> actuators;
+};
+
+/// One run advanced one hold interval at a time: what Simulate() does in a loop, and what a lockstep
+/// co-simulation drives from outside (`tiltrotor sitl`: one hold interval per autopilot frame).
+/// The model and the wind must outlive the Simulation.
+class Simulation {
+ public:
+  /// Validates as Simulate() does (ParameterError, std::invalid_argument); the run starts at t = 0.
+  Simulation(const Model<double>& model, const WindField& wind, const SimulationOptions& options,
+             const InitialConditions& init);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  /// Hold the command `cmd` (one value per channel, saturated here) from time() to t_end ≤ duration
+  /// [s], logging the samples due. The first call also sets the actuators (InitialConditions). Returns
+  /// false once the run has stopped (a termination condition or an interrupt: status(), reason());
+  /// later calls do nothing. Throws std::invalid_argument for a command of the wrong size.
+  bool Hold(const InputVector<double>& cmd, double t_end);
+  /// End the run: the final sample, status (kCompleted unless it stopped), timings. Call once.
+  SimulationResult Finish();
+
+  double time() const;            ///< [s]
+  bool stopped() const;
+  SimStatus status() const;       ///< valid once stopped()
+  const std::string& reason() const;
+  /// The integrator state now: body [p_NB_N, v_NB_B, q_NB, w_NB_B] and the actual actuator positions.
+  const IntegratorState& state() const;
+  Vector12<double> EulerState() const;        ///< the 12-state interface now
+  InputVector<double> actuators() const;      ///< the actual actuator positions now
+  Eigen::Vector3d wind_N() const;             ///< the wind now [m/s]
+  /// What an accelerometer at the CoM reads now: every force except gravity, over the mass, in B
+  /// [m/s²] ([0, 0, −g] at rest, standing on the landing gear or in a hover).
+  Eigen::Vector3d SpecificForce_B() const;
+  /// The samples logged so far.
+  const std::vector<Sample>& samples() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Run one simulation. `commands` is polled at the input rate; `wind` is evaluated at every stage.

@@ -30,6 +30,7 @@ namespace tiltrotor {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ExpectConfigError;
 
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kRpm = 2 * std::numbers::pi / 60;
@@ -103,26 +104,6 @@ class ConfigTest : public ::testing::Test {
   fs::path vehicle_;
 };
 
-/// Expects `load` to throw a ConfigError at `file`:`line` about `key` whose message contains each of
-/// `pieces` (the value as written and what was expected). Returns the message.
-std::string ExpectConfigError(const std::function<void()>& load, const fs::path& file, int line,
-                              const std::string& key, std::initializer_list<std::string> pieces) {
-  try {
-    load();
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.file(), file.string()) << what;
-    EXPECT_EQ(e.line(), line) << what;
-    EXPECT_EQ(e.key(), key) << what;
-    EXPECT_EQ(what.rfind(file.string() + ":" + std::to_string(line) + ":", 0), 0u) << what;
-    EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
-    for (const std::string& p : pieces)
-      EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
-    return what;
-  }
-  ADD_FAILURE() << "expected a ConfigError at " << file << ":" << line << " about '" << key << "'";
-  return {};
-}
 
 // ---- the shipped vehicle files --------------------------------------------------------------------------
 

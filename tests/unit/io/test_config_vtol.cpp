@@ -26,6 +26,7 @@ namespace tiltrotor {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ExpectConfigError;
 constexpr double kDeg = std::numbers::pi / 180;
 
 /// A seven-input vehicle with propellers, elevons and a wing; the line numbers are the error tests' anchors.
@@ -97,29 +98,6 @@ class VtolConfigTest : public ::testing::Test {
   fs::path dir_;
 };
 
-/// Expects `load` to throw a ConfigError (and nothing else) at `file`:`line` about `key`, whose message
-/// starts with "FILE:LINE:COL: key 'KEY': " and contains each of `pieces`. Returns the message.
-std::string ExpectConfigError(const std::function<void()>& load, const fs::path& file, int line,
-                              const std::string& key, const std::vector<std::string>& pieces) {
-  try {
-    load();
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.file(), file.string()) << what;
-    EXPECT_EQ(e.line(), line) << what;
-    EXPECT_EQ(e.key(), key) << what;
-    EXPECT_EQ(what.rfind(file.string() + ":" + std::to_string(line) + ":", 0), 0u) << what;
-    EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
-    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
-    return what;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected a ConfigError at " << file << ":" << line << " about '" << key
-                  << "', got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected a ConfigError at " << file << ":" << line << " about '" << key << "', the file loaded";
-  return {};
-}
 
 // ---- the shipped vehicle ---------------------------------------------------------------------------------
 
