@@ -38,7 +38,7 @@ for f in evaluation.csv evaluation.md; do
 done
 "$old" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/old-sweep" -q >/dev/null 2>&1
 "$new" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/new-sweep" -q >/dev/null 2>&1
-for f in runs.csv aggregate.csv; do
+for f in runs.csv aggregate.md; do  # aggregate.json holds only what aggregate.md shows, and timings
   cmp -s "$work/old-sweep/$f" "$work/new-sweep/$f" || { echo "DIFFER: sweep/$f"; status=1; }
 done
 [ $status -eq 0 ] && echo "identical: $(ls configs/scenarios/*.yaml | wc -l) scenarios, evaluate, a 20-run campaign (outputs in $work)"
