@@ -25,6 +25,14 @@ const record = { statustext: [], modes: [], hold: null, phases: {}, result: 'inc
 const state = { peer: null, boot_ms: 0, alt: NaN, lat: NaN, lon: NaN, armed: false, mode: -1, airspeed: NaN,
                 landed: 0, vtol: 0, missionRequested: new Set(), acks: [] };
 const now = () => state.boot_ms;
+let lastReport = 0;
+/// A status line every 10 s of autopilot time.
+function report() {
+  if (now() - lastReport < 10000) return;
+  lastReport = now();
+  log(`mode ${state.mode} ${state.armed ? 'armed' : 'disarmed'}, altitude ${state.alt.toFixed(1)} m, ` +
+      `airspeed ${state.airspeed.toFixed(1)} m/s, ${distanceFromHome().toFixed(1)} m from home`);
+}
 
 // ---- the link ---------------------------------------------------------------------------------------
 const socket = dgram.createSocket('udp4');
@@ -50,6 +58,7 @@ input.pipe(new MavLinkPacketSplitter()).pipe(new MavLinkPacketParser()).on('data
     case common.SystemTime: state.boot_ms = m.timeBootMs; break;
     case common.GlobalPositionInt:
       state.boot_ms = m.timeBootMs; state.alt = m.relativeAlt / 1000; state.lat = m.lat / 1e7; state.lon = m.lon / 1e7;
+      report();
       break;
     case common.VfrHud: state.airspeed = m.airspeed; break;
     case common.ExtendedSysState: state.landed = m.landedState; state.vtol = m.vtolState; break;
