@@ -12,8 +12,9 @@ Progress::Progress(long total, std::string what, bool quiet)
     : total_(total), what_(std::move(what)), quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {}
 
-void Progress::Step(const std::string& label) {
-  ++done_;
+void Progress::Set(long done, const std::string& label) {
+  done_ = done;
+  shown_ = true;
   if (quiet_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0;

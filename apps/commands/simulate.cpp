@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "common.hpp"
+#include "progress.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
 #include "tiltrotor/control/scenario.hpp"
@@ -92,7 +93,14 @@ int RunSimulate(const SimulateArgs& a) {
       RequestInterrupt();
       std::signal(s, SIG_DFL);
     });
+  // A run that takes more than a second shows its progress in seconds of flight (stderr).
+  Progress progress(static_cast<long>(std::ceil(o.duration)), "s of flight", a.quiet);
+  o.progress = [&progress](double t) { progress.Set(static_cast<long>(t), fmt::format("t = {:.1f} s", t)); };
   const ScenarioResult result = RunScenario(sc);
+  if (progress.shown()) {
+    progress.Set(static_cast<long>(result.simulation.t_final), fmt::format("t = {:.1f} s", result.simulation.t_final));
+    progress.Finish();
+  }
   const SimulationResult& r = result.simulation;
   WriteScenarioOutputs(a.output_dir, result, ScenarioDescriptionJson(sc));
   if (!a.quiet) {

@@ -235,6 +235,7 @@ class Simulation::Impl {
       return false;
     }
     RecordDue(t_, s_);  // a sample at an update instant shows the new command (and post-jump state)
+    if (opt_.progress && (++holds_ & 63) == 0) ReportProgress();
     switch (opt_.integrator.type) {
       case IntegratorType::kRk4: stopped_ = IntegrateFixedStep(rk4_, s_, t_, t_end); break;
       case IntegratorType::kHeun: stopped_ = IntegrateFixedStep(heun_, s_, t_, t_end); break;
@@ -261,6 +262,15 @@ class Simulation::Impl {
 
   double time() const { return t_; }
   bool stopped() const { return stopped_; }
+
+  /// opt_.progress(t) every progress_interval_s of wall time (checked every 64 hold intervals: the
+  /// clock costs ~20 ns, a hold interval ≥ 1 µs).
+  void ReportProgress() {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_progress_).count() < opt_.progress_interval_s) return;
+    last_progress_ = now;
+    opt_.progress(t_);
+  }
   const SimState& state() const { return s_; }
   const Model<double>& model() const { return model_; }
   InputVector<double> ActuatorRate() const { return rhs_.ActuatorRate(s_); }
@@ -400,6 +410,8 @@ class Simulation::Impl {
   double t_ = 0;
   bool first_hold_ = true;
   bool stopped_ = false;
+  long holds_ = 0;
+  std::chrono::steady_clock::time_point last_progress_ = wall0_;
   Rk4 rk4_;
   Heun heun_;
   std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization

@@ -6,6 +6,7 @@
 /// input update. The integrator carries a unit quaternion; outputs use the 12-state Euler interface.
 /// Also the thesis's discrete simulator, corrected: successive linearization (exponential Euler,
 /// MODEL_SPEC §8) of the Euler-angle model; see docs/successive-linearization.md.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -92,6 +93,11 @@ struct SimulationOptions {
   bool ideal_actuators = false;  ///< actual = commanded (saturated), with the jump rule at updates
   IntegratorOptions integrator{};
   TerminationOptions termination{};
+  /// Called with the simulated time t [s] every progress_interval_s of wall time while the run lasts
+  /// (from the thread running it; checked every 64 command updates; none for a shorter run): for a
+  /// progress display.
+  std::function<void(double t)> progress;
+  double progress_interval_s = 1.0;  ///< [s] of wall time
 
   /// Throws ParameterError naming the field (`duration`, `input_rate`, `output_rate`,
   /// `integrator.dt`, ..., as in this struct), the value and the constraint, including the bounds

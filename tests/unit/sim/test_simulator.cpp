@@ -231,3 +231,74 @@ TEST(SimulatorOptions, RejectsBadValues) {
 
 }  // namespace
 }  // namespace tiltrotor
+
+namespace tiltrotor {
+namespace {
+
+TEST(SimulationStepper, HeldByHandItIsSimulateExactly) {
+  // Simulate() is the Simulation stepper in a loop; driving it from outside with the same commands
+  // at the same instants gives the same run to the last bit (what `tiltrotor sitl` relies on).
+  const Manoeuvre m;
+  SimulationOptions o;
+  o.duration = 0.5;
+  o.input_rate = 200;
+  o.output_rate = 50;
+  InputSchedule in = InputSchedule::Constant(m.u);
+  const SimulationResult a = Simulate(m.model, m.init, in, WindField(), o);
+  const WindField calm;
+  Simulation sim(m.model, calm, o, m.init);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(sim.Hold(m.u, std::min((k + 1) / 200.0, o.duration)));
+  EXPECT_DOUBLE_EQ(sim.time(), 0.5);
+  const SimulationResult b = sim.Finish();
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    EXPECT_EQ(a.samples[i].t, b.samples[i].t);
+    EXPECT_EQ(a.samples[i].x, b.samples[i].x) << i;
+  }
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.final_state, b.final_state);
+  EXPECT_THROW(Simulation(m.model, calm, o, m.init).Hold(m.u, 0.6), std::invalid_argument);  // beyond the duration
+  EXPECT_THROW(Simulation(m.model, calm, o, m.init).Hold(m.u.head<4>(), 0.1), std::invalid_argument);  // 4 values
+}
+
+TEST(SimulationStepper, SpecificForceIsMinusGravityInTheHoverTrimAndFreeFallReadsZero) {
+  // An accelerometer reads every force but gravity over the mass: −g along z_B in a steady hover
+  // (thrust balances the weight; MODEL_SPEC §11's trim residual is ≤ 1e-12), 0 in free fall.
+  const Model<double> model(SpecVehicle(), {});
+  const HoverTrim trim = SolveHoverTrim(model);
+  InitialConditions init;
+  init.x0 = trim.x;
+  SimulationOptions o;
+  o.duration = 0.01;
+  const WindField calm;
+  Simulation hover(model, calm, o, init);
+  ASSERT_TRUE(hover.Hold(trim.u, 0.001));
+  const Eigen::Vector3d f = hover.SpecificForce_B();
+  EXPECT_NEAR(f.x(), 0, 1e-9);
+  EXPECT_NEAR(f.y(), 0, 1e-9);
+  EXPECT_NEAR(f.z(), -model.environment().gravity, 1e-9);
+  // Rotors stopped at once (ideal actuators; with motor lags they would spin down over the step).
+  const Vector5d off = Vector5d::Zero();
+  o.ideal_actuators = true;
+  Simulation ideal_fall(model, calm, o, init);
+  ASSERT_TRUE(ideal_fall.Hold(off, 0.001));
+  EXPECT_LT(ideal_fall.SpecificForce_B().norm(), 1e-12);
+}
+
+TEST(SimulationProgress, ReportsTheSimulatedTimeEvery64UpdatesWithAZeroInterval) {
+  const Manoeuvre m;
+  SimulationOptions o = test::TightOptions(2.0);
+  o.integrator.type = IntegratorType::kRk4;
+  o.input_rate = 1000;
+  o.progress_interval_s = 0;  // every 64 command updates
+  std::vector<double> seen;
+  o.progress = [&seen](double t) { seen.push_back(t); };
+  InputSchedule in = InputSchedule::Constant(m.u);
+  const SimulationResult r = Simulate(m.model, m.init, in, WindField(), o);
+  ASSERT_EQ(r.status, SimStatus::kCompleted);
+  ASSERT_EQ(seen.size(), 2000u / 64);
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_NEAR(seen[i], (64.0 * static_cast<double>(i + 1) - 1) / 1000, 1e-12);
+}
+
+}  // namespace
+}  // namespace tiltrotor
