@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -18,7 +20,6 @@ namespace {
 
 // ---- schema --------------------------------------------------------------------------------------------
 
-constexpr std::string_view kReferenceTypes[] = {"setpoint", "steps", "waypoints", "figure8", "speed-profile"};
 constexpr std::string_view kSetpointKeys[] = {"type", "yaw", "position_m", "psi", "psi_deg"};
 constexpr std::string_view kStepsKeys[] = {"type", "yaw", "points"};
 constexpr std::string_view kStepPointKeys[] = {"t_s", "position_m", "psi", "psi_deg"};
@@ -31,8 +32,6 @@ constexpr std::string_view kFigure8Keys[] = {
 constexpr std::string_view kSpeedProfileKeys[] = {"type",    "yaw",       "start_m",   "heading",
                                                   "heading_deg", "speed_m_s", "accel_m_s2", "cruise_s",
                                                   "t_start_s", "psi",     "psi_deg"};
-constexpr std::span<const std::string_view> kTypeKeys[] = {kSetpointKeys, kStepsKeys, kWaypointsKeys,
-                                                           kFigure8Keys, kSpeedProfileKeys};
 
 constexpr std::string_view kYawTypes[] = {"constant", "step", "ramp", "face-velocity"};
 constexpr std::string_view kYawConstantKeys[] = {"type", "psi", "psi_deg"};
@@ -218,33 +217,44 @@ YawProfile ReadYaw(const YamlValue& value, FieldLocations* locations) {
   }
 }
 
+/// The reference types: the `type:` name, the keys of its mapping and its reader. A new type is one
+/// reader (here, or in its own file like the mission's) and one row.
+struct ReferenceType {
+  std::string_view name;
+  std::span<const std::string_view> keys;
+  std::shared_ptr<const Reference> (*read)(const YamlMap&, FieldLocations*);
+};
+const std::vector<ReferenceType>& ReferenceTypes() {
+  static const std::vector<ReferenceType> types{
+      {"setpoint", kSetpointKeys, ReadSetpoint},
+      {"steps", kStepsKeys, ReadSteps},
+      {"waypoints", kWaypointsKeys, ReadWaypoints},
+      {"figure8", kFigure8Keys, ReadFigure8},
+      {"speed-profile", kSpeedProfileKeys, ReadSpeedProfile},
+      {"mission", MissionKeys(), ReadMission},
+  };
+  return types;
+}
+const std::vector<std::string_view>& ReferenceTypeNames() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> n;
+    for (const ReferenceType& t : ReferenceTypes()) n.push_back(t.name);
+    return n;
+  }();
+  return names;
+}
+
 }  // namespace
 
 std::shared_ptr<const Reference> ReadReference(const YamlValue& value) {
-  const std::size_t type = ReadType(value, kReferenceTypes, "reference");
-  const YamlMap m = value.Map(kTypeKeys[type]);
+  const ReferenceType& type = ReferenceTypes()[ReadType(value, ReferenceTypeNames(), "reference")];
+  const YamlMap m = value.Map(type.keys);
   FieldLocations locations;
   locations.Add("", value);
   try {
-    std::shared_ptr<const Reference> reference;
-    switch (type) {
-      case 0:
-        reference = ReadSetpoint(m, &locations);
-        break;
-      case 1:
-        reference = ReadSteps(m, &locations);
-        break;
-      case 2:
-        reference = ReadWaypoints(m, &locations);
-        break;
-      case 3:
-        reference = ReadFigure8(m, &locations);
-        break;
-      default:
-        reference = ReadSpeedProfile(m, &locations);
-        break;
-    }
-    if (const auto yaw = m.Find("yaw")) {
+    std::shared_ptr<const Reference> reference = type.read(m, &locations);
+    const bool has_yaw = std::find(type.keys.begin(), type.keys.end(), "yaw") != type.keys.end();
+    if (const auto yaw = has_yaw ? m.Find("yaw") : std::nullopt) {
       const YawProfile profile = ReadYaw(*yaw, &locations);
       if (const auto yaw_type = yaw->Peek("type")) locations.Add("yaw.type", *yaw_type);
       reference = std::make_shared<YawReference>(reference, profile);

@@ -288,7 +288,7 @@ TEST_F(ReferenceConfigTest, EveryExampleInTheDocsLoads) {
     EXPECT_NO_THROW(Read(yaml));
     ++examples;
   }
-  EXPECT_GE(examples, 9);  // one per reference type and per yaw profile at least
+  EXPECT_GE(examples, 10);  // one per reference type and per yaw profile at least
 }
 
 }  // namespace
