@@ -14,6 +14,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <limits>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,6 +35,7 @@
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/control/lqr.hpp"
 #include "tiltrotor/control/scenario.hpp"
+#include "tiltrotor/sim/simulator.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -195,6 +198,111 @@ std::pair<Vector12<double>, InputVector<double>> Point(const VehicleParams& v, c
   return {t.x, t.u};
 }
 
+// ---- a step-wise environment ------------------------------------------------------------------------
+
+/// A scenario stepped one command period at a time (Gymnasium's reset/step conventions), on the
+/// library's Simulation stepper: the same steps as Simulate(), so an episode driven by the
+/// scenario's own commands is `simulate(scenario)` to the last bit.
+class Env {
+ public:
+  explicit Env(Scenario sc) : sc_(std::move(sc)) {
+    sc_.options.Validate();
+    layout_.emplace(sc_.vehicle);
+    Reset(std::nullopt);
+  }
+
+  /// A new episode from the scenario's initial state; `seed` replaces the turbulence seed.
+  py::tuple Reset(std::optional<std::uint64_t> seed) {
+    if (seed && sc_.wind.turbulence) sc_.wind.turbulence->seed = *seed;
+    sim_.reset();
+    model_ = std::make_unique<Model<double>>(sc_.vehicle, sc_.environment);
+    wind_ = std::make_unique<WindField>(sc_.wind, sc_.options.duration);
+    sim_ = std::make_unique<Simulation>(*model_, *wind_, sc_.options, sc_.initial);
+    steps_ = 0;
+    done_ = false;
+    return py::make_tuple(Observation(), Info());
+  }
+
+  /// Hold `action` (one command per actuator channel, SI; saturated by the actuators) for one
+  /// period 1/input_rate: (obs, reward, terminated, truncated, info).
+  py::tuple Step(const Eigen::VectorXd& action) {
+    if (done_) throw py::value_error("Env.step: the episode has ended (terminated or truncated): call reset()");
+    if (action.size() != layout_->size())
+      throw py::value_error(fmt::format("Env.step: the action must have {} values [{}] (rad/s, rad), got {}",
+                                        layout_->size(), fmt::join(layout_->names(), ", "), action.size()));
+    const double t_end = std::min(static_cast<double>(steps_ + 1) / sc_.options.input_rate, sc_.options.duration);
+    bool alive = false;
+    {
+      py::gil_scoped_release release;
+      alive = sim_->Hold(action, t_end);
+    }
+    ++steps_;
+    const bool terminated = !alive;
+    const bool truncated = alive && sim_->time() >= sc_.options.duration - 1e-12;
+    done_ = terminated || truncated;
+    return py::make_tuple(Observation(), Reward(), terminated, truncated, Info());
+  }
+
+  /// The episode so far as a Result (columns as trajectory.csv); ends the episode.
+  Result Finish() {
+    done_ = true;
+    if (!sim_) throw py::value_error("Env.result: the episode's result was already taken: call reset()");
+    Result r(sim_->Finish(), sc_);
+    sim_.reset();
+    return r;
+  }
+
+  double time() const { return sim_ ? sim_->time() : sc_.options.duration; }
+  double dt() const { return 1.0 / sc_.options.input_rate; }
+  const ActuatorLayout& layout() const { return *layout_; }
+  const Scenario& scenario() const { return sc_; }
+
+ private:
+  Vector12<double> Observation() const { return sim_->EulerState(); }
+  /// −‖p − p_ref(t)‖ [m] with the scenario's reference (a closed-loop scenario's), else 0.
+  double Reward() const {
+    if (!sc_.control) return 0;
+    return -(sim_->EulerState().head<3>() - sc_.control->reference->At(sim_->time()).p_N).norm();
+  }
+  py::dict Info() const {
+    py::dict d;
+    d["t"] = sim_->time();
+    d["u_actual"] = Eigen::VectorXd(sim_->actuators());
+    d["wind_N"] = Eigen::Vector3d(sim_->wind_N());
+    d["specific_force_B"] = Eigen::Vector3d(sim_->SpecificForce_B());
+    d["status"] = sim_->stopped() ? std::string(ToString(sim_->status())) : std::string("running");
+    d["reason"] = sim_->stopped() ? sim_->reason() : std::string();
+    if (sc_.control) d["reference_p_N"] = Eigen::Vector3d(sc_.control->reference->At(sim_->time()).p_N);
+    return d;
+  }
+
+  Scenario sc_;
+  std::optional<ActuatorLayout> layout_;
+  std::unique_ptr<Model<double>> model_;
+  std::unique_ptr<WindField> wind_;
+  std::unique_ptr<Simulation> sim_;
+  long steps_ = 0;
+  bool done_ = false;
+};
+
+/// Gymnasium-style space descriptions (gymnasium.spaces.Box when gymnasium is installed, else a dict
+/// with low, high, shape, dtype and names).
+py::object Box(const Eigen::VectorXd& low, const Eigen::VectorXd& high, const std::vector<std::string>& names) {
+  try {
+    const py::module_ spaces = py::module_::import("gymnasium.spaces");
+    const py::module_ np = py::module_::import("numpy");
+    return spaces.attr("Box")("low"_a = low, "high"_a = high, "dtype"_a = np.attr("float64"));
+  } catch (const py::error_already_set&) {
+    py::dict d;
+    d["low"] = low;
+    d["high"] = high;
+    d["shape"] = py::make_tuple(low.size());
+    d["dtype"] = "float64";
+    d["names"] = names;
+    return d;
+  }
+}
+
 const char* kSimulateDoc = R"doc(Run one simulation and return a Result (named columns, numpy arrays).
 
 Two forms:
@@ -235,7 +343,7 @@ x = [x, y, z, u, v, w, phi, theta, psi, p, q, r] (NED position, FRD body velocit
 angles, body rates). SI units, radians, numpy arrays. See docs/python.md.
 
 Functions: load_vehicle, load_scenario, rhs, wrenches, simulate, trim, hover_trim, linearize,
-analyze, zoh, lqr, dlqr. Errors: ConfigError (bad YAML or dict, with file:line:column), ParameterError (bad
+analyze, zoh, lqr, dlqr; Env (a scenario stepped one command period at a time). Errors: ConfigError (bad YAML or dict, with file:line:column), ParameterError (bad
 parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
   m.attr("__version__") = "0.1.0";
   m.attr("STATE_NAMES") = std::vector<std::string>(StateNames().begin(), StateNames().end());
@@ -460,6 +568,42 @@ rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic terms); wind: c
       "dt"_a = 1e-3, "rtol"_a = 1e-8, "atol"_a = 1e-10, "output_rate"_a = 100.0, "input_rate"_a = 500.0,
       "ideal_actuators"_a = false, "wind"_a = py::none(), "ground_altitude"_a = py::none(),
       "initial_actuators"_a = py::none(), "linearization_rate"_a = py::none());
+
+  // ---- step-wise environment ----
+  py::class_<Env>(m, "Env", R"doc(A scenario stepped one command period at a time, with Gymnasium's API conventions (docs/python.md).
+
+env = Env(scenario); obs, info = env.reset(seed=None); obs, reward, terminated, truncated, info = env.step(action)
+
+obs: the 12-state [x y z u v w phi theta psi p q r] (SI, rad). action: one command per actuator channel
+(action_names; rad/s, rad), held for dt = 1/input_rate and saturated by the actuators. reward: −‖p − p_ref(t)‖
+[m] for a scenario with a reference (its control: section; its controller is not used), else 0.
+terminated: the run stopped early (ground impact, NaN, a state limit: info['status'], info['reason']);
+truncated: the scenario's duration was reached. result(): the episode as a Result (trajectory.csv's
+columns). Driven by the scenario's own commands an episode is simulate(scenario) to the last bit.)doc")
+      .def(py::init<Scenario>(), "scenario"_a)
+      .def("reset", &Env::Reset, "seed"_a = py::none(), "A new episode; seed replaces the turbulence seed. Returns (obs, info).")
+      .def("step", &Env::Step, "action"_a, "Returns (obs, reward, terminated, truncated, info).")
+      .def("result", &Env::Finish, "The episode so far as a Result; ends the episode.")
+      .def_property_readonly("t", &Env::time, "time [s]")
+      .def_property_readonly("dt", &Env::dt, "the command period 1/input_rate [s]")
+      .def_property_readonly("action_names", [](const Env& e) { return e.layout().names(); })
+      .def_property_readonly("observation_names", [](const Env&) { return std::vector<std::string>(StateNames().begin(), StateNames().end()); })
+      .def_property_readonly(
+          "action_space",
+          [](const Env& e) {
+            Eigen::VectorXd lo(e.layout().size()), hi(e.layout().size());
+            for (int i = 0; i < e.layout().size(); ++i) lo[i] = e.layout()[i].min, hi[i] = e.layout()[i].max;
+            return Box(lo, hi, e.layout().names());
+          },
+          "the actuator ranges (a gymnasium Box if gymnasium is installed, else a dict)")
+      .def_property_readonly(
+          "observation_space",
+          [](const Env&) {
+            const double inf = std::numeric_limits<double>::infinity();
+            return Box(Eigen::VectorXd::Constant(12, -inf), Eigen::VectorXd::Constant(12, inf),
+                       std::vector<std::string>(StateNames().begin(), StateNames().end()));
+          },
+          "unbounded 12-state");
 
   // ---- trim ----
   py::class_<TrimResult>(m, "Trim", "A steady-flight trim (x*, u*) with f(x*, u*) = x_dot* (docs/trim.md).")
