@@ -56,10 +56,10 @@ def test_csv_reads_with_numpy_genfromtxt(run):
 
 def test_evaluation_mat_loads_with_scipy_and_equals_csv(tmp_path):
     # `tiltrotor evaluate` writes evaluation.mat beside evaluation.csv: the same table, one n×1 variable
-    # per column (docs/matlab.md). lqr never settles on the figure-8 (docs/CONTROL.md): a NaN in both.
+    # per column (docs/matlab.md). lqr never settles in the turbulent wind (docs/CONTROL.md): a NaN in both.
     loadmat = pytest.importorskip("scipy.io").loadmat
     import csv
-    run_cli("evaluate", "-q", "--controllers", "lqr,ndi", "--scenarios", "figure8-3ms,hover-recovery-yaw90",
+    run_cli("evaluate", "-q", "--controllers", "lqr,ndi", "--scenarios", "wind-5ms-turbulence,hover-recovery-yaw90",
             "--controllers-dir", SOURCE_DIR / "configs" / "controllers", "--scenarios-dir", SOURCE_DIR / "configs" / "scenarios",
             "-o", tmp_path)
     with open(tmp_path / "evaluation.csv") as f:
@@ -81,5 +81,5 @@ def test_evaluation_mat_loads_with_scipy_and_equals_csv(tmp_path):
         else:
             # The CSV holds shortest round-trip decimals of the same doubles: exact, NaN where it says nan.
             np.testing.assert_array_equal(m[name][:, 0], [float(v) for v in column], err_msg=name)
-    assert (text(m["controller"][0, 0]), text(m["scenario"][0, 0])) == ("lqr", "figure8-3ms")
+    assert (text(m["controller"][0, 0]), text(m["scenario"][0, 0])) == ("lqr", "wind-5ms-turbulence")
     assert np.isnan(m["settle_time_s"][0, 0]) and m["stable"][0, 0] == 1.0

@@ -17,7 +17,7 @@ ControllerType DlqrType() {
             const double T = 1.0 / setup.rate;
             const DiscreteLti d = ZeroOrderHold(p.A, p.B, T);
             const RiccatiSolution s = Dare(d.A_d, d.B_d, w.Q * T, w.R * T, w.N * T);
-            return std::make_unique<StateFeedback>("dlqr", setup.vehicle, GainMatrix(s.K), p, w.position_error_limit);
+            return std::make_unique<StateFeedback>("dlqr", setup.vehicle, GainMatrix(s.K), p, w);
           }};
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/QR>
+
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
@@ -80,13 +82,60 @@ Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r,
   return e;
 }
 
+ReferenceFeedForward::ReferenceFeedForward(const DesignPoint& p, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R)
+    : phi_(p.x[6]), theta_(p.x[7]), m_(static_cast<int>(p.B.cols())) {
+  // The unknowns: φ, θ, p, q, r (state columns 6, 7, 9, 10, 11) and the m inputs; the constraints:
+  // the model rows of v̇ (3–5), of the Euler rates (6–8) and of Ω̇ (9–11).
+  constexpr int kCols[] = {6, 7, 9, 10, 11};
+  const int n = 5 + m_;
+  Eigen::MatrixXd C(9, n);
+  Eigen::VectorXd w_inv(n);
+  for (int r = 0; r < 9; ++r) {
+    for (int c = 0; c < 5; ++c) C(r, c) = p.A(3 + r, kCols[c]);
+    for (int j = 0; j < m_; ++j) C(r, 5 + j) = p.B(3 + r, j);
+  }
+  for (int c = 0; c < 5; ++c) w_inv[c] = 1 / Q(kCols[c], kCols[c]);
+  for (int j = 0; j < m_; ++j) w_inv[5 + j] = 1 / R(j, j);
+  // Least cost subject to C z = b: z = W⁻¹ Cᵀ (C W⁻¹ Cᵀ)⁺ b (the pseudo-inverse: a reference the
+  // vehicle cannot follow in some direction gets the least-squares offset).
+  const Eigen::MatrixXd WC = w_inv.asDiagonal() * C.transpose();
+  M_ = WC * (C * WC).completeOrthogonalDecomposition().pseudoInverse();
+}
+
+ReferenceFeedForward::Offset ReferenceFeedForward::At(const ReferenceSample& r) const {
+  Offset o;
+  o.du = InputVector<double>::Zero(m_);
+  if (r.a_N.isZero(0) && r.j_N.isZero(0) && r.psi_rate == 0) return o;  // a setpoint: exactly none
+  const Eigen::Matrix3d Rt = RotationFromEuler(phi_, theta_, r.psi).transpose();
+  Eigen::Matrix<double, 9, 1> b = Eigen::Matrix<double, 9, 1>::Zero();
+  b.head<3>() = Rt * r.j_N;  // first the attitude rates: the attitude's response to the jerk
+  const Eigen::Vector2d att_rate = (M_ * b).head<2>();
+  b.head<3>() = Rt * r.a_N;
+  b.segment<3>(3) << att_rate, r.psi_rate;
+  const Eigen::VectorXd z = M_ * b;
+  o.dx[6] = z[0];
+  o.dx[7] = z[1];
+  o.dx.tail<3>() = z.segment<3>(2);
+  o.du = z.tail(m_);
+  return o;
+}
+
+Vector12<double> ReferenceFeedForward::Offset::Error(const Vector12<double>& x, const ReferenceSample& r, double phi_trim,
+                                                     double theta_trim, double position_limit) const {
+  // The reference attitude is the trim's plus the offset, also for the body-axis velocity reference.
+  Vector12<double> e = StateError(x, r, phi_trim + dx[6], theta_trim + dx[7], position_limit);
+  e.tail<3>() -= dx.tail<3>();
+  return e;
+}
+
 StateFeedback::StateFeedback(std::string name, const VehicleParams& vehicle, const GainMatrix& K, const DesignPoint& trim,
-                             double position_limit)
+                             const LqrWeights& weights)
     : Controller(std::move(name)), layout_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
-      position_limit_(position_limit) {}
+      position_limit_(weights.position_error_limit), ff_(trim, weights.Q, weights.R) {}
 
 InputVector<double> StateFeedback::DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) {
-  return Saturate(layout_, u_trim_ - K_ * StateError(x, r, phi_trim_, theta_trim_, position_limit_));
+  const ReferenceFeedForward::Offset ff = ff_.At(r);
+  return Saturate(layout_, u_trim_ + ff.du - K_ * ff.Error(x, r, phi_trim_, theta_trim_, position_limit_));
 }
 
 }  // namespace tiltrotor::controllers

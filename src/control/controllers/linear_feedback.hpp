@@ -52,11 +52,39 @@ DesignPoint ForwardFlightDesignPoint(const ControllerSetup& setup, double speed)
 Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r, double phi_trim, double theta_trim,
                             double position_limit);
 
-/// u = u* − K Δx (Δx = StateError), saturated (Controller::Saturate): lqr, dlqr, place.
+/// The reference's feed-forward for a linear design (A, B at a trim), the "state and input along the
+/// reference": the offset of the attitude (φ, θ), the body rates and the inputs, at least cost in the
+/// design's own weights (Σ Q_ii z_i² + Σ R_jj Δu_j²), whose linear-model derivative is the reference's:
+/// the velocity rows give its acceleration (body axes at the trim attitude and the reference heading),
+/// the Euler-angle rows its attitude rates (φ̇, θ̇ from its jerk through the same map, ψ̇ its heading
+/// rate), the rate rows Ω̇ = 0. A setpoint (a = j = 0, ψ̇ = 0) has exactly none; the controllers then
+/// act exactly as without it. The law becomes u = u* + Δu_ff − K (Δx − Δx_ff) (Offset::Error).
+class ReferenceFeedForward {
+ public:
+  ReferenceFeedForward(const DesignPoint& p, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+  struct Offset {
+    Vector12<double> dx = Vector12<double>::Zero();  ///< φ, θ (6, 7) and body rates (9–11); the rest 0
+    InputVector<double> du;
+    /// Δx − Δx_ff: StateError about the trim attitude plus the offset (the body-axis velocity
+    /// reference too), the rates less theirs.
+    Vector12<double> Error(const Vector12<double>& x, const ReferenceSample& r, double phi_trim, double theta_trim,
+                           double position_limit) const;
+  };
+  Offset At(const ReferenceSample& r) const;
+
+ private:
+  /// z = M b: z = [φ θ p q r Δu], b = [v̇_B (3), Euler rates (3), Ω̇ (3)].
+  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, 5 + kMaxInputs, 9> M_;
+  double phi_, theta_;
+  int m_;
+};
+
+/// u = u* + Δu_ff − K (Δx − Δx_ff) (Δx = StateError, the feed-forward of ReferenceFeedForward),
+/// saturated (Controller::Saturate): lqr, dlqr, place.
 class StateFeedback final : public Controller {
  public:
   StateFeedback(std::string name, const VehicleParams& vehicle, const GainMatrix& K, const DesignPoint& trim,
-                double position_limit);
+                const LqrWeights& weights);
   const GainMatrix& gain() const { return K_; }
 
  private:
@@ -66,6 +94,7 @@ class StateFeedback final : public Controller {
   GainMatrix K_;
   InputVector<double> u_trim_;
   double phi_trim_, theta_trim_, position_limit_;
+  ReferenceFeedForward ff_;
 };
 
 }  // namespace tiltrotor::controllers

@@ -20,15 +20,16 @@ using LqiGain = Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::ColMajor, kMaxI
 
 class Lqi final : public Controller {
  public:
-  Lqi(const VehicleParams& vehicle, const LqiGain& K, const DesignPoint& trim, double period, double position_limit)
+  Lqi(const VehicleParams& vehicle, const LqiGain& K, const DesignPoint& trim, double period, const LqrWeights& w)
       : Controller("lqi"), layout_(vehicle), K_(K), u_trim_(trim.u), phi_trim_(trim.x[6]), theta_trim_(trim.x[7]),
-        period_(period), position_limit_(position_limit) {}
+        period_(period), position_limit_(w.position_error_limit), ff_(trim, w.Q, w.R) {}
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { xi_.setZero(); }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
-    const Vector12<double> e = StateError(x, r, phi_trim_, theta_trim_, position_limit_);
-    const InputVector<double> u_raw = u_trim_ - K_.leftCols<12>() * e - K_.rightCols<4>() * xi_;
+    const ReferenceFeedForward::Offset ff = ff_.At(r);
+    const Vector12<double> e = ff.Error(x, r, phi_trim_, theta_trim_, position_limit_);
+    const InputVector<double> u_raw = u_trim_ + ff.du - K_.leftCols<12>() * e - K_.rightCols<4>() * xi_;
     const InputVector<double> u = Saturate(layout_, u_raw);
     if (u == u_raw) {  // anti-windup: integrate only while unsaturated and the position error is not clipped
       const Eigen::Vector3d dp = x.head<3>() - r.p_N;
@@ -42,6 +43,7 @@ class Lqi final : public Controller {
   LqiGain K_;
   InputVector<double> u_trim_;
   double phi_trim_, theta_trim_, period_, position_limit_;
+  ReferenceFeedForward ff_;
   Eigen::Vector4d xi_ = Eigen::Vector4d::Zero();
 };
 
@@ -64,7 +66,7 @@ ControllerType LqiType() {
             Q(15, 15) = 1 / (yi * yi);
             N.topRows(12) = w.N;
             const RiccatiSolution s = Care(a.A, a.B, Q, w.R, N);
-            return std::make_unique<Lqi>(setup.vehicle, LqiGain(s.K), p, 1.0 / setup.rate, w.position_error_limit);
+            return std::make_unique<Lqi>(setup.vehicle, LqiGain(s.K), p, 1.0 / setup.rate, w);
           }};
 }
 

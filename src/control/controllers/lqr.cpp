@@ -14,7 +14,7 @@ ControllerType LqrType() {
             const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const DesignPoint p = HoverDesignPoint(setup, options);
             const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
-            return std::make_unique<StateFeedback>("lqr", setup.vehicle, GainMatrix(s.K), p, w.position_error_limit);
+            return std::make_unique<StateFeedback>("lqr", setup.vehicle, GainMatrix(s.K), p, w);
           }};
 }
 

@@ -22,6 +22,7 @@ struct GridPoint {
   GainMatrix K;
   InputVector<double> u;
   double phi, theta;
+  ReferenceFeedForward ff;
 };
 
 class LqrScheduled final : public Controller {
@@ -43,9 +44,13 @@ class LqrScheduled final : public Controller {
     const double s = b.speed > a.speed ? (V - a.speed) / (b.speed - a.speed) : 0.0;
     const GainMatrix K = (1 - s) * a.K + s * b.K;
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
-    const Vector12<double> e = StateError(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
-                                           position_limit_);
-    return Saturate(layout_, u_trim - K * e);
+    const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
+    ReferenceFeedForward::Offset ff;
+    ff.dx = (1 - s) * fa.dx + s * fb.dx;
+    ff.du = (1 - s) * fa.du + s * fb.du;
+    const Vector12<double> e = ff.Error(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
+                                        position_limit_);
+    return Saturate(layout_, u_trim + ff.du - K * e);
   }
   ActuatorLayout layout_;
   std::vector<GridPoint> grid_;
@@ -63,7 +68,7 @@ ControllerType LqrScheduledType() {
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p) {
               const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
-              grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7]});
+              grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {

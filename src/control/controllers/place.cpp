@@ -67,7 +67,7 @@ ControllerType PlaceType() {
             }
             const Eigen::MatrixXd K_s = deficient ? Eigen::MatrixXd(V_r * pp.K) : pp.K;
             const GainMatrix K = su.asDiagonal() * K_s * sx.cwiseInverse().asDiagonal();
-            return std::make_unique<StateFeedback>("place", setup.vehicle, K, p, w.position_error_limit);
+            return std::make_unique<StateFeedback>("place", setup.vehicle, K, p, w);
           }};
 }
 

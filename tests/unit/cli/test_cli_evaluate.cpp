@@ -67,9 +67,9 @@ TEST(CliEvaluate, OneRowPerControllerAndScenarioWithTheRequiredColumns) {
 
 TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
   const fs::path dir = Scratch();
-  // lqr never settles on the figure-8 (docs/CONTROL.md): a NaN settle time in the table.
+  // lqr never settles in the turbulent wind (docs/CONTROL.md): a NaN settle time in the table.
   const CliResult r = Cli(fmt::format(
-      "evaluate -q --controllers lqr,ndi --scenarios figure8-3ms,hover-recovery-roll30 -o '{}'", dir.string()));
+      "evaluate -q --controllers lqr,ndi --scenarios wind-5ms-turbulence,hover-recovery-roll30 -o '{}'", dir.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = TextRows(dir / "evaluation.csv");
   const std::vector<std::string> header = CsvHeader(dir / "evaluation.csv");
@@ -98,7 +98,7 @@ TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
       }
     }
   }
-  EXPECT_EQ(never, 1);  // lqr / figure8-3ms
+  EXPECT_EQ(never, 1);  // lqr / wind-5ms-turbulence
   // The text columns: n×1 cell arrays of the CSV's strings (the reasons of stable runs are empty, and
   // the CSV line then ends in a comma); `columns` is the header in order.
   auto cell = [&](std::size_t c) {  // CSV column c as an Octave n×1 cell literal
@@ -261,6 +261,10 @@ TEST(CliEvaluate, TheBenchmarkMeetsItsAcceptanceAndMatchesDocsControl) {
       EXPECT_TRUE(stable) << controller << " on " << scenario;
     }
     if (scenario == "figure8-3ms") best_figure8 = std::min(best_figure8, std::stod(cells[4]));
+    // Issue 15 §4: the linear laws track with the reference's feed-forward, lqr and lqi on the
+    // figure-8 within 0.15 m RMS (1.1 m as regulators chasing the setpoint).
+    if (scenario == "figure8-3ms" && (controller == "lqr" || controller == "lqi"))
+      EXPECT_LE(std::stod(cells[4]), 0.15) << controller;
   }
   EXPECT_LE(best_figure8, 0.15);
   // docs/CONTROL.md shows this table: same rows, same verdicts, numbers within 10 % (+ 2 mm, 0.5°):
