@@ -278,6 +278,16 @@ def check_control(run):
     printed = re.search(r"prints `(\d+ of \d+ runs stable)`", run.text).group(1)
     assert printed == f"{sum(r['stable'] == 'true' for r in rows)} of {len(rows)} runs stable"
     assert run.out("tiltrotor evaluate -o results/evaluation").startswith(printed)
+    # The VTOL mission: the leg table's numbers are the run's.
+    mission = json.loads((run.dir / "results" / "vtol-mission" / "summary.json").read_text())["mission"]
+    legs = {l["type"]: l for l in mission["legs"]}
+    near(legs["transition"]["altitude_loss_m"], run.stated(r"\| transition \(0 → 16 m/s\) \| \*\*([\d.]+) m"), 2, "loss")
+    near(legs["back-transition"]["altitude_loss_m"], run.stated(r"\| back-transition [^|]*\| \*\*([\d.]+) m"), 2, "loss")
+    near(legs["back-transition"]["max_alpha_deg"], run.stated(r"\| back-transition [^|]*\|[^|]*\| ([\d.]+)°"), 1, "alpha")
+    near(legs["back-transition"]["stall_margin_deg"], run.stated(r"\| back-transition [^|]*\|[^|]*\| [\d.]+° \(\*\*([\d.]+)°"), 1, "margin")
+    near(legs["cruise"]["mean_power_W"], run.stated(r"\| cruise [^|]*\|[^|]*\|[^|]*\| ([\d.]+) W"), 1, "cruise power")
+    near(legs["hover"]["mean_power_W"], run.stated(r"\| hover \|[^|]*\|[^|]*\| ([\d.]+) W"), 1, "hover power")
+    near(legs["cruise"]["energy_per_km_J"] / 1000, run.stated(r"\| cruise [^|]*\|[^|]*\|[^|]*\|[^|]*\| ([\d.]+) kJ"), 2, "per km")
 
 
 def check_python(run):

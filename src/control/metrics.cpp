@@ -35,6 +35,13 @@ void MetricOptions::Validate() const {
   check("final_window", final_window);
 }
 
+double ShaftPower(const Model<double>& plant, const Sample& s) {
+  double power = 0;
+  const auto ops = plant.RotorOperatingPoints(s.x, s.u_actual, s.wind_N);
+  for (int k = 0; k < 3; ++k) power += plant.rotor(k).ShaftPower(ops[k].omega, ops[k].inflow, ops[k].density);
+  return power;
+}
+
 FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<ReferenceSample>& reference,
                              const ControllerStats& stats, const Model<double>& plant, const MetricOptions& o) {
   if (reference.size() != result.samples.size())
@@ -74,9 +81,7 @@ FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<R
     sum_yaw2 += e_yaw[i] * e_yaw[i];
     const InputVector<double> un = Normalised(layout, s.u_cmd);
     sum_effort += (un - n0).squaredNorm();
-    double power = 0;  // shaft power Σ Q ω of the actual speeds, at the rotors' inflow
-    const auto ops = plant.RotorOperatingPoints(s.x, s.u_actual, s.wind_N);
-    for (int k = 0; k < 3; ++k) power += plant.rotor(k).ShaftPower(ops[k].omega, ops[k].inflow, ops[k].density);
+    const double power = ShaftPower(plant, s);
     if (i > 0) {
       variation += (un - un_prev).cwiseAbs().sum();
       energy += 0.5 * (power + power_prev) * (s.t - S[i - 1].t);  // trapezoid

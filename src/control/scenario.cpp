@@ -54,6 +54,8 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   for (const Sample& s : out.simulation.samples) o.reference.push_back(c.reference->At(s.t));
   o.stats = controller->stats();
   o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, model, c.metrics);
+  if (const auto* mission = dynamic_cast<const MissionReference*>(c.reference.get()))
+    o.mission = ComputeMissionMetrics(out.simulation, *mission, model);
   return out;
 }
 

@@ -171,6 +171,27 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
                     {"command_variation_per_s", m.command_variation_per_s},
                     {"energy_J", m.energy_J}};
     j["controller_stats"] = {{"updates", c->stats.updates}, {"saturated_updates", c->stats.saturated_updates}};
+    if (const auto& mm = c->mission) {
+      nlohmann::json legs = nlohmann::json::array();
+      for (const LegMetrics& L : mm->legs) {
+        nlohmann::json l = {{"type", ToString(L.type)},
+                            {"t_start_s", L.t_start},
+                            {"t_end_s", L.t_end},
+                            {"entry_altitude_m", L.entry_altitude_m},
+                            {"altitude_loss_m", L.altitude_loss_m},
+                            {"max_pitch_deg", L.max_pitch_deg},
+                            {"max_alpha_deg", Finite(L.max_alpha_deg)},
+                            {"stall_margin_deg", Finite(L.stall_margin_deg)},
+                            {"energy_J", L.energy_J},
+                            {"distance_m", L.distance_m},
+                            {"mean_power_W", L.mean_power_W}};
+        if (L.distance_m >= 10) l["energy_per_km_J"] = 1000 * L.energy_J / L.distance_m;  // legs that go somewhere
+        legs.push_back(std::move(l));
+      }
+      j["mission"] = {{"legs", legs},
+                      {"landing_error_m", Finite(mm->landing_error_m)},
+                      {"touchdown_speed_m_s", Finite(mm->touchdown_speed_m_s)}};
+    }
   }
   return j;
 }

@@ -44,6 +44,10 @@ struct FlightMetrics {
   double energy_J = 0;             ///< rotor shaft energy ∫ Σ Q_i ω_i dt (the rotor model at the actual speeds)
 };
 
+/// The rotor shaft power Σ Q_i ω_i [W] at a logged sample: the rotor model at the actual speeds, at
+/// the rotors' inflow and air density.
+double ShaftPower(const Model<double>& plant, const Sample& sample);
+
 /// Compute the metrics of a run of `plant`. `reference[i]` is the reference at `result.samples[i].t`.
 FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<ReferenceSample>& reference,
                              const ControllerStats& stats, const Model<double>& plant, const MetricOptions& options);

@@ -12,6 +12,7 @@
 
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/metrics.hpp"
+#include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/control/options.hpp"
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/model/params.hpp"
@@ -86,6 +87,7 @@ struct ClosedLoopOutcome {
   std::vector<ReferenceSample> reference; ///< at the logged sample times
   ControllerStats stats;
   FlightMetrics metrics;
+  std::optional<MissionMetrics> mission;  ///< for a mission reference (control/mission_metrics.hpp)
 };
 
 struct ScenarioResult {

@@ -20,12 +20,12 @@ Eigen::VectorXd InverseSquares(const std::vector<double>& max, double scale) {
   return w;
 }
 
-DesignPoint Linearized(const ControllerSetup& setup, const Vector12<double>& x, const InputVector<double>& u) {
+}  // namespace
+
+DesignPoint LinearizedDesignPoint(const ControllerSetup& setup, const Vector12<double>& x, const InputVector<double>& u) {
   const Linearization lin = Linearize(Model<AutoDiff16>(setup.vehicle, setup.environment), x, u);
   return DesignPoint{x, u, lin.A, lin.B};
 }
-
-}  // namespace
 
 LqrWeights ReadLqrWeights(const ControllerOptions& o, const ActuatorLayout& layout) {
   const int m = layout.size();
@@ -57,14 +57,14 @@ DesignPoint HoverDesignPoint(const ControllerSetup& setup, const ControllerOptio
     design.vehicle.components.Set("rotor_gyroscopic", false);
   }
   const HoverTrim trim = SolveHoverTrim(Model<double>(design.vehicle, design.environment));
-  return Linearized(design, trim.x, trim.u);
+  return LinearizedDesignPoint(design, trim.x, trim.u);
 }
 
 DesignPoint ForwardFlightDesignPoint(const ControllerSetup& setup, double speed) {
   TrimSpec spec;
   spec.speed = speed;
   const TrimResult trim = SolveTrim(Model<double>(setup.vehicle, setup.environment), spec);
-  return Linearized(setup, trim.x, trim.u);
+  return LinearizedDesignPoint(setup, trim.x, trim.u);
 }
 
 Vector12<double> StateError(const Vector12<double>& x, const ReferenceSample& r, double phi_trim, double theta_trim,

@@ -43,6 +43,8 @@ struct DesignPoint {
 DesignPoint HoverDesignPoint(const ControllerSetup& setup, const ControllerOptions& options);
 /// Level forward flight at `speed` [m/s] along ψ = 0 (SolveTrim with its default objective); throws TrimError.
 DesignPoint ForwardFlightDesignPoint(const ControllerSetup& setup, double speed);
+/// The design point at a given trim (x, u) of setup.vehicle: its exact Euler linearization.
+DesignPoint LinearizedDesignPoint(const ControllerSetup& setup, const Vector12<double>& x, const InputVector<double>& u);
 
 /// The state error x − x*(r) in the design frame: x* places the trim attitude (φ*, θ*) at the
 /// reference (p_N, ψ, velocity v_B* = R(φ*, θ*, ψ)ᵀ v_N, Ω* = 0); the ψ error is wrapped to (−π, π]

@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/lqr.hpp"
+#include "tiltrotor/math/units.hpp"
 
 #include "controllers.hpp"
 #include "linear_feedback.hpp"
@@ -65,16 +69,39 @@ ControllerType LqrScheduledType() {
             const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const double step = options.Number("speed_step_m_s", 2.0, 0.1, 20.0);
             const double max_speed = options.Number("max_speed_m_s", 40.0, 0.0, 200.0);
+            // The trims: `level` (SolveTrim's level flight) or `min-power` (the conversion corridor's
+            // least-power trims, VTOL_SPEC §5-§6: the wing carries the weight as the speed grows);
+            // `auto`: min-power for a vehicle with a wing, level otherwise.
+            std::string trims = options.Choice("trims", {"auto", "level", "min-power"}, "auto");
+            // The min-power trims' stall margin (their α ≤ α₀ − margin where the wing matters): more than
+            // the corridor's 3° leaves room for the pitch a deceleration adds.
+            const double stall_margin = options.Number("stall_margin_deg", 3.0, 0.0, 30.0) * kDegToRad;
+            if (trims == "auto") trims = setup.vehicle.wing && setup.vehicle.components.On("wing") ? "min-power" : "level";
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p) {
               const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
               grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
+            std::optional<ForwardTrimSolver> corridor;
+            std::optional<ForwardTrim> previous;
+            const Model<double> model(setup.vehicle, setup.environment);
+            if (trims == "min-power") corridor.emplace(model);
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {
               DesignPoint p;
               try {
-                p = ForwardFlightDesignPoint(setup, k * step);
+                if (corridor) {
+                  ForwardTrimSpec spec;
+                  spec.mode = ForwardTrimMode::kMinPower;
+                  spec.airspeed = k * step;
+                  spec.rules.stall_margin = stall_margin;
+                  ForwardTrim trim = corridor->Solve(spec, previous ? &*previous : nullptr);
+                  if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)
+                  previous = std::move(trim);
+                  p = LinearizedDesignPoint(setup, previous->x, previous->u);
+                } else {
+                  p = ForwardFlightDesignPoint(setup, k * step);
+                }
               } catch (const TrimError&) {
                 break;  // beyond the fastest trimmable speed (a limit is hit)
               }

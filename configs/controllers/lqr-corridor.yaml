@@ -1,0 +1,14 @@
+# The project's VTOL mission controller (issue 15; docs/control-lqr.md "lqr-corridor"): LQR gains and
+# trims scheduled on speed along the conversion corridor's minimum-power trims (VTOL_SPEC §5–§6:
+# hover, then the rotors tilt forward and the wing takes the weight, the tail rotor stops), with
+# the reference's feed-forward. One law from hover to cruise, no mode switches. Tighter vertical
+# weights than lqr-scheduled: the altitude is what a transition loses.
+type: lqr-scheduled
+description: LQR scheduled on speed along the corridor's min-power trims, with feed-forward (VTOL mission)
+rate_hz: 500
+options:
+  trims: auto                   # the corridor's least-power trims for a vehicle with a wing, level trims otherwise
+  speed_step_m_s: 2
+  stall_margin_deg: 6           # the trims keep alpha 6 deg below the stall where the wing matters (corridor: 3)
+  max_position_error_m: [1, 1, 0.25]
+  max_velocity_error_m_s: [1, 1, 0.25]

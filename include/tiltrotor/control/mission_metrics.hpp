@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// Metrics of a flown VTOL mission (issue 15, docs/CONTROL.md "Mission metrics"): per leg the time
+/// span, the altitude lost below the leg's entry altitude, peak pitch and angle of attack, the stall
+/// margin, the shaft energy and the distance flown; per mission the landing position error and the
+/// touchdown speed. From the logged samples (the output rate).
+#include <vector>
+
+#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/model/model.hpp"
+#include "tiltrotor/sim/simulator.hpp"
+
+namespace tiltrotor {
+
+struct LegMetrics {
+  MissionLeg::Type type = MissionLeg::Type::kHover;
+  double t_start = 0, t_end = 0;    ///< the reference's span of the leg [s]
+  double entry_altitude_m = 0;      ///< the vehicle's altitude at the leg's start
+  double altitude_loss_m = 0;       ///< max(entry altitude − altitude) over the leg, ≥ 0
+  double max_pitch_deg = 0;         ///< max |θ|
+  /// max angle of attack where the wing matters: its force holds up ≥ 20 % of the weight, as in the
+  /// corridor's stall rule (TrimRules::wing_weight_fraction; NaN: never)
+  double max_alpha_deg = 0;
+  double stall_margin_deg = 0;      ///< α₀ − max α (the wing's stall angle; NaN where max α is)
+  double energy_J = 0;              ///< rotor shaft energy ∫ Σ Q_i ω_i dt over the leg
+  double distance_m = 0;            ///< ground track flown over the leg
+  double mean_power_W = 0;          ///< energy / duration
+};
+
+struct MissionMetrics {
+  std::vector<LegMetrics> legs;     ///< one per leg of the mission, in order
+  /// Horizontal distance from the final position to the last landing leg's end point [m] (NaN: no
+  /// landing leg).
+  double landing_error_m = 0;
+  /// Descent speed at the first ground contact of the landing gear in the last landing leg [m/s]
+  /// (NaN: no landing leg, no ground contact component, or it never touched).
+  double touchdown_speed_m_s = 0;
+};
+
+/// The mission's metrics from a run of `plant` that flew `mission`.
+MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,
+                                     const Model<double>& plant);
+
+}  // namespace tiltrotor

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tiltrotor/control/mission_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tiltrotor/analysis/forward_trim.hpp"
+#include "tiltrotor/control/metrics.hpp"
+#include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/units.hpp"
+
+namespace tiltrotor {
+
+MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,
+                                     const Model<double>& plant) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  MissionMetrics out;
+  out.landing_error_m = out.touchdown_speed_m_s = kNaN;
+  const auto& S = result.samples;
+  const VehicleParams& v = plant.vehicle();
+  const bool wing = v.wing && v.components.On("wing");
+  // The ground contact and wing components' indices in the samples' wrenches.
+  std::optional<std::size_t> ground, wing_index;
+  for (std::size_t c = 0; c < result.component_names.size(); ++c) {
+    if (result.component_names[c] == "ground_contact") ground = c;
+    if (result.component_names[c] == "wing") wing_index = c;
+  }
+  const double weight = v.mass * plant.environment().gravity;
+  for (const MissionReference::Span& span : mission.spans()) {
+    LegMetrics L;
+    L.type = span.type;
+    L.t_start = span.t_start;
+    L.t_end = span.t_end;
+    L.max_alpha_deg = kNaN;
+    bool entered = false;
+    double power_prev = 0, t_prev = 0;
+    Eigen::Vector2d p_prev = Eigen::Vector2d::Zero();
+    for (const Sample& s : S) {
+      if (s.t < span.t_start - 1e-12 || s.t > span.t_end + 1e-12) continue;
+      const double altitude = -s.x[2];
+      const double power = ShaftPower(plant, s);
+      if (!entered) {
+        L.entry_altitude_m = altitude;
+        entered = true;
+      } else {
+        L.energy_J += 0.5 * (power + power_prev) * (s.t - t_prev);
+        L.distance_m += (s.x.head<2>() - p_prev).norm();
+      }
+      power_prev = power;
+      t_prev = s.t;
+      p_prev = s.x.head<2>();
+      L.altitude_loss_m = std::max(L.altitude_loss_m, L.entry_altitude_m - altitude);
+      L.max_pitch_deg = std::max(L.max_pitch_deg, std::abs(s.x[7]) * kRadToDeg);
+      const Eigen::Matrix3d R = RotationFromEuler(s.x[6], s.x[7], s.x[8]);
+      const Eigen::Vector3d air_B = s.x.segment<3>(3) - R.transpose() * s.wind_N;
+      // α counts where the wing matters, as in the corridor's stall rule (VTOL_SPEC §6): its force
+      // holds up at least TrimRules' wing_weight_fraction (20 %) of the weight.
+      const bool matters = wing_index && -(R * s.wrenches[*wing_index].F_B).z() >= TrimRules{}.wing_weight_fraction * weight;
+      if (matters) {
+        const double alpha = std::atan2(air_B.z(), air_B.x()) * kRadToDeg;
+        L.max_alpha_deg = std::isnan(L.max_alpha_deg) ? alpha : std::max(L.max_alpha_deg, alpha);
+      }
+    }
+    const double duration = L.t_end - L.t_start;
+    L.mean_power_W = duration > 0 ? L.energy_J / duration : 0;
+    L.stall_margin_deg = wing && !std::isnan(L.max_alpha_deg) ? v.wing->stall_angle * kRadToDeg - L.max_alpha_deg : kNaN;
+    out.legs.push_back(L);
+  }
+  // The landing: the last land leg.
+  const auto& spans = mission.spans();
+  const auto land = std::find_if(spans.rbegin(), spans.rend(),
+                                 [](const MissionReference::Span& s) { return s.type == MissionLeg::Type::kLand; });
+  if (land != spans.rend() && !S.empty()) {
+    const Eigen::Vector3d target = mission.At(land->t_end).p_N;
+    out.landing_error_m = (S.back().x.head<2>() - target.head<2>()).norm();
+    if (ground) {
+      for (std::size_t i = 1; i < S.size(); ++i) {
+        if (S[i].t < land->t_start || S[i].wrenches[*ground].F_B.norm() == 0) continue;
+        const Sample& before = S[i - 1];
+        out.touchdown_speed_m_s = (RotationFromEuler(before.x[6], before.x[7], before.x[8]) * before.x.segment<3>(3)).z();
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace tiltrotor
