@@ -16,6 +16,8 @@
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/analysis/trim.hpp"
+#include "tiltrotor/control/controller.hpp"
+#include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/sim/integrator_rhs.hpp"
 
@@ -174,5 +176,31 @@ void BM_VtolCorridor(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(trims), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_VtolCorridor)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+/// The first 120 s of configs/missions/vtol-mission.yaml (take-off to the end of the back-transition)
+/// at 1 kHz RK4 with lqr-corridor at 500 Hz (issue 15: ≤ 0.25 s of CPU). `design` includes building
+/// the controller (13 min-power trims by Ipopt and their LQR designs); `fly` is the flight alone.
+void BM_VtolMission120s(benchmark::State& state) {
+  Scenario sc = LoadScenario(std::string(TILTROTOR_SOURCE_DIR) + "/configs/missions/vtol-mission.yaml");
+  sc.options.duration = 120;
+  const bool with_design = state.range(0) == 1;
+  const Model<double> model(sc.vehicle, sc.environment);
+  const WindField calm;
+  ControllerSetup setup{sc.vehicle, ControllerEnvironment(sc.environment), sc.control->controller.rate};
+  std::unique_ptr<Controller> designed = MakeController(sc.control->controller.type, setup, sc.control->controller.options);
+  SimulationOptions o = sc.options;
+  o.input_rate = sc.control->controller.rate;
+  for (auto _ : state) {
+    std::unique_ptr<Controller> c = with_design ? MakeController(sc.control->controller.type, setup,
+                                                                 sc.control->controller.options)
+                                                : nullptr;
+    Controller& controller = with_design ? *c : *designed;
+    ClosedLoop loop(controller, *sc.control->reference, sc.control->sensor);
+    const SimulationResult r = Simulate(model, sc.initial, loop, calm, o);
+    if (r.status != SimStatus::kCompleted) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_VtolMission120s)->Arg(0)->Arg(1)->ArgNames({"design"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
