@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <cstdint>
 #include <optional>
 
 #include "common.hpp"
@@ -21,6 +22,8 @@ struct SitlArgs {
   int port = kSitlBasePort, instance = 0;
   bool realtime = false, quiet = false;
   double duration = 3600, output_rate = 100, physics_rate = 1200, idle_timeout = 0;
+  double gyro_noise_deg_s = 0, accel_noise_m_s2 = 0;
+  std::uint64_t noise_seed = 1;
   long frames = 0;
 };
 
@@ -80,6 +83,9 @@ int RunSitl(const SitlArgs& a) {
   opt.realtime = a.realtime;
   opt.max_frames = a.frames;
   opt.idle_timeout_s = a.idle_timeout;
+  opt.gyro_noise_std = a.gyro_noise_deg_s * 3.14159265358979323846 / 180;
+  opt.accel_noise_std = a.accel_noise_m_s2;
+  opt.noise_seed = a.noise_seed;
   const bool quiet = a.quiet;
   opt.warn = [quiet](const std::string& s) {
     if (!quiet) std::cerr << "sitl: " << s << "\n";
@@ -136,6 +142,11 @@ Command RegisterSitl(CLI::App& parent) {
   s->add_option("--output-rate", a->output_rate, "Logged sample rate [Hz]");
   s->add_option("--frames", a->frames, "Stop after this many frames (0: no limit)");
   s->add_option("--idle-timeout", a->idle_timeout, "Stop after this long without a packet [s] (0: wait for ever)");
+  s->add_option("--gyro-noise-deg-s", a->gyro_noise_deg_s, "White noise on the gyro, standard deviation per axis [deg/s]")
+      ->check(CLI::Range(0.0, 1000.0));
+  s->add_option("--accel-noise-m-s2", a->accel_noise_m_s2, "White noise on the accelerometer, per axis [m/s^2]")
+      ->check(CLI::Range(0.0, 1000.0));
+  s->add_option("--noise-seed", a->noise_seed, "Seed of the sensor noise");
   s->add_flag("-q,--quiet", a->quiet, "Print nothing but errors");
   return {s, [a] { return RunSitl(*a); }};
 }

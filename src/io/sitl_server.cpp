@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -186,6 +187,10 @@ class Flight {
 
 SitlServer::SitlServer(Scenario plant, ServoMap map, SitlServerOptions options)
     : impl_(std::make_unique<Impl>(std::move(plant), std::move(map), std::move(options))) {
+  for (const auto& [name, v] : {std::pair{"gyro noise", impl_->options.gyro_noise_std},
+                                std::pair{"accelerometer noise", impl_->options.accel_noise_std}})
+    if (!(std::isfinite(v) && v >= 0 && v < 1e3))
+      throw std::invalid_argument(fmt::format("{} {:g} must be a standard deviation in [0, 1000)", name, v));
   // One ground for the gear and for the crash check: termination.ground_altitude (none: no ground).
   impl_->plant.environment.ground_altitude = impl_->plant.options.termination.ground_altitude;
   const ActuatorLayout layout(impl_->plant.vehicle);
@@ -224,6 +229,8 @@ SitlStats SitlServer::Serve(const std::function<void(const SitlFlight&)>& on_fli
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_datagram = Clock::now(), last_warning{}, wall0{};
   long bad_since_warning = 0;
+  std::mt19937_64 rng(m.options.noise_seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
   bool crash_reported = false;
   const auto end_flight = [&](const std::string& why) {
     if (flight) on_flight(flight->Finish(stats, why));
@@ -299,7 +306,11 @@ SitlStats SitlServer::Serve(const std::function<void(const SitlFlight&)>& on_fli
                                  flight->reason()));
       crash_reported = true;
     }
-    const SensorReply r = flight->Reply();
+    SensorReply r = flight->Reply();
+    for (int i = 0; i < 3; ++i) {
+      if (m.options.gyro_noise_std > 0) r.gyro_B[i] += m.options.gyro_noise_std * normal(rng);
+      if (m.options.accel_noise_std > 0) r.accel_B[i] += m.options.accel_noise_std * normal(rng);
+    }
     reply = EncodeSensorReply(r);
     if (m.options.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(r.timestamp)));
     send();

@@ -30,6 +30,12 @@ struct SitlServerOptions {
   long max_frames = 0;
   /// Stop after this long without a datagram once one has come [s] (0: wait for ever).
   double idle_timeout_s = 0;
+  /// Sensor noise added to every reply: white, Gaussian, per axis, from `noise_seed` (0: none). The
+  /// position, velocity and attitude are sent exact: ArduPilot's own SIM_GPS_*, SIM_BARO_* and
+  /// SIM_MAG_* parameters add their sensors' errors.
+  double gyro_noise_std = 0;   ///< [rad/s]
+  double accel_noise_std = 0;  ///< [m/s²]
+  std::uint64_t noise_seed = 1;
   /// Where warnings go (bad datagrams: at most one line a second with the count; restarts; a crash).
   std::function<void(const std::string&)> warn = [](const std::string&) {};
 };

@@ -355,7 +355,7 @@ Reading Parse(const std::string& json) {
 /// A server for tt1-vtol settled on its gear, serving in a thread; the flights it reports are kept.
 class SitlServerTest : public ::testing::Test {
  protected:
-  void Start(long max_frames = 0) {
+  void Start(long max_frames = 0, double gyro_noise = 0, double accel_noise = 0) {
     plant_.vehicle = Vtol();
     plant_.options.termination.ground_altitude = 0.0;
     plant_.options.duration = 60;
@@ -367,6 +367,8 @@ class SitlServerTest : public ::testing::Test {
     o.port = 0;
     o.max_frames = max_frames;
     o.idle_timeout_s = 1.0;
+    o.gyro_noise_std = gyro_noise;
+    o.accel_noise_std = accel_noise;
     o.warn = [this](const std::string& s) { warnings_.push_back(s); };
     server_ = std::make_unique<SitlServer>(plant_, *map_, o);
     thread_ = std::thread([this] { stats_ = server_->Serve([this](const SitlFlight& f) { flights_.push_back(f); }); });
@@ -438,6 +440,33 @@ TEST_F(SitlServerTest, LockstepTimestampsRepeatsRestartsAndBadDatagrams) {
   ASSERT_EQ(table.columns.back(), "pwm_16");
   const auto col = std::find(table.columns.begin(), table.columns.end(), "pwm_5") - table.columns.begin();
   for (Eigen::Index r = 0; r < table.data.rows(); ++r) EXPECT_EQ(table.data(r, col), idle[4]);
+}
+
+TEST_F(SitlServerTest, SensorNoiseHasTheGivenStandardDeviation) {
+  // White Gaussian noise per axis: over 3000 frames at rest the sample standard deviation is the
+  // given one to 5 % (the standard error of a standard deviation over n samples is σ/√(2n) = 1.3 %)
+  // and the mean stays at the exact reading.
+  Start(0, 0.01, 0.2);
+  FakeAutopilot ap(server_->port());
+  const auto idle = Idle();
+  const int n = 3000;
+  Eigen::Vector3d sum_g = Eigen::Vector3d::Zero(), sum_g2 = sum_g, sum_a = sum_g, sum_a2 = sum_g;
+  for (int k = 0; k < n; ++k) {
+    const Reading r = Parse(ap.Frame(static_cast<std::uint32_t>(k), idle));
+    sum_g += r.gyro;
+    sum_g2 += r.gyro.cwiseAbs2();
+    sum_a += r.accel;
+    sum_a2 += r.accel.cwiseAbs2();
+  }
+  const Eigen::Vector3d mean_a = sum_a / n, mean_g = sum_g / n;
+  const Eigen::Vector3d sd_g = (sum_g2 / n - mean_g.cwiseAbs2()).cwiseSqrt(), sd_a = (sum_a2 / n - mean_a.cwiseAbs2()).cwiseSqrt();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(sd_g[i], 0.01, 0.0005) << i;
+    EXPECT_NEAR(sd_a[i], 0.2, 0.01) << i;
+    EXPECT_NEAR(mean_g[i], 0, 4 * 0.01 / std::sqrt(n)) << i;
+  }
+  EXPECT_NEAR(mean_a.z(), -plant_.environment.gravity, 4 * 0.2 / std::sqrt(n));
+  Stop();
 }
 
 TEST_F(SitlServerTest, AFakeAutopilotHoldsAHoverThroughThePwmInterface) {
