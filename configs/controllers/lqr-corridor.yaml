@@ -9,6 +9,7 @@ rate_hz: 500
 options:
   trims: auto                   # the corridor's least-power trims for a vehicle with a wing, level trims otherwise
   speed_step_m_s: 2
-  stall_margin_deg: 6           # the trims keep alpha 6 deg below the stall where the wing matters (corridor: 3)
+  stall_margin_deg: 8           # the trims keep alpha 8 deg below the stall where the wing matters (corridor: 3)
   max_position_error_m: [1, 1, 0.25]
   max_velocity_error_m_s: [1, 1, 0.25]
+  max_attitude_error_deg: [10, 2, 20]

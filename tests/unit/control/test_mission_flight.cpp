@@ -2,8 +2,8 @@
 // The VTOL mission flown by lqr-corridor on tt1-vtol (configs/missions/vtol-mission.yaml, issue 15):
 // the mission metrics of summary.json against what the flight must do — the transitions lose at most
 // 1.0 m of altitude, the cruise is flown on the wing (rotors forward, tail stopped) at less than half
-// the hover power, the landing is on the point and soft — and what it does not yet meet is pinned as
-// measured (the back-transition's stall margin, docs/CONTROL.md "The VTOL mission").
+// the hover power, no leg comes within 3° of the stall, the landing is on the point and soft
+// (docs/CONTROL.md "The VTOL mission").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,8 +37,9 @@ TEST(MissionFlight, LqrCorridorFliesTheVtolMission) {
   EXPECT_LE(leg(Type::kBackTransition).altitude_loss_m, 1.0);
   EXPECT_LE(m.landing_error_m, 0.5);
   EXPECT_LE(std::abs(m.touchdown_speed_m_s), 0.5);
-  EXPECT_GE(leg(Type::kTransition).stall_margin_deg, 3.0);  // no stall on the way out
+  EXPECT_GE(leg(Type::kTransition).stall_margin_deg, 3.0);  // no stall: α ≤ α₀ − 3° where the wing matters
   EXPECT_GE(leg(Type::kCruise).stall_margin_deg, 3.0);
+  EXPECT_GE(leg(Type::kBackTransition).stall_margin_deg, 3.0);
   // On the wing: the cruise at less than half of the hover's power (124.7 W; the airplane trim 41.6 W).
   const double hover = leg(Type::kHover).mean_power_W, cruise = leg(Type::kCruise).mean_power_W;
   EXPECT_NEAR(hover, 124.7, 2.0);  // VTOL_SPEC §7: 125 W
@@ -52,9 +53,6 @@ TEST(MissionFlight, LqrCorridorFliesTheVtolMission) {
     EXPECT_GT(s.u_actual[layout.tilt(0)], 50 * M_PI / 180) << s.t;  // 56° while it climbs, 70° level
     EXPECT_LT(s.u_actual[layout.omega(kBack)], 1.0) << s.t;
   }
-  // Not met yet (docs/CONTROL.md): the back-transition's α comes within 0.27° of the stall. Pinned as
-  // measured, so that a change shows.
-  EXPECT_NEAR(leg(Type::kBackTransition).stall_margin_deg, 0.27, 0.1);
 }
 
 }  // namespace
