@@ -247,7 +247,6 @@ struct MissionReference::Impl {
   double t_start = 0;
   std::vector<LegMotion> legs;
   std::vector<Span> spans;
-  ReferenceSample start;
 
   ReferenceSample Evaluate(const LegMotion& L, double t) const {
     ReferenceSample r;
@@ -498,8 +497,6 @@ MissionReference::MissionReference(const MissionStart& start, std::vector<Missio
   if (!start.p_N.allFinite() || !std::isfinite(start.psi) || !std::isfinite(start.t_start))
     throw ParameterError("start", "the start position, heading and time must be finite");
   impl_->t_start = start.t_start;
-  impl_->start.p_N = start.p_N;
-  impl_->start.psi = start.psi;
   Builder b(start, impl_.get());
   for (std::size_t k = 0; k < legs.size(); ++k) b.Add(legs[k], k);
   b.Finish();

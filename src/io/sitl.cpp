@@ -80,8 +80,9 @@ std::string EncodeSensorReply(const SensorReply& r) {
 }
 
 ServoMap::ServoMap(ActuatorLayout layout, std::vector<ServoOutput> outputs)
-    : layout_(std::move(layout)), outputs_(std::move(outputs)), num_channels_(layout_.size()) {
-  std::vector<int> driven_by(static_cast<std::size_t>(num_channels_), -1);
+    : layout_(std::move(layout)), outputs_(std::move(outputs)) {
+  const int num_channels = layout_.size();
+  std::vector<int> driven_by(static_cast<std::size_t>(num_channels), -1);
   std::array<int, kSitlMaxServos + 1> used{};
   used.fill(-1);
   for (std::size_t i = 0; i < outputs_.size(); ++i) {
@@ -93,9 +94,9 @@ ServoMap::ServoMap(ActuatorLayout layout, std::vector<ServoOutput> outputs)
       throw ParameterError(field("servo"), fmt::format("output {} is already mapped by outputs[{}]", o.servo,
                                                        used[static_cast<std::size_t>(o.servo)]));
     used[static_cast<std::size_t>(o.servo)] = static_cast<int>(i);
-    if (o.channel < 0 || o.channel >= num_channels_)
+    if (o.channel < 0 || o.channel >= num_channels)
       throw ParameterError(field("actuator"), fmt::format("channel index {} is not one of the vehicle's {} channels",
-                                                          o.channel, num_channels_));
+                                                          o.channel, num_channels));
     if (driven_by[static_cast<std::size_t>(o.channel)] >= 0)
       throw ParameterError(field("actuator"),
                            fmt::format("{} is already driven by outputs[{}]; each channel takes one output",
@@ -107,10 +108,9 @@ ServoMap::ServoMap(ActuatorLayout layout, std::vector<ServoOutput> outputs)
                                                         o.pwm_low, o.pwm_high));
     if (!(std::isfinite(o.value_low) && std::isfinite(o.value_high)))
       throw ParameterError(field("value"), "both values must be finite");
-    is_rotor_.push_back(layout_[o.channel].kind == ActuatorKind::kRotorSpeed);
     max_servo_ = std::max(max_servo_, o.servo);
   }
-  for (int c = 0; c < num_channels_; ++c)
+  for (int c = 0; c < num_channels; ++c)
     if (driven_by[static_cast<std::size_t>(c)] < 0)
       throw ParameterError("outputs", fmt::format("the vehicle's channel {} is driven by no output; every channel "
                                                   "({}) needs one",
@@ -122,11 +122,10 @@ InputVector<double> ServoMap::Command(const ServoPacket& packet, const InputVect
     throw std::invalid_argument(fmt::format("the packet has {} servo outputs; the servo map reads output {}",
                                             packet.num_servos, max_servo_));
   InputVector<double> u = previous;
-  for (std::size_t i = 0; i < outputs_.size(); ++i) {
-    const ServoOutput& o = outputs_[i];
+  for (const ServoOutput& o : outputs_) {
     const double pwm = packet.pwm[static_cast<std::size_t>(o.servo - 1)];
     if (pwm == 0) {  // no pulse: an ESC stops its motor, a servo holds its position
-      if (is_rotor_[i]) u[o.channel] = layout_[o.channel].min;
+      if (layout_[o.channel].kind == ActuatorKind::kRotorSpeed) u[o.channel] = layout_[o.channel].min;
       continue;
     }
     const double s = std::clamp((pwm - o.pwm_low) / (o.pwm_high - o.pwm_low), 0.0, 1.0);
@@ -161,8 +160,8 @@ ServoMap ReadServoMap(const YamlDocument& doc, const ActuatorLayout& layout) {
   if (auto d = map.Find("description")) d->String("a description");
   std::vector<ServoOutput> outputs;
   FieldLocations where;
-  const std::vector<YamlValue> items =
-      map.Require("outputs", "a list of outputs {servo, actuator, pwm_us, value_*}").Items("a list of outputs");
+  const YamlValue outputs_node = map.Require("outputs", "a list of outputs {servo, actuator, pwm_us, value_*}");
+  const std::vector<YamlValue> items = outputs_node.Items("a list of outputs");
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string field = fmt::format("outputs[{}]", i);
     const YamlMap m = items[i].Map(kOutputKeys);
@@ -203,7 +202,7 @@ ServoMap ReadServoMap(const YamlDocument& doc, const ActuatorLayout& layout) {
     where.Add(field + ".value", value);
     outputs.push_back(std::move(o));
   }
-  where.Add("outputs", map.Require("outputs", ""));
+  where.Add("outputs", outputs_node);
   try {
     return ServoMap(layout, std::move(outputs));
   } catch (const ParameterError& e) {

@@ -260,10 +260,9 @@ SitlStats SitlServer::Serve(const std::function<void(const SitlFlight&)>& on_fli
     std::string why;
     const std::optional<ServoPacket> packet =
         DecodeServoPacket(std::span<const std::byte>(buf.data(), static_cast<std::size_t>(n)), &why);
-    if (packet && packet->num_servos < m.map.max_servo()) {
-      why = fmt::format("{} servo outputs; the servo map reads output {}", packet->num_servos, m.map.max_servo());
-    }
-    if (!packet || packet->num_servos < m.map.max_servo()) {
+    const bool too_few = packet && packet->num_servos < m.map.max_servo();
+    if (too_few) why = fmt::format("{} servo outputs; the servo map reads output {}", packet->num_servos, m.map.max_servo());
+    if (!packet || too_few) {
       ++stats.bad_datagrams;
       ++bad_since_warning;
       if (last_datagram - last_warning >= std::chrono::seconds(1)) {

@@ -94,9 +94,7 @@ class ServoMap {
  private:
   ActuatorLayout layout_;
   std::vector<ServoOutput> outputs_;
-  std::vector<bool> is_rotor_;  ///< per output: its channel is a rotor speed
   int max_servo_ = 0;
-  int num_channels_ = 0;
 };
 
 /// Load a servo map file for a vehicle with `layout` (schema: docs/ardupilot.md). Throws ConfigError

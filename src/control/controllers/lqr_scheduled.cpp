@@ -83,10 +83,10 @@ ControllerType LqrScheduledType() {
               grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
+            std::optional<Model<double>> model;  // the corridor's solver refers to it
             std::optional<ForwardTrimSolver> corridor;
             std::optional<ForwardTrim> previous;
-            const Model<double> model(setup.vehicle, setup.environment);
-            if (trims == "min-power") corridor.emplace(model);
+            if (trims == "min-power") corridor.emplace(model.emplace(setup.vehicle, setup.environment));
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {
               DesignPoint p;
               try {

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <initializer_list>
 #include <numbers>
 #include <random>
 #include <regex>
@@ -16,6 +15,7 @@
 #include <string>
 
 #include "../../../src/io/reference_config.hpp"
+#include "../test_support.hpp"
 #include "tiltrotor/io/config.hpp"
 
 namespace tiltrotor {
@@ -48,20 +48,8 @@ class ReferenceConfigTest : public ::testing::Test {
     return ReadReference(*value);
   }
   /// Expects Read(text) to throw a ConfigError at `line` about `key` whose message contains `pieces`.
-  void ExpectError(const std::string& text, int line, const std::string& key,
-                   std::initializer_list<std::string> pieces) {
-    try {
-      Read(text);
-    } catch (const ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(e.file(), file_.string()) << what;
-      EXPECT_EQ(e.line(), line) << what;
-      EXPECT_EQ(e.key(), key) << what;
-      EXPECT_EQ(what.rfind(file_.string() + ":" + std::to_string(line) + ":", 0), 0u) << what;
-      for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
-      return;
-    }
-    ADD_FAILURE() << "expected a ConfigError at line " << line << " about '" << key << "'";
+  void ExpectError(const std::string& text, int line, const std::string& key, const std::vector<std::string>& pieces) {
+    test::ExpectConfigError([&] { Read(text); }, dir_ / "scenario.yaml", line, key, pieces);
   }
 
   fs::path dir_, file_;
