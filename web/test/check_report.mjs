@@ -44,10 +44,16 @@ try {
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
-  // The controls: pause, then scrub to the middle; hover a plot and read its legend.
-  await page.click('#play');
+  // The controls: pause, then scrub to the middle; hover a plot and read its legend. A short run may have
+  // played to its end already on a loaded machine (the replay stops there, and Play would restart it), so
+  // the button is pressed only while it plays; the status is read after two animation frames, when the
+  // page has drawn the scrubbed time.
+  const frames = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  if ((await status()).replayPlaying === 'true') await page.click('#play');
+  await frames();
   out.afterPause = await status();
   await page.locator('#scrub').fill('500');
+  await frames();
   out.afterScrub = await status();
   const plot = page.locator('.plot[data-plot="position"] .u-over');
   const box = await plot.boundingBox();
