@@ -177,11 +177,11 @@ void BM_VtolCorridor(benchmark::State& state) {
 }
 BENCHMARK(BM_VtolCorridor)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-/// The first 120 s of configs/missions/vtol-mission.yaml (take-off to the end of the back-transition)
+/// The first 120 s of configs/scenarios/vtol-mission.yaml (take-off to the end of the back-transition)
 /// at 1 kHz RK4 with lqr-corridor at 500 Hz (issue 15: ≤ 0.25 s of CPU). `design` includes building
 /// the controller (13 min-power trims by Ipopt and their LQR designs); `fly` is the flight alone.
 void BM_VtolMission120s(benchmark::State& state) {
-  Scenario sc = LoadScenario(std::string(TILTROTOR_SOURCE_DIR) + "/configs/missions/vtol-mission.yaml");
+  Scenario sc = LoadScenario(std::string(TILTROTOR_SOURCE_DIR) + "/configs/scenarios/vtol-mission.yaml");
   sc.options.duration = 120;
   const bool with_design = state.range(0) == 1;
   const Model<double> model(sc.vehicle, sc.environment);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tiltrotor evaluate`: every controller × every closed-loop scenario → DIR/evaluation.{csv,mat,md}.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -82,10 +83,30 @@ int RunEvaluate(const EvaluateArgs& a) {
   if (scenarios.empty()) throw UsageError(fmt::format("evaluate: no closed-loop scenario in '{}'", a.scenarios_dir));
   CheckOutputDirectory(a.output_dir);
 
+  // The pairs to fly: a scenario with `control.evaluate_with` only with the controllers it names.
+  const auto flies = [&](std::size_t c, const Scenario& s) {
+    const auto& with = s.control->evaluate_with;
+    return with.empty() || std::find(with.begin(), with.end(), controllers[c]) != with.end();
+  };
+  long pairs = 0;
+  std::erase_if(scenarios, [&](const Scenario& s) {
+    long n = 0;
+    for (std::size_t c = 0; c < configs.size(); ++c) n += flies(c, s);
+    if (n == 0 && !a.scenarios.empty())
+      throw UsageError(fmt::format("evaluate: scenario '{}' is flown only by {} (its control.evaluate_with), none of "
+                                   "them selected",
+                                   s.name, fmt::join(s.control->evaluate_with, ", ")));
+    pairs += n;
+    return n == 0;  // the default selection skips it, as it skips open-loop scenarios
+  });
+  if (scenarios.empty())
+    throw UsageError(fmt::format("evaluate: no scenario in '{}' is flown by the selected controllers", a.scenarios_dir));
   std::vector<EvaluationRow> rows;
-  Progress progress(static_cast<long>(configs.size() * scenarios.size()), "runs", a.quiet);
-  for (const ControllerConfig& c : configs)
+  Progress progress(pairs, "runs", a.quiet);
+  for (std::size_t ci = 0; ci < configs.size(); ++ci)
     for (const Scenario& s : scenarios) {
+      if (!flies(ci, s)) continue;
+      const ControllerConfig& c = configs[ci];
       ScenarioResult result;
       rows.push_back(EvaluateScenario(s, c, a.runs ? &result : nullptr));
       if (a.runs && rows.back().status != "error")

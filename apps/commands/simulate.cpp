@@ -111,6 +111,17 @@ int RunSimulate(const SimulateArgs& a) {
                                c->controller, m.stable ? "stable" : "NOT stable: " + m.unstable_reason,
                                m.rms_position_error_m, m.max_position_error_m,
                                std::isfinite(m.settle_time_s) ? fmt::format("{:.3g} s", m.settle_time_s) : "never");
+      if (const auto& mission = c->mission) {
+        using Leg = MissionLeg::Type;
+        double energy = 0;
+        for (const LegMetrics& l : mission->legs) energy += l.energy_J;
+        std::cout << fmt::format(
+            "mission: transitions lose {:.3g} m (forward) and {:.3g} m (back), least stall margin {:.3g} deg; landed "
+            "{:.3g} m from the point at {:.3g} m/s; shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
+            mission->MaxAltitudeLoss(Leg::kTransition), mission->MaxAltitudeLoss(Leg::kBackTransition),
+            mission->MinForwardFlightStallMargin(), mission->landing_error_m, mission->touchdown_speed_m_s,
+            energy / 1000, mission->EnergyPerKm(Leg::kCruise) / 1000);
+      }
     }
     std::cout << fmt::format("wrote {}/trajectory.csv ({} samples), trajectory.mat and summary.json\n", a.output_dir,
                              r.samples.size());

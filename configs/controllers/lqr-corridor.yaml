@@ -1,8 +1,10 @@
 # The project's VTOL mission controller (issue 15; docs/control-lqr.md "lqr-corridor"): LQR gains and
 # trims scheduled on speed along the conversion corridor's minimum-power trims (VTOL_SPEC §5–§6:
 # hover, then the rotors tilt forward and the wing takes the weight, the tail rotor stops), with
-# the reference's feed-forward. One law from hover to cruise, no mode switches. Tighter vertical
-# weights than lqr-scheduled: the altitude is what a transition loses.
+# the reference's feed-forward, and integral action on the position and heading (the wind the trims
+# do not know: a crosswind, a tailwind in hover). The trims follow the airspeed (the reference's
+# ground speed less the measured wind). One law from hover to cruise, no mode switches. Tighter
+# vertical weights than lqr-scheduled: the altitude is what a transition loses.
 type: lqr-scheduled
 description: LQR scheduled on speed along the corridor's min-power trims, with feed-forward (VTOL mission)
 rate_hz: 500
@@ -13,3 +15,4 @@ options:
   max_position_error_m: [1, 1, 0.25]
   max_velocity_error_m_s: [1, 1, 0.25]
   max_attitude_error_deg: [10, 2, 20]
+  integral: on                  # with lqi's default integral weights (max_position_integral_m_s [2, 2, 1])

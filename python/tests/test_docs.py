@@ -273,8 +273,12 @@ def check_control(run):
         assert (d / f).exists(), f
     rows = csv_rows(d / "evaluation.csv")
     n_controllers = len(list((SOURCE_DIR / "configs" / "controllers").glob("*.yaml")))
-    assert n_controllers == run.stated(r"(\d+) controllers × \d+ scenarios")
-    assert len(rows) == n_controllers * run.stated(r"\d+ controllers × (\d+) scenarios")
+    assert n_controllers == run.stated(r"(\d+) controllers × \d+ hover scenarios")
+    hover = [r for r in rows if not r["scenario"].startswith("vtol-")]
+    assert len(hover) == n_controllers * run.stated(r"\d+ controllers × (\d+) hover scenarios")
+    missions = {r["scenario"] for r in rows if r["scenario"].startswith("vtol-")}
+    assert len(missions) == run.stated(r"and the (\d+) VTOL\s+mission scenarios")
+    assert len(rows) == run.stated(r"— (\d+) runs, ≈")
     printed = re.search(r"prints `(\d+ of \d+ runs stable)`", run.text).group(1)
     assert printed == f"{sum(r['stable'] == 'true' for r in rows)} of {len(rows)} runs stable"
     assert run.out("tiltrotor evaluate -o results/evaluation").startswith(printed)
@@ -288,6 +292,24 @@ def check_control(run):
     near(legs["cruise"]["mean_power_W"], run.stated(r"\| cruise [^|]*\|[^|]*\|[^|]*\| ([\d.]+) W"), 1, "cruise power")
     near(legs["hover"]["mean_power_W"], run.stated(r"\| hover \|[^|]*\|[^|]*\| ([\d.]+) W"), 1, "hover power")
     near(legs["cruise"]["energy_per_km_J"] / 1000, run.stated(r"\| cruise [^|]*\|[^|]*\|[^|]*\|[^|]*\| ([\d.]+) kJ"), 2, "per km")
+    near(mission["landing_error_m"] * 1000, run.stated(r"The landing error is ([\d.]+) mm"), 1, "landing error")
+    near(mission["touchdown_speed_m_s"], run.stated(r"the touchdown speed ([\d.]+) m/s"), 2, "touchdown")
+    # The missions in wind: each row of the page's table is the benchmark's evaluation.csv row.
+    ev = {r["scenario"]: r for r in rows}
+    cells = [("transition_loss_m", 2, 1), ("back_transition_loss_m", 2, 1), ("stall_margin_deg", 1, 1),
+             ("landing_error_m", 3, 1), ("touchdown_speed_m_s", 2, 1), ("cruise_energy_per_km_J", 2, 1e-3)]
+    table = re.findall(r"\| `(vtol-mission[\w-]*)` \|[^|]*\| (−?[\d.]+) m \| (−?[\d.]+) m \| (−?[\d.]+)° \| "
+                       r"([\d.]+) m \| ([\d.]+) m/s \| ([\d.]+) kJ \|", run.text)
+    assert {t[0] for t in table} == {s for s in missions if s.startswith("vtol-mission")}, table
+    for name, *stated in table:
+        for (col, digits, scale), text in zip(cells, stated):
+            near(float(ev[name][col]) * scale, float(text.replace("−", "-")), digits, f"{name} {col}")
+    # Cruise on the wing against the multicopter on the same track.
+    mc, wing = (float(ev[s]["cruise_energy_per_km_J"]) / 1000 for s in ("vtol-multicopter-5ms", "vtol-mission"))
+    near(mc, run.stated(r"its cruise takes ([\d.]+) kJ per km"), 1, "multicopter per km")
+    near(wing, run.stated(r"kJ per km against\s+([\d.]+) kJ on the wing"), 2, "wing per km")
+    near(mc / wing, run.stated(r"on the wing at 16 m/s, ([\d.]+) times"), 1, "ratio")
+    near(legs["cruise"]["mean_power_W"], run.stated(r"cruise's mean shaft power, ([\d.]+) W"), 1, "cruise power")
 
 
 def check_python(run):

@@ -1,22 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/control/controller.hpp"
 
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "tiltrotor/math/rotation.hpp"
 
 namespace tiltrotor {
 
-void Controller::Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0) {
+void Controller::Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0, double airspeed) {
   stats_ = {};
+  airspeed_ = airspeed;
   DoReset(t0, x0, r0);
 }
 
-InputVector<double> Controller::Update(double t, const Vector12<double>& x, const ReferenceSample& r) {
+InputVector<double> Controller::Update(double t, const Vector12<double>& x, const ReferenceSample& r,
+                                       double airspeed) {
   ++stats_.updates;
+  airspeed_ = airspeed;
   const InputVector<double> u = DoUpdate(t, x, r);
   if (!u.allFinite())
     throw std::runtime_error(fmt::format("controller '{}' produced a non-finite command [{}] at t = {:.6g} s", name_,
@@ -51,8 +56,14 @@ std::unique_ptr<Controller> MakeController(const std::string& type, const Contro
                                            fmt::join(names, ", ")));
 }
 
-ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor)
-    : controller_(controller), reference_(reference), sensor_(sensor), rng_(sensor.seed) {
+double PitotAirspeed(const Vector12<double>& x, const Eigen::Vector3d& w_N) {
+  const Eigen::Matrix3d R_NB = RotationFromEuler(x[6], x[7], x[8]);
+  return std::max(0.0, x[3] - (R_NB.transpose() * w_N).x());
+}
+
+ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor,
+                       const WindField* wind)
+    : controller_(controller), reference_(reference), sensor_(sensor), wind_(wind), rng_(sensor.seed) {
   if (sensor.delay_steps < 0 || sensor.delay_steps > kMaxSensorDelaySteps)
     throw ParameterError("delay_steps",
                          fmt::format("value {} must be in [0, {}] (kMaxSensorDelaySteps)", sensor.delay_steps,
@@ -60,14 +71,17 @@ ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const
   for (int i = 0; i < 12; ++i)
     if (!(sensor.noise_std[i] >= 0))
       throw ParameterError(fmt::format("noise_std[{}]", i), fmt::format("value {} must be >= 0", sensor.noise_std[i]));
+  if (!(sensor.airspeed_noise_std >= 0 && std::isfinite(sensor.airspeed_noise_std)))
+    throw ParameterError("airspeed_noise_std", fmt::format("value {} must be finite and >= 0", sensor.airspeed_noise_std));
   pipeline_.resize(static_cast<std::size_t>(sensor.delay_steps) + 1);
 }
 
-Vector12<double> ClosedLoop::Measure(const Vector12<double>& x) {
-  Vector12<double> y = x;
+ClosedLoop::Measurement ClosedLoop::Measure(double t, const Vector12<double>& x) {
+  Measurement y{x, PitotAirspeed(x, wind_ ? wind_->At(t) : Eigen::Vector3d::Zero())};
   std::normal_distribution<double> n01(0.0, 1.0);
   for (int i = 0; i < 12; ++i)
-    if (sensor_.noise_std[i] > 0) y[i] += sensor_.noise_std[i] * n01(rng_);
+    if (sensor_.noise_std[i] > 0) y.x[i] += sensor_.noise_std[i] * n01(rng_);
+  if (sensor_.airspeed_noise_std > 0) y.airspeed = std::max(0.0, y.airspeed + sensor_.airspeed_noise_std * n01(rng_));
   // The measurement of delay_steps updates ago; until the ring fills, the first one is repeated.
   const long n = static_cast<long>(pipeline_.size());
   pipeline_[measured_ % n] = y;
@@ -76,13 +90,13 @@ Vector12<double> ClosedLoop::Measure(const Vector12<double>& x) {
 }
 
 InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
-  const Vector12<double> y = Measure(x);
+  const Measurement y = Measure(t, x);
   const ReferenceSample r = reference_.At(t);
   if (!started_) {
-    controller_.Reset(t, y, r);
+    controller_.Reset(t, y.x, r, y.airspeed);
     started_ = true;
   }
-  return controller_.Update(t, y, r);
+  return controller_.Update(t, y.x, r, y.airspeed);
 }
 
 }  // namespace tiltrotor

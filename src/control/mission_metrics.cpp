@@ -86,4 +86,31 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
   return out;
 }
 
+double MissionMetrics::MaxAltitudeLoss(MissionLeg::Type type) const {
+  double loss = std::numeric_limits<double>::quiet_NaN();
+  for (const LegMetrics& l : legs)
+    if (l.type == type) loss = std::isnan(loss) ? l.altitude_loss_m : std::max(loss, l.altitude_loss_m);
+  return loss;
+}
+
+double MissionMetrics::MinForwardFlightStallMargin() const {
+  using T = MissionLeg::Type;
+  double margin = std::numeric_limits<double>::quiet_NaN();
+  for (const LegMetrics& l : legs)
+    if ((l.type == T::kTransition || l.type == T::kCruise || l.type == T::kBackTransition) &&
+        !std::isnan(l.stall_margin_deg))
+      margin = std::isnan(margin) ? l.stall_margin_deg : std::min(margin, l.stall_margin_deg);
+  return margin;
+}
+
+double MissionMetrics::EnergyPerKm(MissionLeg::Type type) const {
+  double energy = 0, distance = 0;
+  for (const LegMetrics& l : legs)
+    if (l.type == type) {
+      energy += l.energy_J;
+      distance += l.distance_m;
+    }
+  return distance > 0 ? 1000 * energy / distance : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace tiltrotor

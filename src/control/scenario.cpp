@@ -44,7 +44,7 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   setup.environment = ControllerEnvironment(scenario.environment);
   setup.rate = c.controller.rate;
   const std::unique_ptr<Controller> controller = MakeController(c.controller.type, setup, c.controller.options);
-  ClosedLoop loop(*controller, *c.reference, c.sensor);
+  ClosedLoop loop(*controller, *c.reference, c.sensor, &wind);
   SimulationOptions options = scenario.options;
   options.input_rate = c.controller.rate;
   out.simulation = Simulate(model, scenario.initial, loop, wind, options);

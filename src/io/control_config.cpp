@@ -12,8 +12,9 @@ namespace tiltrotor {
 namespace {
 
 constexpr std::string_view kControllerKeys[] = {"name", "type", "description", "rate_hz", "options"};
-constexpr std::string_view kControlKeys[] = {"controller", "reference", "sensor", "model_mismatch", "metrics"};
-constexpr std::string_view kSensorKeys[] = {"noise_std", "delay_steps", "seed"};
+constexpr std::string_view kControlKeys[] = {"controller", "reference", "sensor", "model_mismatch", "metrics",
+                                             "evaluate_with"};
+constexpr std::string_view kSensorKeys[] = {"noise_std", "airspeed_noise_m_s", "delay_steps", "seed"};
 constexpr std::string_view kMismatchKeys[] = {"mass_scale", "inertia_scale", "thrust_coefficient_scale"};
 constexpr std::string_view kMetricKeys[] = {"settle_position_m", "settle_yaw_deg",    "stable_position_m",
                                             "stable_rate_rad_s", "stable_attitude_deg", "final_window_s"};
@@ -90,6 +91,8 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
       if (sd.size() != 12) throw n->Error(fmt::format("expected 12 standard deviations (one per state), got {}", sd.size()));
       spec.sensor.noise_std = Eigen::Map<const Vector12<double>>(sd.data());
     }
+    ReadNumber(sm, "airspeed_noise_m_s", {Sign::kNonNegative, "a standard deviation >= 0 [m/s]"},
+               &spec.sensor.airspeed_noise_std);
     if (const auto d = sm.Find("delay_steps")) {
       const std::string expected =
           fmt::format("a whole number of control periods in [0, {}] (kMaxSensorDelaySteps: one stored state each)",
@@ -100,6 +103,11 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
       spec.sensor.delay_steps = static_cast<int>(steps);
     }
     if (const auto d = sm.Find("seed")) spec.sensor.seed = d->Unsigned("a seed (integer >= 0)");
+  }
+  if (const auto e = m.Find("evaluate_with")) {
+    const std::string expected = "a list of controller names (files in configs/controllers/ without .yaml)";
+    for (const YamlValue& item : e->Items(expected)) spec.evaluate_with.push_back(item.String(expected));
+    if (spec.evaluate_with.empty()) throw e->Error("expected at least one controller name (omit the key for all)");
   }
   FieldLocations mismatch_locations;
   if (const auto mm = m.Find("model_mismatch")) {

@@ -5,10 +5,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/mat.hpp"
@@ -33,20 +31,51 @@ std::string Quoted(const std::string& s) {
 
 std::string Reason(const EvaluationRow& r) { return r.status == "error" ? r.error : r.metrics.unstable_reason; }
 
-/// The numeric columns of EvaluationColumns() (after controller and scenario, before status): stable
-/// as 1/0, then the metrics.
-constexpr std::size_t kNumbers = 12;
-std::array<double, kNumbers> Numbers(const EvaluationRow& r) {
-  const FlightMetrics& m = r.metrics;
-  return {m.stable ? 1.0 : 0.0,    m.settle_time_s,          m.rms_position_error_m, m.max_position_error_m,
-          m.max_attitude_deg,      m.saturation_fraction,    m.overshoot_m,          m.final_position_error_m,
-          m.rms_yaw_error_deg,     m.control_effort,         m.command_variation_per_s, m.energy_J};
+/// The numeric columns of EvaluationColumns() (after controller and scenario, before status), one
+/// line each: stable as 1/0, then the metrics, then the mission's (NaN without one).
+struct NumberColumn {
+  const char* name;
+  double (*value)(const EvaluationRow&);
+};
+double Mission(const EvaluationRow& r, double (*f)(const MissionMetrics&)) {
+  return r.mission ? f(*r.mission) : std::numeric_limits<double>::quiet_NaN();
+}
+using Leg = MissionLeg::Type;
+const std::vector<NumberColumn>& NumberColumns() {
+  static const std::vector<NumberColumn> columns{
+      {"stable", [](const EvaluationRow& r) { return r.metrics.stable ? 1.0 : 0.0; }},
+      {"settle_time_s", [](const EvaluationRow& r) { return r.metrics.settle_time_s; }},
+      {"rms_position_error_m", [](const EvaluationRow& r) { return r.metrics.rms_position_error_m; }},
+      {"max_position_error_m", [](const EvaluationRow& r) { return r.metrics.max_position_error_m; }},
+      {"max_attitude_deg", [](const EvaluationRow& r) { return r.metrics.max_attitude_deg; }},
+      {"saturation_fraction", [](const EvaluationRow& r) { return r.metrics.saturation_fraction; }},
+      {"overshoot_m", [](const EvaluationRow& r) { return r.metrics.overshoot_m; }},
+      {"final_position_error_m", [](const EvaluationRow& r) { return r.metrics.final_position_error_m; }},
+      {"rms_yaw_error_deg", [](const EvaluationRow& r) { return r.metrics.rms_yaw_error_deg; }},
+      {"control_effort", [](const EvaluationRow& r) { return r.metrics.control_effort; }},
+      {"command_variation_per_s", [](const EvaluationRow& r) { return r.metrics.command_variation_per_s; }},
+      {"energy_J", [](const EvaluationRow& r) { return r.metrics.energy_J; }},
+      {"transition_loss_m",
+       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kTransition); }); }},
+      {"back_transition_loss_m",
+       [](const EvaluationRow& r) {
+         return Mission(r, [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kBackTransition); });
+       }},
+      {"stall_margin_deg",
+       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.MinForwardFlightStallMargin(); }); }},
+      {"landing_error_m", [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.landing_error_m; }); }},
+      {"touchdown_speed_m_s",
+       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.touchdown_speed_m_s; }); }},
+      {"cruise_energy_per_km_J",
+       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.EnergyPerKm(Leg::kCruise); }); }},
+  };
+  return columns;
 }
 
 }  // namespace
 
 EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig& controller, ScenarioResult* result) {
-  EvaluationRow row{controller.name, scenario.name, "error", {}, {}};
+  EvaluationRow row{controller.name, scenario.name, "error", {}, {}, {}};
   if (!scenario.control) {
     row.error = "the scenario is open loop (no 'control:' section)";
     return row;
@@ -59,6 +88,7 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
     ScenarioResult r = RunScenario(s);
     row.status = ToString(r.simulation.status);
     row.metrics = r.closed_loop->metrics;
+    row.mission = r.closed_loop->mission;
     if (result) *result = std::move(r);
   } catch (const std::exception& e) {
     row.status = "error";
@@ -79,24 +109,23 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
 }
 
 std::vector<std::string> EvaluationColumns() {
-  return {"controller",           "scenario",          "stable",
-          "settle_time_s",        "rms_position_error_m", "max_position_error_m",
-          "max_attitude_deg",     "saturation_fraction",  "overshoot_m",
-          "final_position_error_m", "rms_yaw_error_deg", "control_effort",
-          "command_variation_per_s", "energy_J",         "status",
-          "reason"};
+  std::vector<std::string> names{"controller", "scenario"};
+  for (const NumberColumn& c : NumberColumns()) names.emplace_back(c.name);
+  names.emplace_back("status");
+  names.emplace_back("reason");
+  return names;
 }
 
 void WriteEvaluation(const std::filesystem::path& dir, const std::vector<EvaluationRow>& rows) {
   CreateOutputDirectory(dir);
   const std::vector<std::string> columns = EvaluationColumns();  // controller, scenario, the numbers, status, reason
-  if (columns.size() != kNumbers + 4) throw std::logic_error("WriteEvaluation: the columns and Numbers() disagree");
+  const std::vector<NumberColumn>& number_columns = NumberColumns();
+  const std::size_t kNumbers = number_columns.size();
   WriteFileAtomic(dir / "evaluation.csv", [&](std::ostream& os) {
     os << fmt::format("{}\n", fmt::join(columns, ","));
     for (const EvaluationRow& r : rows) {
-      const std::array<double, kNumbers> n = Numbers(r);
       os << fmt::format("{},{},{}", r.controller, r.scenario, r.metrics.stable ? "true" : "false");
-      for (std::size_t i = 1; i < kNumbers; ++i) os << ',' << Num(n[i]);
+      for (std::size_t i = 1; i < kNumbers; ++i) os << ',' << Num(number_columns[i].value(r));
       os << fmt::format(",{},{}\n", r.status, Quoted(Reason(r)));
     }
   });
@@ -111,10 +140,9 @@ void WriteEvaluation(const std::filesystem::path& dir, const std::vector<Evaluat
   text(columns[0], [](const EvaluationRow& r) { return r.controller; });
   text(columns[1], [](const EvaluationRow& r) { return r.scenario; });
   Eigen::MatrixXd numbers(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(kNumbers));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::array<double, kNumbers> n = Numbers(rows[i]);
-    numbers.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXd>(n.data(), kNumbers);
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < kNumbers; ++j)
+      numbers(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = number_columns[j].value(rows[i]);
   for (std::size_t j = 0; j < kNumbers; ++j)
     vars.push_back({columns[2 + j], Eigen::MatrixXd(numbers.col(static_cast<Eigen::Index>(j)))});
   text(columns[2 + kNumbers], [](const EvaluationRow& r) { return r.status; });

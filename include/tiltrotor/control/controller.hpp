@@ -14,6 +14,7 @@
 #include "tiltrotor/control/options.hpp"
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/model/actuator_layout.hpp"
+#include "tiltrotor/model/wind.hpp"
 #include "tiltrotor/sim/input_schedule.hpp"
 
 namespace tiltrotor {
@@ -43,15 +44,17 @@ class Controller {
 
   /// The controller's registry name (e.g. "lqr").
   const std::string& name() const { return name_; }
-  /// Prepare a run starting at t0 from the measured state x0; clears integrators and filters.
-  void Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0);
-  /// One control step: measured 12-state x and reference r → actuator command, one value per channel
-  /// of the vehicle's actuator layout (rad/s, rad). Throws std::runtime_error if the controller
-  /// produced a non-finite command.
-  InputVector<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r);
+  /// Prepare a run starting at t0 from the measured state x0 and airspeed; clears integrators and filters.
+  void Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0, double airspeed);
+  /// One control step: measured 12-state x, measured airspeed (a forward pitot's, [m/s]: SensorParams)
+  /// and reference r → actuator command, one value per channel of the vehicle's actuator layout
+  /// (rad/s, rad). Throws std::runtime_error if the controller produced a non-finite command.
+  InputVector<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r, double airspeed);
   const ControllerStats& stats() const { return stats_; }
 
  protected:
+  /// For derived classes: the airspeed measured with the state of this Reset or Update [m/s].
+  double airspeed() const { return airspeed_; }
   /// For derived classes: record one allocation outcome.
   void RecordSaturation(bool saturated, double amount);
   /// For derived classes that compute the command directly (e.g. u = u* − K Δx): clamp it to the
@@ -63,6 +66,7 @@ class Controller {
   virtual InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) = 0;
   std::string name_;
   ControllerStats stats_;
+  double airspeed_ = 0;
 };
 
 /// A controller type: builds a controller from its setup and its options (configs/controllers/*.yaml).
@@ -79,30 +83,43 @@ std::unique_ptr<Controller> MakeController(const std::string& type, const Contro
                                            const ControllerOptions& options);
 
 /// How the controller sees the state: the true state plus optional white noise (standard deviation
-/// per state, SI) and a delay of whole control periods.
+/// per state, SI) and a delay of whole control periods. The airspeed is what a forward pitot reads,
+/// max(0, x_B of the air-relative velocity v − w(t)), with its own white noise and the same delay.
 /// Most control periods of sensor delay: 1e6, one stored 12-state (96 bytes) each, 96 MB at the
 /// bound (1000 s of delay at 1 kHz); docs/limits.md.
 inline constexpr int kMaxSensorDelaySteps = 1'000'000;
 
 struct SensorParams {
   Vector12<double> noise_std = Vector12<double>::Zero();
+  double airspeed_noise_std = 0;  ///< [m/s], ≥ 0
   int delay_steps = 0;  ///< in [0, kMaxSensorDelaySteps]
   std::uint64_t seed = 1;
 };
 
+/// What a forward pitot on the body x axis reads: max(0, (R_BN (v_NB_N − w_N)).x) for the 12-state x
+/// (velocity in B) and the wind w_N at the vehicle [m/s].
+double PitotAirspeed(const Vector12<double>& x, const Eigen::Vector3d& w_N);
+
 /// The closed loop as a CommandSource: measurement → controller → command, at the input rate.
 class ClosedLoop final : public CommandSource {
  public:
-  ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor = {});
+  /// `wind` (the plant's, for the airspeed; null: calm air) must outlive the loop.
+  ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor = {},
+             const WindField* wind = nullptr);
   InputVector<double> Command(double t, const Vector12<double>& x) override;
 
  private:
-  Vector12<double> Measure(const Vector12<double>& x);
+  struct Measurement {
+    Vector12<double> x;
+    double airspeed = 0;
+  };
+  Measurement Measure(double t, const Vector12<double>& x);
   Controller& controller_;
   const Reference& reference_;
   SensorParams sensor_;
+  const WindField* wind_;
   std::mt19937_64 rng_;
-  std::vector<Vector12<double>> pipeline_;  ///< ring of the last delay_steps + 1 measurements
+  std::vector<Measurement> pipeline_;  ///< ring of the last delay_steps + 1 measurements
   long measured_ = 0;                        ///< measurements taken so far
   bool started_ = false;
 };

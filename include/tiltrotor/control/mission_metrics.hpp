@@ -36,6 +36,14 @@ struct MissionMetrics {
   /// Descent speed at the first ground contact of the landing gear in the last landing leg [m/s]
   /// (NaN: no landing leg, no ground contact component, or it never touched).
   double touchdown_speed_m_s = 0;
+
+  // Summaries for one row per mission (evaluation.csv); NaN where no leg qualifies.
+  /// The largest altitude loss of the legs of this type [m].
+  double MaxAltitudeLoss(MissionLeg::Type type) const;
+  /// The smallest stall margin of the forward-flight legs (transition, cruise, back-transition) [deg].
+  double MinForwardFlightStallMargin() const;
+  /// Energy per ground distance over the legs of this type [J/km].
+  double EnergyPerKm(MissionLeg::Type type) const;
 };
 
 /// The mission's metrics from a run of `plant` that flew `mission`.

@@ -67,6 +67,9 @@ struct ClosedLoopSpec {
   /// The controller's nominal vehicle model before `mismatch` (none: the plant). Campaigns set it
   /// to the base scenario's vehicle so that perturbing the plant does not move the model with it.
   std::optional<VehicleParams> model;
+  /// The controllers (names of files in configs/controllers/) that `tiltrotor evaluate` flies this
+  /// scenario with; empty: every one. A mission on the wing is flown by the mission controllers only.
+  std::vector<std::string> evaluate_with;
 };
 
 struct Scenario {

@@ -4,9 +4,11 @@
 /// Controller × scenario evaluation (`tiltrotor evaluate`, docs/CONTROL.md): run each closed-loop
 /// scenario with each controller in place of the scenario's own, and tabulate the metrics.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/control/scenario.hpp"
 
 namespace tiltrotor {
@@ -18,6 +20,7 @@ struct EvaluationRow {
   std::string status;        ///< SimStatus name, or "error" if the controller could not be built or run
   std::string error;         ///< the error message when status is "error"
   FlightMetrics metrics;     ///< meaningful unless status is "error" (then stable = false)
+  std::optional<MissionMetrics> mission;  ///< a mission reference's metrics
 };
 
 /// Run `scenario` (which must have a `control:` section) with `controller` in place of its own
@@ -29,8 +32,10 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
 
 /// The CSV columns: controller, scenario, stable, settle_time_s, rms_position_error_m,
 /// max_position_error_m, max_attitude_deg, saturation_fraction, then overshoot_m,
-/// final_position_error_m, rms_yaw_error_deg, control_effort, command_variation_per_s, energy_J,
-/// status, reason.
+/// final_position_error_m, rms_yaw_error_deg, control_effort, command_variation_per_s, energy_J, the
+/// mission's (NaN without a mission reference) transition_loss_m, back_transition_loss_m,
+/// stall_margin_deg (the least of the forward-flight legs), landing_error_m, touchdown_speed_m_s,
+/// cruise_energy_per_km_J, then status, reason.
 std::vector<std::string> EvaluationColumns();
 
 /// Write DIR/evaluation.csv (one row per (controller, scenario), in the given order; a NaN settle

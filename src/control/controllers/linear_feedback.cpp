@@ -8,6 +8,7 @@
 #include <Eigen/QR>
 
 #include "tiltrotor/analysis/trim.hpp"
+#include "tiltrotor/control/lqr.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 
@@ -136,6 +137,32 @@ StateFeedback::StateFeedback(std::string name, const VehicleParams& vehicle, con
 InputVector<double> StateFeedback::DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) {
   const ReferenceFeedForward::Offset ff = ff_.At(r);
   return Saturate(layout_, u_trim_ + ff.du - K_ * ff.Error(x, r, phi_trim_, theta_trim_, position_limit_));
+}
+
+Eigen::Vector4d ReadIntegralLimits(const ControllerOptions& options) {
+  const std::vector<double> pi = options.Numbers("max_position_integral_m_s", 3, {2.0, 2.0, 1.0}, 1e-6, 1e6);
+  return {pi[0], pi[1], pi[2], options.Number("max_yaw_integral_deg_s", 40.0, 1e-6, 1e6) * kDegToRad};
+}
+
+IntegralGain IntegralDesign(const DesignPoint& p, const LqrWeights& w, const Eigen::Vector4d& integral_limits) {
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 12);
+  C(0, 0) = C(1, 1) = C(2, 2) = C(3, 8) = 1;
+  const AugmentedSystem a = LqiAugment(p.A, p.B, C);
+  const Eigen::Index m = p.B.cols();
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(16, 16), N = Eigen::MatrixXd::Zero(16, m);
+  Q.topLeftCorner(12, 12) = w.Q;
+  for (int i = 0; i < 4; ++i) Q(12 + i, 12 + i) = 1 / (integral_limits[i] * integral_limits[i]);
+  N.topRows(12) = w.N;
+  return IntegralGain(Care(a.A, a.B, Q, w.R, N).K);
+}
+
+void ErrorIntegrator::Step(double period, const Vector12<double>& e, const Vector12<double>& x,
+                           const ReferenceSample& r, double position_limit, bool saturated) {
+  if (saturated) return;
+  const Eigen::Vector3d dp = x.head<3>() - r.p_N;
+  if (dp.head<2>().norm() <= position_limit) xi_.head<2>() += period * e.head<2>();
+  if (std::abs(dp.z()) <= position_limit) xi_[2] += period * e[2];
+  xi_[3] += period * e[8];
 }
 
 }  // namespace tiltrotor::controllers

@@ -81,6 +81,29 @@ class ReferenceFeedForward {
   int m_;
 };
 
+/// Integral action on the position (x, y, z in the reference-heading frame) and the heading (lqi;
+/// lqr-scheduled with `integral: on`). The gain [K_x K_ξ] is the CARE design on LqiAugment of a
+/// design point, the integrals weighted by the options max_position_integral_m_s (3; default 2, 2, 1)
+/// and max_yaw_integral_deg_s (default 40) as Bryson maxima.
+using IntegralGain = Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::ColMajor, kMaxInputs, 16>;
+/// The four integral maxima (SI) from the options.
+Eigen::Vector4d ReadIntegralLimits(const ControllerOptions& options);
+IntegralGain IntegralDesign(const DesignPoint& p, const LqrWeights& w, const Eigen::Vector4d& integral_limits);
+/// The four integrals ξ of the position and heading errors, with conditional-integration anti-windup:
+/// they hold while the command is saturated; the horizontal (vertical) ones also while that
+/// position error is clipped to position_limit.
+class ErrorIntegrator {
+ public:
+  void Reset() { xi_.setZero(); }
+  const Eigen::Vector4d& value() const { return xi_; }
+  /// One control period of the StateError e at the measured state x and reference r.
+  void Step(double period, const Vector12<double>& e, const Vector12<double>& x, const ReferenceSample& r,
+            double position_limit, bool saturated);
+
+ private:
+  Eigen::Vector4d xi_ = Eigen::Vector4d::Zero();
+};
+
 /// u = u* + Δu_ff − K (Δx − Δx_ff) (Δx = StateError, the feed-forward of ReferenceFeedForward),
 /// saturated (Controller::Saturate): lqr, dlqr, place.
 class StateFeedback final : public Controller {

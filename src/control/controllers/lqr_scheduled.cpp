@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// lqr-scheduled: CARE gains on a grid of level forward-flight trims (SolveTrim, default objective),
-// from hover to the fastest trimmable speed, interpolated linearly in the reference's forward speed
-// (K, u*, and the trim attitude of x*). Precomputed in the factory. docs/control-lqr.md.
+// lqr-scheduled: CARE gains on a grid of forward-flight trims (level or the corridor's min-power
+// ones), from hover to the fastest trimmable speed, interpolated linearly in the reference's airspeed
+// (its ground speed less the measured wind) (K, u*, and the trim attitude of x*), optionally with
+// integral action. Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,7 +24,7 @@ namespace {
 
 struct GridPoint {
   double speed;  ///< [m/s]
-  GainMatrix K;
+  IntegralGain K;  ///< [K_x K_ξ]; K_ξ = 0 without integral action
   InputVector<double> u;
   double phi, theta;
   ReferenceFeedForward ff;
@@ -31,22 +32,31 @@ struct GridPoint {
 
 class LqrScheduled final : public Controller {
  public:
-  LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit)
+  /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
+  LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit, double filter_gain,
+               double period)
       : Controller("lqr-scheduled"), layout_(vehicle), grid_(std::move(grid)),
-        position_limit_(position_limit) {}
+        position_limit_(position_limit), filter_gain_(filter_gain), period_(period) {}
 
  private:
-  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {}
+  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {
+    wind_ = 0;
+    xi_.Reset();
+  }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
-    // Scheduling variable: the reference's horizontal speed along its heading, clamped to the grid.
-    const double V = std::clamp(r.v_N.x() * std::cos(r.psi) + r.v_N.y() * std::sin(r.psi), grid_.front().speed,
-                                grid_.back().speed);
+    // Scheduling variable: the reference's speed through the air, clamped to the grid: its horizontal
+    // speed along its heading less the wind along the body x axis, measured as the ground velocity's
+    // x_B component less the pitot's airspeed and low-pass filtered (turbulence, noise), so that the
+    // trims follow the air in wind and the reference, without lag, in calm air.
+    wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
+    const double V = std::clamp(r.v_N.x() * std::cos(r.psi) + r.v_N.y() * std::sin(r.psi) - wind_,
+                                grid_.front().speed, grid_.back().speed);
     std::size_t i = 0;
     while (i + 2 < grid_.size() && grid_[i + 1].speed < V) ++i;
     const GridPoint& a = grid_[i];
     const GridPoint& b = grid_[std::min(i + 1, grid_.size() - 1)];
     const double s = b.speed > a.speed ? (V - a.speed) / (b.speed - a.speed) : 0.0;
-    const GainMatrix K = (1 - s) * a.K + s * b.K;
+    const IntegralGain K = (1 - s) * a.K + s * b.K;
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
     const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
     ReferenceFeedForward::Offset ff;
@@ -54,21 +64,29 @@ class LqrScheduled final : public Controller {
     ff.du = (1 - s) * fa.du + s * fb.du;
     const Vector12<double> e = ff.Error(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
                                         position_limit_);
-    return Saturate(layout_, u_trim + ff.du - K * e);
+    const InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi_.value();
+    const InputVector<double> u = Saturate(layout_, u_raw);
+    xi_.Step(period_, e, x, r, position_limit_, u != u_raw);
+    return u;
   }
   ActuatorLayout layout_;
   std::vector<GridPoint> grid_;
   double position_limit_;
+  double filter_gain_, period_;
+  double wind_ = 0;      ///< the filtered wind along x_B [m/s]
+  ErrorIntegrator xi_;   ///< stays zero without integral action
 };
 
 }  // namespace
 
 ControllerType LqrScheduledType() {
-  return {"lqr-scheduled", "LQR gains scheduled on forward speed over a grid of trims, hover to the fastest trim",
+  return {"lqr-scheduled", "LQR gains scheduled on airspeed over a grid of trims, hover to the fastest trim",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
             const LqrWeights w = ReadLqrWeights(options, ActuatorLayout(setup.vehicle));
             const double step = options.Number("speed_step_m_s", 2.0, 0.1, 20.0);
             const double max_speed = options.Number("max_speed_m_s", 40.0, 0.0, 200.0);
+            // The wind estimate's low-pass time constant: turbulence and pitot noise must not shake the trims.
+            const double tau = options.Number("wind_filter_s", 2.0, 0.0, 600.0);
             // The trims: `level` (SolveTrim's level flight) or `min-power` (the conversion corridor's
             // least-power trims, VTOL_SPEC §5-§6: the wing carries the weight as the speed grows);
             // `auto`: min-power for a vehicle with a wing, level otherwise.
@@ -77,10 +95,16 @@ ControllerType LqrScheduledType() {
             // the corridor's 3° leaves room for the pitch a deceleration adds.
             const double stall_margin = options.Number("stall_margin_deg", 3.0, 0.0, 30.0) * kDegToRad;
             if (trims == "auto") trims = setup.vehicle.wing && setup.vehicle.components.On("wing") ? "min-power" : "level";
+            // Integral action on the position and the heading (as lqi's): `on` removes the steady
+            // errors of a wind the trims do not know (a crosswind, a tailwind in hover).
+            const bool integral = options.Choice("integral", {"off", "on"}, "off") == "on";
+            const Eigen::Vector4d limits = integral ? ReadIntegralLimits(options) : Eigen::Vector4d::Zero();
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p) {
-              const RiccatiSolution s = Care(p.A, p.B, w.Q, w.R, w.N);
-              grid.push_back({V, GainMatrix(s.K), p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
+              IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
+              if (integral) K = IntegralDesign(p, w, limits);
+              else K.leftCols<12>() = Care(p.A, p.B, w.Q, w.R, w.N).K;
+              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
             std::optional<Model<double>> model;  // the corridor's solver refers to it
@@ -107,7 +131,9 @@ ControllerType LqrScheduledType() {
               }
               add(k * step, p);
             }
-            return std::make_unique<LqrScheduled>(setup.vehicle, std::move(grid), w.position_error_limit);
+            const double dt = 1.0 / setup.rate;
+            return std::make_unique<LqrScheduled>(setup.vehicle, std::move(grid), w.position_error_limit, dt / (tau + dt),
+                                                  dt);
           }};
 }
 

@@ -14,15 +14,22 @@ namespace {
 
 using namespace test;  // NOLINT: test helpers
 
-const std::vector<std::string> kContractColumns{
-    "t",        "x",          "y",          "z",          "u",          "v",          "w",      "phi",
-    "theta",    "psi",        "p",          "q",          "r",          "omega_l",    "omega_r", "omega_b",
-    "delta_l",  "delta_r",    "cmd_omega_l", "cmd_omega_r", "cmd_omega_b", "cmd_delta_l", "cmd_delta_r"};
+const std::vector<std::string> kStateColumns{"t",     "x", "y", "z", "u", "v", "w", "phi",
+                                             "theta", "psi", "p", "q", "r"};
 
+/// trajectory.csv's contract: the time and the 12 states, the vehicle's actuator channels (the
+/// thesis's five first, then any others, e.g. the elevons eta_l, eta_r), and their commands cmd_*.
 void ExpectContract(const fs::path& dir) {
   const std::vector<std::string> h = CsvHeader(dir / "trajectory.csv");
-  ASSERT_GE(h.size(), kContractColumns.size());
-  EXPECT_EQ(std::vector<std::string>(h.begin(), h.begin() + static_cast<long>(kContractColumns.size())), kContractColumns);
+  ASSERT_GE(h.size(), kStateColumns.size() + 10);
+  EXPECT_EQ(std::vector<std::string>(h.begin(), h.begin() + 13), kStateColumns);
+  std::vector<std::string> channels;
+  for (std::size_t i = 13; i < h.size() && h[i].rfind("cmd_", 0) != 0; ++i) channels.push_back(h[i]);
+  ASSERT_GE(channels.size(), 5u);
+  EXPECT_EQ(std::vector<std::string>(channels.begin(), channels.begin() + 5),
+            (std::vector<std::string>{"omega_l", "omega_r", "omega_b", "delta_l", "delta_r"}));
+  ASSERT_GE(h.size(), 13 + 2 * channels.size());
+  for (std::size_t k = 0; k < channels.size(); ++k) EXPECT_EQ(h[13 + channels.size() + k], "cmd_" + channels[k]);
   const nlohmann::json s = nlohmann::json::parse(Slurp(dir / "summary.json"));
   for (const char* key : {"status", "reason", "t_final", "final_state", "steps", "wall_time_s"})
     EXPECT_TRUE(s.contains(key)) << key;

@@ -74,7 +74,7 @@ TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
   const auto rows = TextRows(dir / "evaluation.csv");
   const std::vector<std::string> header = CsvHeader(dir / "evaluation.csv");
   ASSERT_EQ(rows.size(), 4u);
-  ASSERT_EQ(header.size(), 16u);
+  ASSERT_EQ(header.size(), 22u);  // 16, and the mission's 6 (NaN here: no mission reference)
   const std::string mat = (dir / "evaluation.mat").string();
   // The numeric columns (stable .. energy_J) as Octave reads them, printed with %.17g: exactly the CSV's
   // doubles (both are round-trip forms of the same value), NaN where the CSV says nan.
@@ -110,8 +110,8 @@ TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
       "load('{}'); disp_matrix([iscellstr(controller) size(controller) size(reason) all(strcmp(controller, {})) "
       "all(strcmp(scenario, {})) all(strcmp(status, {})) all(strcmp(reason, {})) strcmp(strjoin(columns, ','), '{}') "
       "size(columns)])",
-      mat, cell(0), cell(1), cell(14), cell(15), fmt::join(header, ",")));
-  const Eigen::RowVectorXd expected{{1, 4, 1, 4, 1, 1, 1, 1, 1, 1, 1, 16}};
+      mat, cell(0), cell(1), cell(20), cell(21), fmt::join(header, ",")));
+  const Eigen::RowVectorXd expected{{1, 4, 1, 4, 1, 1, 1, 1, 1, 1, 1, 22}};
   ASSERT_EQ(text.size(), expected.size()) << text;
   for (Eigen::Index k = 0; k < expected.size(); ++k) EXPECT_EQ(text(0, k), expected[k]) << "entry " << k;
 }
@@ -147,11 +147,11 @@ TEST(CliEvaluate, AnErrorRowHasNanMetricsAndExitsTwo) {
   const auto& broken = rows[0][0] == "broken" ? rows[0] : rows[1];
   const auto& lqr = rows[0][0] == "lqr" ? rows[0] : rows[1];
   EXPECT_EQ(broken[2], "false");
-  for (std::size_t i = 3; i < 14; ++i) EXPECT_EQ(broken[i], "nan") << "column " << i;
-  EXPECT_EQ(broken[14], "error");
-  EXPECT_NE(broken[15].find("poles_real_1_s"), std::string::npos) << broken[15];
+  for (std::size_t i = 3; i < 20; ++i) EXPECT_EQ(broken[i], "nan") << "column " << i;
+  EXPECT_EQ(broken[20], "error");
+  EXPECT_NE(broken[21].find("poles_real_1_s"), std::string::npos) << broken[21];
   EXPECT_EQ(lqr[2], "true");
-  EXPECT_EQ(lqr[14], "completed");
+  EXPECT_EQ(lqr[20], "completed");
   const std::string md = Slurp(dir / "out" / "evaluation.md");
   EXPECT_NE(md.find("**1 of 2 rows are errors**"), std::string::npos) << md;
   EXPECT_NE(md.find("| broken | hover-recovery-roll30 | **no** | – | – | – | – | – | error |"), std::string::npos) << md;
@@ -167,6 +167,44 @@ TEST(CliEvaluate, BadSelectionsAreUsageErrors) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenario 'tt1-open-loop' is open loop"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "evaluation.csv"));
+}
+
+TEST(CliEvaluate, AScenarioIsFlownOnlyByTheControllersItNames) {
+  // The VTOL missions name lqr-corridor in control.evaluate_with: the default scenario selection
+  // pairs them with it only (and skips them for the rest); naming one explicitly with none of its
+  // controllers is a usage error that says so.
+  const fs::path dir = Scratch();
+  CliResult r = Cli(fmt::format("evaluate -q --controllers lqr,lqr-corridor --scenarios hover-recovery-roll30,vtol-mission "
+                                "-o '{}'",
+                                (dir / "a").string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = TextRows(dir / "a" / "evaluation.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][0] + "/" + rows[0][1], "lqr/hover-recovery-roll30");
+  EXPECT_EQ(rows[1][0] + "/" + rows[1][1], "lqr-corridor/hover-recovery-roll30");
+  EXPECT_EQ(rows[2][0] + "/" + rows[2][1], "lqr-corridor/vtol-mission");
+  EXPECT_EQ(rows[2][2], "true");
+  // The mission's columns: NaN for the hover recovery, the flight's figures for the mission (the
+  // same numbers as its summary.json; test_mission_flight.cpp checks what they must be).
+  const std::vector<std::string> header = CsvHeader(dir / "a" / "evaluation.csv");
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(col("cruise_energy_per_km_J"), header.size());
+  EXPECT_EQ(rows[0][col("transition_loss_m")], "nan");
+  EXPECT_LE(std::stod(rows[2][col("transition_loss_m")]), 1.0);
+  EXPECT_LE(std::stod(rows[2][col("back_transition_loss_m")]), 1.0);
+  EXPECT_GE(std::stod(rows[2][col("stall_margin_deg")]), 3.0);
+  EXPECT_LE(std::stod(rows[2][col("landing_error_m")]), 0.5);
+  EXPECT_LE(std::stod(rows[2][col("touchdown_speed_m_s")]), 0.5);
+  EXPECT_NEAR(std::stod(rows[2][col("cruise_energy_per_km_J")]), 2600, 300);  // 41.6 W at 16 m/s: 2.6 kJ/km
+  r = Cli(fmt::format("evaluate -q --controllers lqr,ndi --scenarios vtol-mission -o '{}'", (dir / "b").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("scenario 'vtol-mission' is flown only by lqr-corridor (its control.evaluate_with), none of "
+                       "them selected"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "b" / "evaluation.csv"));
 }
 
 TEST(CliSimulate, ClosedLoopScenarioWritesMetricsAndTheReference) {

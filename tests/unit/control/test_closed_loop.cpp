@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The controller interface and the closed loop: a minimal altitude-hold controller written in the
 // test (trim feed-forward plus PD on altitude through the allocation) must hold a setpoint, and the
-// sensor's delay and noise must reach the controller as configured.
+// sensor's delay and noise must reach the controller as configured, and so must the pitot's airspeed.
 #include <gtest/gtest.h>
 
 #include "../test_support.hpp"
@@ -16,11 +16,16 @@ class AltitudeHold final : public Controller {
  public:
   explicit AltitudeHold(const VehicleParams& v) : Controller("altitude-hold"), v_(v), alloc_(v) {}
   std::vector<Vector12<double>> seen;
+  std::vector<double> airspeeds;
 
  private:
-  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { seen.clear(); }
+  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {
+    seen.clear();
+    airspeeds.clear();
+  }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
     seen.push_back(x);
+    airspeeds.push_back(airspeed());
     const double a_z = 4.0 * (r.p_N.z() - x[2]) + 4.0 * (r.v_N.z() - x[5]);  // ωn = 2 rad/s, ζ = 1
     VirtualVector W = VirtualVector::Zero();
     W[1] = v_.mass * (a_z - 9.80665);
@@ -85,6 +90,54 @@ TEST(ClosedLoop, SensorDelayAndNoiseReachTheController) {
   for (const auto& x : ctrl.seen) sum2 += (x[2] + 10) * (x[2] + 10);
   EXPECT_GT(std::sqrt(sum2 / 10), 0.1);  // 10 samples of σ = 0.5: RMS > 0.1 with probability ≈ 1
   EXPECT_THROW(ClosedLoop(ctrl, ref, SensorParams{.noise_std = -Vector12<double>::Ones()}), ParameterError);
+}
+
+TEST(ClosedLoop, ThePitotAirspeedIsTheBodyXAirVelocityWithWindNoiseAndDelay) {
+  // Closed form: heading east (ψ = 90°), 3 m/s forward; a 4 m/s wind towards the west (a headwind)
+  // makes the air come at 7 m/s along x_B; the same wind towards the east (a tailwind) leaves −1 m/s,
+  // which a pitot reads as 0; a side wind does not count.
+  Vector12<double> x = Vector12<double>::Zero();
+  x[3] = 3;
+  x[8] = M_PI / 2;
+  EXPECT_NEAR(PitotAirspeed(x, {0, -4, 0}), 7.0, 1e-12);
+  EXPECT_EQ(PitotAirspeed(x, {0, 4, 0}), 0.0);
+  EXPECT_NEAR(PitotAirspeed(x, {5, 0, 0}), 3.0, 1e-12);
+  // Pitched up 90°, x_B points up: a 2 m/s downdraft (w_z = +2, towards the ground) is 2 m/s of
+  // airspeed for a vehicle at rest.
+  Vector12<double> up = Vector12<double>::Zero();
+  up[7] = M_PI / 2;
+  EXPECT_NEAR(PitotAirspeed(up, {0, 0, 2}), 2.0, 1e-12);
+
+  // Through the loop: the plant's wind field at the measurement time, with noise and the same delay.
+  const VehicleParams v = test::SpecVehicle();
+  const Model<double> m(v, {});
+  AltitudeHold ctrl(v);
+  const SetpointReference ref(Eigen::Vector3d(0, 0, -10), 0.0);
+  WindParams wp;
+  wp.constant_N = {-6, 0, 0};  // a 6 m/s headwind for the vehicle heading north
+  const WindField wind(wp, 1.0);
+  InitialConditions init;
+  init.x0[2] = -10;
+  init.x0[3] = 2;  // 2 m/s forward
+  SimulationOptions o = test::TightOptions(0.1, 10);
+  o.input_rate = 100;
+  ClosedLoop loop(ctrl, ref, {}, &wind);
+  Simulate(m, init, loop, wind, o);
+  ASSERT_EQ(ctrl.airspeeds.size(), 10u);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(ctrl.airspeeds[k], 6 + ctrl.seen[k][3], 1e-9) << k;
+  EXPECT_NEAR(ctrl.airspeeds[0], 8.0, 1e-12);
+
+  SensorParams sensor;
+  sensor.airspeed_noise_std = 0.5;
+  sensor.delay_steps = 2;
+  ClosedLoop noisy(ctrl, ref, sensor, &wind);
+  Simulate(m, init, noisy, wind, o);
+  ASSERT_EQ(ctrl.airspeeds.size(), 10u);
+  EXPECT_EQ(ctrl.airspeeds[1], ctrl.airspeeds[0]);  // the first measurement until the pipeline fills
+  double sum2 = 0;
+  for (std::size_t k = 0; k < 10; ++k) sum2 += std::pow(ctrl.airspeeds[k] - 6 - ctrl.seen[k][3], 2);
+  EXPECT_GT(std::sqrt(sum2 / 10), 0.05);  // σ = 0.5 on top of the true 8 m/s
+  EXPECT_THROW(ClosedLoop(ctrl, ref, SensorParams{.airspeed_noise_std = -1}), ParameterError);
 }
 
 }  // namespace

@@ -246,8 +246,8 @@ TEST_P(EveryController, FirstCommandAtHoverIsTheTrim) {
   cs.vehicle = v;
   const std::unique_ptr<Controller> c = MakeController(GetParam(), cs, {});
   const SetpointReference ref(Eigen::Vector3d::Zero(), 0.0);
-  c->Reset(0, Vector12<double>::Zero(), ref.At(0));
-  const Vector5d u = c->Update(0, Vector12<double>::Zero(), ref.At(0));
+  c->Reset(0, Vector12<double>::Zero(), ref.At(0), 0.0);
+  const Vector5d u = c->Update(0, Vector12<double>::Zero(), ref.At(0), 0.0);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(u[i], trim.u[i], 1e-9 * trim.u[i]);
   for (int i = 3; i < 5; ++i) EXPECT_NEAR(u[i], trim.u[i], 1e-10);
   EXPECT_EQ(c->stats().saturated_updates, 0);

@@ -1019,8 +1019,9 @@ TEST_F(ConfigTest, ControlSectionIsReadWithItsDefaults) {
       "control:\n"
       "  controller: lqr.yaml\n"
       "  reference: {type: setpoint, position_m: [1, 2, -10], psi_deg: 30}\n"
-      "  sensor: {noise_std: [0, 0, 0.1, 0, 0, 0, 0, 0, 0, 0, 0, 0], delay_steps: 2, seed: 9}\n"
+      "  sensor: {noise_std: [0, 0, 0.1, 0, 0, 0, 0, 0, 0, 0, 0, 0], airspeed_noise_m_s: 0.3, delay_steps: 2, seed: 9}\n"
       "  model_mismatch: {mass_scale: 1.1}\n"
+      "  evaluate_with: [lqr, ndi]\n"
       "  metrics: {settle_yaw_deg: 10, final_window_s: 2}\n");
   const Scenario s = LoadScenario(f);
   ASSERT_TRUE(s.control.has_value());
@@ -1034,8 +1035,10 @@ TEST_F(ConfigTest, ControlSectionIsReadWithItsDefaults) {
   EXPECT_EQ(r.p_N, Eigen::Vector3d(1, 2, -10));
   EXPECT_DOUBLE_EQ(r.psi, 30 * (M_PI / 180));
   EXPECT_DOUBLE_EQ(c.sensor.noise_std[2], 0.1);
+  EXPECT_DOUBLE_EQ(c.sensor.airspeed_noise_std, 0.3);
   EXPECT_EQ(c.sensor.delay_steps, 2);
   EXPECT_EQ(c.sensor.seed, 9u);
+  EXPECT_EQ(c.evaluate_with, (std::vector<std::string>{"lqr", "ndi"}));
   EXPECT_DOUBLE_EQ(c.mismatch.mass_scale, 1.1);
   EXPECT_DOUBLE_EQ(c.mismatch.inertia_scale, 1.0);
   EXPECT_DOUBLE_EQ(c.metrics.settle_yaw, 10 * (M_PI / 180));
@@ -1054,6 +1057,12 @@ TEST_F(ConfigTest, ControlSectionErrorsPointAtTheirKeys) {
   ExpectConfigError([&] { LoadScenario(f); }, f, 4, "control.reference", {"required key 'reference' is missing"});
   f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  sensor: {noise_std: [1, 2]}\n");
   ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.sensor.noise_std", {"has 2 elements", "12 standard deviations >= 0"});
+  f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  sensor: {airspeed_noise_m_s: -0.1}\n");
+  ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.sensor.airspeed_noise_m_s", {"-0.1", "a standard deviation >= 0"});
+  f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  evaluate_with: []\n");
+  ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.evaluate_with", {"at least one controller name"});
+  f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  evaluate_with: lqr\n");
+  ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.evaluate_with", {"a list of controller names"});
   f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  model_mismatch: {mass_scale: -1}\n");
   ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.model_mismatch.mass_scale", {"a scale factor > 0"});
   f = WriteScenario("control:\n  controller: {type: lqx}\n" + ref);

@@ -486,11 +486,11 @@ TEST_F(SitlServerTest, AFakeAutopilotHoldsAHoverThroughThePwmInterface) {
     s << m.p, R.transpose() * m.v, m.q, m.gyro;
     return EulerStateFromQuaternionState(s);
   };
-  lqr->Reset(r.t, state(r), ref);
+  lqr->Reset(r.t, state(r), ref, r.airspeed);
   std::array<std::uint16_t, kSitlMaxServos> pwm{};
   double worst = 0;
   for (std::uint32_t k = 1; k < 15 * 1200; ++k) {
-    if (k % 3 == 1) pwm = map_->Pwm(lqr->Update(r.t, state(r), ref));  // 400 Hz
+    if (k % 3 == 1) pwm = map_->Pwm(lqr->Update(r.t, state(r), ref, r.airspeed));  // 400 Hz
     const std::string reply = ap.Frame(k, pwm);
     ASSERT_FALSE(reply.empty()) << "no reply to frame " << k;
     r = Parse(reply);
