@@ -234,6 +234,7 @@ int RunReport(const ReportArgs& a) {
   nlohmann::json head = {{"meta", meta},
                          {"metrics", get("metrics")},
                          {"controller_stats", get("controller_stats")},
+                         {"mission", get("mission")},
                          {"final_state", get("final_state")},
                          {"geometry", geometry}};
   // The run data, inlined as JSON in a <script> element: '<' only occurs inside JSON strings, where

@@ -348,3 +348,35 @@ def test_seven_input_page_in_chromium(vtol, tmp_path):
     assert V_a == pytest.approx(math.sqrt(ua * ua + va * va + wa * wa), rel=1e-3)
     assert alpha == pytest.approx(math.degrees(math.atan2(wa, ua)), rel=1e-3)
     assert beta == pytest.approx(math.degrees(math.atan2(va, math.hypot(ua, wa))), rel=2e-3, abs=1e-3)
+
+
+def test_mission_page_has_the_leg_timeline(tmp_path):
+    """The VTOL mission's report: summary.json's mission in the page, its legs on a timeline under the
+    plots at their times (CSS left/width as shares of the run), the mission section in the summary."""
+    d = tmp_path / "mission"
+    run_cli("simulate", SOURCE_DIR / "configs" / "scenarios" / "vtol-mission.yaml", "-o", d, "-q")
+    p = run_cli("report", d, "-q", check=False)
+    if p.returncode != 0 and "built without the report" in p.stderr:
+        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    data = run_data((d / "report.html").read_text(encoding="utf-8"))
+    summary = json.loads((d / "summary.json").read_text())
+    assert data["mission"] == summary["mission"]
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
+    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "NODE_PATH": str(WEB_BUILD / "node_modules"), "CHROMIUM": CHROMIUM})
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    assert r["first"]["status"] == "ok" and r["first"]["missionLegs"] == "6", r["first"]
+    legs = summary["mission"]["legs"]
+    assert [x["leg"] for x in r["timeline"]] == [l["type"] for l in legs]
+    span = summary["t_final"]  # the run starts at 0
+    for shown, leg in zip(r["timeline"], legs):
+        assert float(shown["left"].rstrip("%")) == pytest.approx(100 * leg["t_start_s"] / span, abs=1e-3)
+        assert float(shown["width"].rstrip("%")) == pytest.approx(100 * (leg["t_end_s"] - leg["t_start_s"]) / span, abs=2e-3)
+        assert shown["title"].startswith(f'{leg["type"]} {leg["t_start_s"]:.1f}–{leg["t_end_s"]:.1f} s')
+    transition = next(x for x in r["timeline"] if x["leg"] == "transition")
+    loss = next(l for l in legs if l["type"] == "transition")["altitude_loss_m"]
+    assert f"lost {loss:.2f} m" in transition["title"], transition

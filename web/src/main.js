@@ -5,13 +5,15 @@
 //   data-webgl ("rendered" after the first WebGL frame), data-webgl-colors / data-webgl-stddev (the
 //   first frame read back with gl.readPixels), data-replay-time, data-replay-playing, data-errors, for a
 //   vehicle with a wing data-wing ("drawn", or "missing" when the geometry records none), data-elevons-deg
-//   (the elevons' drawn deflection) and data-elevons-te-drop (their trailing edges' drop below the hinge, m), and
+//   (the elevons' drawn deflection) and data-elevons-te-drop (their trailing edges' drop below the hinge, m),
+//   data-mission-legs (the legs in the mission timeline under the plots; 0 without a mission), and
 //   a list of the errors (window.onerror and unhandled rejections, captured from the first script).
 // URL hash options: #autoplay starts the replay, #speed=2 sets its speed, #t=3.5 seeks (join with &).
 import './style.css';
 import { loadRunData } from './data.js';
 import { buildPlots } from './plots.js';
 import { buildScene } from './scene.js';
+import { buildTimeline } from './timeline.js';
 
 const statusEl = () => document.getElementById('report-status');
 const errors = [];
@@ -100,6 +102,19 @@ function buildSummary(container, run) {
     row('command variation', num(x.command_variation_per_s, 3, '/s'));
     row('energy', num(x.energy_J, 4, 'J'));
     if (run.controller_stats) row('controller updates (saturated)', `${run.controller_stats.updates} (${run.controller_stats.saturated_updates})`);
+  }
+  if (run.mission) {
+    const x = run.mission;
+    section('Mission');
+    row('landing error', num(x.landing_error_m, 3, 'm'));
+    row('touchdown speed', num(x.touchdown_speed_m_s, 3, 'm/s'));
+    for (const leg of x.legs || []) {
+      if (leg.type === 'transition' || leg.type === 'back-transition') {
+        row(`${leg.type}: altitude lost`, num(leg.altitude_loss_m, 3, 'm'));
+        row(`${leg.type}: stall margin`, num(leg.stall_margin_deg, 3, '°'));
+      }
+      if (leg.type === 'cruise') row('cruise: energy per km', num(leg.energy_per_km_J / 1000, 3, 'kJ'));
+    }
   }
   section('Run');
   row('status', m.status || '–', m.status === 'completed' ? 'yes' : 'no');
@@ -248,8 +263,10 @@ function main() {
   buildSummary(document.getElementById('summary'), run);
   const plotHost = { onSeek: () => {} };
   const plots = buildPlots(document.getElementById('plots'), run, (x) => plotHost.onSeek(x));
-  plotHost.setTime = plots.setTime;
+  const timeline = buildTimeline(document.getElementById('plots'), run, (x) => plotHost.onSeek(x));
+  plotHost.setTime = timeline ? (x) => { plots.setTime(x); timeline.setTime(x); } : plots.setTime;
   setStatus('plots', plots.count);
+  setStatus('missionLegs', timeline ? timeline.count : 0);
   buildReplay(document.getElementById('replay'), run, plotHost);
   let timer = null;
   window.addEventListener('resize', () => { clearTimeout(timer); timer = setTimeout(() => plots.resize(), 100); });

@@ -2,7 +2,7 @@
 // Open a `tiltrotor report` HTML file in real headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core; no browser is downloaded) from file:// with #autoplay, and print what the page did as
 // JSON: its own status block, the page errors and console errors, every request that was not file://,
-// the replay time read twice 1.5 s apart, the plots drawn (id and series labels) and the replay's note. Screenshots: OUT_DIR/page.png (full page) and
+// the replay time read twice 1.5 s apart, the plots drawn (id and series labels), the replay's note and the mission's leg timeline. Screenshots: OUT_DIR/page.png (full page) and
 // OUT_DIR/scene.png (the WebGL canvas). Used by python/tests/test_report.py.
 //   NODE_PATH=build/web/node_modules [HOVER=plot@0.6,...] node check_report.mjs REPORT.html OUT_DIR
 import { createRequire } from 'node:module';
@@ -41,6 +41,9 @@ try {
   out.plotList = await page.evaluate(() => [...document.querySelectorAll('.plot[data-plot]')].map((p) => ({
     id: p.dataset.plot, labels: [...p.querySelectorAll('.u-legend .u-series .u-label')].map((l) => l.textContent) })));
   out.replayNote = await page.evaluate(() => [...document.querySelectorAll('#replay .note')].map((n) => n.textContent).join(' '));
+  // The mission's leg timeline, if any: each leg's name, its left edge and width (CSS), its tooltip.
+  out.timeline = await page.evaluate(() => [...document.querySelectorAll('.timeline .leg')].map((l) => ({
+    leg: l.dataset.leg, left: l.style.left, width: l.style.width, title: l.title })));
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
