@@ -290,7 +290,7 @@ TEST(VtolModelScalars, DoubleAndAutoDiffValuesAgreeAt50RandomPoints) {
   // The two instantiations run the same operations in the same order; GCC contracts a*b + c into an
   // FMA per instantiation (-march=native, -ffp-contract=fast), and in the AD code a product whose
   // value also feeds the derivative is not fused, so the values can differ by a few ulps of the
-  // vector's magnitude (scalar_agreement.hpp: 8 ε of ‖f‖∞; bit for bit without contraction).
+  // vector's magnitude (scalar_agreement.hpp: 8 ε of ‖f‖∞).
   const VehicleParams v = FullVtol();
   const Model<double> md(v, {});
   const Model<AutoDiff16> ma(v, {});

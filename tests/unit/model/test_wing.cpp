@@ -468,8 +468,7 @@ TEST(WingJacobian, AutoDiffEqualsCentralDifferencesAtRandomPoints) {
       }
     }
   }
-  std::cout << "[ wing AD ] worst |AD - CD| / tol = " << worst << " over " << tested << " points; double vs AD "
-            << (test::CompilerFusesMultiplyAdd() ? "to 8 eps (this build fuses a*b + c)" : "bit for bit") << "\n";
+  std::cout << "[ wing AD ] worst |AD - CD| / tol = " << worst << " over " << tested << " points\n";
 }
 
 // V_a → 0 (including magnitudes where V_a² is subnormal or underflows) and hover in a pure
