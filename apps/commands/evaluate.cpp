@@ -83,10 +83,18 @@ int RunEvaluate(const EvaluateArgs& a) {
   if (scenarios.empty()) throw UsageError(fmt::format("evaluate: no closed-loop scenario in '{}'", a.scenarios_dir));
   CheckOutputDirectory(a.output_dir);
 
-  // The pairs to fly: a scenario with `control.evaluate_with` only with the controllers it names.
+  // The pairs to fly: a scenario with `control.evaluate_with` only with the controllers it names; in
+  // the default controller selection, one that needs a wing only on a vehicle with one (named with
+  // --controllers, it is flown, and a wingless vehicle is its error row).
+  const auto needs_wing = [&](const ControllerConfig& c) {
+    const auto& types = ControllerTypes();
+    const auto t = std::find_if(types.begin(), types.end(), [&](const ControllerType& x) { return x.name == c.type; });
+    return t != types.end() && t->needs_wing;
+  };
   const auto flies = [&](std::size_t c, const Scenario& s) {
     const auto& with = s.control->evaluate_with;
-    return with.empty() || std::find(with.begin(), with.end(), controllers[c]) != with.end();
+    if (!with.empty()) return std::find(with.begin(), with.end(), controllers[c]) != with.end();
+    return !a.controllers.empty() || !needs_wing(configs[c]) || HasWingAndElevons(s.vehicle);
   };
   long pairs = 0;
   std::erase_if(scenarios, [&](const Scenario& s) {

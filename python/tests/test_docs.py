@@ -272,10 +272,11 @@ def check_control(run):
     for f in ("evaluation.csv", "evaluation.mat", "evaluation.md"):
         assert (d / f).exists(), f
     rows = csv_rows(d / "evaluation.csv")
-    n_controllers = len(list((SOURCE_DIR / "configs" / "controllers").glob("*.yaml")))
-    assert n_controllers == run.stated(r"(\d+) controllers × \d+ hover scenarios")
     hover = [r for r in rows if not r["scenario"].startswith("vtol-")]
-    assert len(hover) == n_controllers * run.stated(r"\d+ controllers × (\d+) hover scenarios")
+    multicopter = {r["controller"] for r in hover}  # px4-style needs a wing: not on TT-1
+    assert multicopter == {p.stem for p in (SOURCE_DIR / "configs" / "controllers").glob("*.yaml")} - {"px4-style"}
+    assert len(multicopter) == run.stated(r"the (\d+) controllers that fly a multicopter × \d+ hover")
+    assert len(hover) == len(multicopter) * run.stated(r"fly a multicopter × (\d+) hover")
     missions = {r["scenario"] for r in rows if r["scenario"].startswith("vtol-")}
     assert len(missions) == run.stated(r"and the (\d+) VTOL\s+mission scenarios")
     assert len(rows) == run.stated(r"— (\d+) runs, ≈")
@@ -294,16 +295,23 @@ def check_control(run):
     near(legs["cruise"]["energy_per_km_J"] / 1000, run.stated(r"\| cruise [^|]*\|[^|]*\|[^|]*\|[^|]*\| ([\d.]+) kJ"), 2, "per km")
     near(mission["landing_error_m"] * 1000, run.stated(r"The landing error is ([\d.]+) mm"), 1, "landing error")
     near(mission["touchdown_speed_m_s"], run.stated(r"the touchdown speed ([\d.]+) m/s"), 2, "touchdown")
-    # The missions in wind: each row of the page's table is the benchmark's evaluation.csv row.
-    ev = {r["scenario"]: r for r in rows}
+    # The missions in wind, with a fault, by both mission controllers: each row of the page's table
+    # is the benchmark's evaluation.csv row ("–" where the CSV has NaN).
+    ev = {(r["controller"], r["scenario"]): r for r in rows}
     cells = [("transition_loss_m", 2, 1), ("back_transition_loss_m", 2, 1), ("stall_margin_deg", 1, 1),
              ("landing_error_m", 3, 1), ("touchdown_speed_m_s", 2, 1), ("cruise_energy_per_km_J", 2, 1e-3)]
-    table = re.findall(r"\| `(vtol-mission[\w-]*)` \|[^|]*\| (−?[\d.]+) m \| (−?[\d.]+) m \| (−?[\d.]+)° \| "
-                       r"([\d.]+) m \| ([\d.]+) m/s \| ([\d.]+) kJ \|", run.text)
-    assert {t[0] for t in table} == {s for s in missions if s.startswith("vtol-mission")}, table
-    for name, *stated in table:
+    table = [[c.strip() for c in line.strip().strip("|").split("|")]
+             for line in run.text.splitlines() if re.match(r"\| `vtol-mission[\w-]*` \| [\w-]+ \|", line)]
+    assert {(t[1], t[0].strip("`")) for t in table} == {k for k in ev if k[1].startswith("vtol-mission")}, table
+    for name, controller, *stated in table:
         for (col, digits, scale), text in zip(cells, stated):
-            near(float(ev[name][col]) * scale, float(text.replace("−", "-")), digits, f"{name} {col}")
+            got = float(ev[(controller, name.strip("`"))][col]) * scale
+            if text == "–":
+                assert math.isnan(got), f"{controller} {name} {col}: the page has –, the CSV {got}"
+            else:
+                near(got, float(re.match(r"(−?[\d.]+)", text).group(1).replace("−", "-")), digits,
+                     f"{controller} {name} {col}")
+    ev = {r["scenario"]: r for r in rows if r["controller"] in ("lqr", "lqr-corridor")}
     # Cruise on the wing against the multicopter on the same track.
     mc, wing = (float(ev[s]["cruise_energy_per_km_J"]) / 1000 for s in ("vtol-multicopter-5ms", "vtol-mission"))
     near(mc, run.stated(r"its cruise takes ([\d.]+) kJ per km"), 1, "multicopter per km")

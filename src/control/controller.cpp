@@ -41,6 +41,10 @@ InputVector<double> Controller::Saturate(const ActuatorLayout& layout, const Inp
   return s;
 }
 
+bool HasWingAndElevons(const VehicleParams& vehicle) {
+  return vehicle.wing && vehicle.components.On("wing") && vehicle.elevons;
+}
+
 std::unique_ptr<Controller> MakeController(const std::string& type, const ControllerSetup& setup,
                                            const ControllerOptions& options) {
   std::vector<std::string> names;

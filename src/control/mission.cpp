@@ -504,12 +504,28 @@ MissionReference::MissionReference(const MissionStart& start, std::vector<Missio
 
 MissionReference::~MissionReference() = default;
 
+namespace {
+FlightPhase PhaseOf(MissionLeg::Type type) {
+  switch (type) {
+    case MissionLeg::Type::kTransition: return FlightPhase::kForwardTransition;
+    case MissionLeg::Type::kCruise: return FlightPhase::kForward;
+    case MissionLeg::Type::kBackTransition: return FlightPhase::kBackTransition;
+    default: return FlightPhase::kHover;
+  }
+}
+}  // namespace
+
 ReferenceSample MissionReference::At(double t) const {
   const auto& legs = impl_->legs;
-  if (t <= legs.front().t0) return impl_->Evaluate(legs.front(), legs.front().t0);
+  const auto at = [&](const LegMotion& L, double time) {
+    ReferenceSample r = impl_->Evaluate(L, time);
+    r.phase = PhaseOf(L.type);
+    return r;
+  };
+  if (t <= legs.front().t0) return at(legs.front(), legs.front().t0);
   for (const LegMotion& L : legs)
-    if (t < L.t1) return impl_->Evaluate(L, t);
-  return impl_->Evaluate(legs.back(), legs.back().t1);
+    if (t < L.t1) return at(L, t);
+  return at(legs.back(), legs.back().t1);
 }
 
 double MissionReference::StartTime() const { return impl_->t_start; }

@@ -75,11 +75,21 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
     const Eigen::Vector3d target = mission.At(land->t_end).p_N;
     out.landing_error_m = (S.back().x.head<2>() - target.head<2>()).norm();
     if (ground) {
-      for (std::size_t i = 1; i < S.size(); ++i) {
-        if (S[i].t < land->t_start || S[i].wrenches[*ground].F_B.norm() == 0) continue;
+      // The last touchdown: the first ground contact after the vehicle was last airborne, 5 cm or more
+      // above where it rests at the end, in contact (a landing before the land leg, e.g. after an
+      // abort, counts; the gear's millimetre settling after it does not).
+      const auto contact = [&](const Sample& x) { return x.wrenches[*ground].F_B.norm() != 0; };
+      std::size_t i = S.size();
+      if (contact(S.back())) {
+        const double rest = S.back().x[2];
+        std::size_t airborne = S.size();
+        while (airborne > 0 && (contact(S[airborne - 1]) || S[airborne - 1].x[2] > rest - 0.05)) --airborne;
+        i = airborne;
+        while (i < S.size() && !contact(S[i])) ++i;
+      }
+      if (i > 0 && i < S.size()) {
         const Sample& before = S[i - 1];
         out.touchdown_speed_m_s = (RotationFromEuler(before.x[6], before.x[7], before.x[8]) * before.x.segment<3>(3)).z();
-        break;
       }
     }
   }
@@ -110,7 +120,7 @@ double MissionMetrics::EnergyPerKm(MissionLeg::Type type) const {
       energy += l.energy_J;
       distance += l.distance_m;
     }
-  return distance > 0 ? 1000 * energy / distance : std::numeric_limits<double>::quiet_NaN();
+  return distance >= kMinEnergyPerKmDistance ? 1000 * energy / distance : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace tiltrotor

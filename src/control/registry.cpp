@@ -8,7 +8,7 @@ const std::vector<ControllerType>& ControllerTypes() {
   static const std::vector<ControllerType> types{
       controllers::PidType(),   controllers::LqrType(),          controllers::LqiType(),
       controllers::DlqrType(),  controllers::PlaceType(),        controllers::LqrScheduledType(),
-      controllers::NdiType(),   controllers::SmcType(),
+      controllers::NdiType(),   controllers::SmcType(),          controllers::Px4StyleType(),
   };
   return types;
 }

@@ -347,7 +347,8 @@ VehicleParams LoadVehicleFile(const std::filesystem::path& file, std::string not
 constexpr std::string_view kScenarioKeys[] = {
     "name",       "description",   "vehicle",           "duration_s", "environment",
     "wind",       "initial_state", "initial_actuators", "inputs",     "actuators",
-    "integrator", "output",        "termination",       "control"};
+    "integrator", "output",        "termination",       "control",    "faults"};
+constexpr std::string_view kFaultKeys[] = {"rotor_thrust_scale"};
 constexpr std::string_view kEnvironmentKeys[] = {"gravity_m_s2", "origin_altitude_m", "atmosphere"};
 constexpr std::string_view kAtmosphereNames[] = {"isa", "constant"};
 constexpr std::string_view kWindKeys[] = {"constant_m_s", "gusts", "turbulence"};
@@ -812,6 +813,18 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
     s.options.input_rate = s.control->controller.rate;
   }
   if (const auto a = m.Find("initial_actuators")) s.initial.actuators = ReadInitialActuators(*a, layout);
+  // Faults of the plant, after the inputs' trims and the controller's design (both of the vehicle as
+  // it should be): the controller keeps the nominal model.
+  if (const auto f = m.Find("faults")) {
+    const YamlMap fm = f->Map(kFaultKeys);
+    if (const auto k = fm.Find("rotor_thrust_scale")) {
+      const std::vector<double> scale =
+          k->Numbers({Sign::kPositive, "3 thrust factors > 0 [left, right, back] (1: as built)"}, 3);
+      if (scale.size() != 3) throw k->Error(fmt::format("expected 3 factors [left, right, back], got {}", scale.size()));
+      if (s.control && !s.control->model) s.control->model = s.vehicle;
+      for (std::size_t i = 0; i < 3; ++i) s.vehicle.rotors[i].ScaleThrust(scale[i]);
+    }
+  }
 
   if (const auto a = m.Find("actuators"))
     if (const auto ideal = a->Map(kActuatorsKeys).Find("ideal"))

@@ -171,6 +171,11 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
                     {"command_variation_per_s", m.command_variation_per_s},
                     {"energy_J", m.energy_J}};
     j["controller_stats"] = {{"updates", c->stats.updates}, {"saturated_updates", c->stats.saturated_updates}};
+    if (!c->stats.modes.empty()) {
+      nlohmann::json modes = nlohmann::json::array();
+      for (const ModeChange& m : c->stats.modes) modes.push_back({{"t_s", m.t}, {"mode", m.mode}});
+      j["mode_timeline"] = modes;
+    }
     if (const auto& mm = c->mission) {
       nlohmann::json legs = nlohmann::json::array();
       for (const LegMetrics& L : mm->legs) {
@@ -185,7 +190,7 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
                             {"energy_J", L.energy_J},
                             {"distance_m", L.distance_m},
                             {"mean_power_W", L.mean_power_W}};
-        if (L.distance_m >= 10) l["energy_per_km_J"] = 1000 * L.energy_J / L.distance_m;  // legs that go somewhere
+        if (L.distance_m >= kMinEnergyPerKmDistance) l["energy_per_km_J"] = 1000 * L.energy_J / L.distance_m;
         legs.push_back(std::move(l));
       }
       j["mission"] = {{"legs", legs},

@@ -27,11 +27,18 @@ struct ControllerSetup {
   double rate = 250;               ///< control rate [Hz]; the command is held for 1/rate
 };
 
+/// A mode machine's switch (px4-style): from time t [s] on, the controller flies in `mode`.
+struct ModeChange {
+  double t = 0;
+  std::string mode;
+};
+
 /// Counters a controller reports after a run (for metrics).
 struct ControllerStats {
   long updates = 0;
   long saturated_updates = 0;   ///< updates in which the allocation hit an actuator limit
   double max_saturation = 0;    ///< largest fraction of the demanded wrench that had to be dropped
+  std::vector<ModeChange> modes;  ///< a mode machine's timeline, the first at Reset (empty: one law)
 };
 
 /// Base class of controllers (NVI: public checks, private virtual computes).
@@ -57,6 +64,8 @@ class Controller {
   double airspeed() const { return airspeed_; }
   /// For derived classes: record one allocation outcome.
   void RecordSaturation(bool saturated, double amount);
+  /// For derived classes with modes: from time t on the controller flies in `mode`.
+  void RecordMode(double t, std::string mode) { stats_.modes.push_back({t, std::move(mode)}); }
   /// For derived classes that compute the command directly (e.g. u = u* − K Δx): clamp it to the
   /// actuator ranges (ActuatorLayout::Saturate) and record whether, and by how much (‖Δ‖/‖u‖), it was cut.
   InputVector<double> Saturate(const ActuatorLayout& layout, const InputVector<double>& u);
@@ -74,7 +83,12 @@ struct ControllerType {
   std::string name;
   std::string description;
   std::function<std::unique_ptr<Controller>(const ControllerSetup&, const ControllerOptions&)> make;
+  /// It flies a vehicle with a wing and elevons only (a fixed-wing mode): `make` refuses another, and
+  /// `tiltrotor evaluate`'s default selection does not pair it with one.
+  bool needs_wing = false;
 };
+/// Whether `vehicle` has what a controller type with needs_wing needs: a wing (component on) and elevons.
+bool HasWingAndElevons(const VehicleParams& vehicle);
 /// All registered controller types (src/control/registry.cpp).
 const std::vector<ControllerType>& ControllerTypes();
 /// Build a controller by type name; throws ParameterError listing the valid names if unknown, and

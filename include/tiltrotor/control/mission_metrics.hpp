@@ -28,13 +28,18 @@ struct LegMetrics {
   double mean_power_W = 0;          ///< energy / duration
 };
 
+/// The least ground distance an energy per km is given for [m]: a leg that goes nowhere (a hover
+/// after an abort) has none.
+inline constexpr double kMinEnergyPerKmDistance = 10;
+
 struct MissionMetrics {
   std::vector<LegMetrics> legs;     ///< one per leg of the mission, in order
   /// Horizontal distance from the final position to the last landing leg's end point [m] (NaN: no
   /// landing leg).
   double landing_error_m = 0;
-  /// Descent speed at the first ground contact of the landing gear in the last landing leg [m/s]
-  /// (NaN: no landing leg, no ground contact component, or it never touched).
+  /// Descent speed at the last touchdown: the first ground contact after the vehicle was last 5 cm or
+  /// more above where it rests at the end [m/s] (NaN: no landing leg, no ground contact component, or
+  /// not on the ground at the end).
   double touchdown_speed_m_s = 0;
 
   // Summaries for one row per mission (evaluation.csv); NaN where no leg qualifies.
@@ -42,7 +47,7 @@ struct MissionMetrics {
   double MaxAltitudeLoss(MissionLeg::Type type) const;
   /// The smallest stall margin of the forward-flight legs (transition, cruise, back-transition) [deg].
   double MinForwardFlightStallMargin() const;
-  /// Energy per ground distance over the legs of this type [J/km].
+  /// Energy per ground distance over the legs of this type [J/km] (NaN below kMinEnergyPerKmDistance).
   double EnergyPerKm(MissionLeg::Type type) const;
 };
 

@@ -19,6 +19,12 @@
 namespace tiltrotor {
 
 /// One sample of a reference trajectory (SI, NED).
+/// What a reference asks the vehicle to fly, for controllers that switch modes (px4-style), as a
+/// mission item tells an autopilot: a mission's legs set it (take-off, hover, landing: kHover;
+/// transition: kForwardTransition; cruise: kForward; back-transition: kBackTransition); every other
+/// reference is flown as a multicopter (kHover).
+enum class FlightPhase { kHover, kForwardTransition, kForward, kBackTransition };
+
 struct ReferenceSample {
   Eigen::Vector3d p_N = Eigen::Vector3d::Zero();  ///< position [m]
   Eigen::Vector3d v_N = Eigen::Vector3d::Zero();  ///< velocity [m/s]
@@ -26,6 +32,7 @@ struct ReferenceSample {
   Eigen::Vector3d j_N = Eigen::Vector3d::Zero();  ///< jerk [m/s³]
   double psi = 0;       ///< heading ψ [rad], continuous (not wrapped)
   double psi_rate = 0;  ///< ψ̇ [rad/s]
+  FlightPhase phase = FlightPhase::kHover;
 };
 
 /// A reference trajectory r(t).

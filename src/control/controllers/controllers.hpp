@@ -15,5 +15,6 @@ ControllerType LqiType();           // lqi.cpp
 ControllerType DlqrType();          // dlqr.cpp
 ControllerType PlaceType();         // place.cpp
 ControllerType LqrScheduledType();  // lqr_scheduled.cpp
+ControllerType Px4StyleType();      // px4_style.cpp
 
 }  // namespace tiltrotor::controllers

@@ -200,11 +200,35 @@ TEST(CliEvaluate, AScenarioIsFlownOnlyByTheControllersItNames) {
   EXPECT_NEAR(std::stod(rows[2][col("cruise_energy_per_km_J")]), 2600, 300);  // 41.6 W at 16 m/s: 2.6 kJ/km
   r = Cli(fmt::format("evaluate -q --controllers lqr,ndi --scenarios vtol-mission -o '{}'", (dir / "b").string()));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("scenario 'vtol-mission' is flown only by lqr-corridor (its control.evaluate_with), none of "
-                       "them selected"),
+  EXPECT_NE(r.err.find("scenario 'vtol-mission' is flown only by lqr-corridor, px4-style (its control.evaluate_with), "
+                       "none of them selected"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "b" / "evaluation.csv"));
+}
+
+TEST(CliSimulate, AMissionControllerOnAWinglessVehicleIsRefusedAtLoad) {
+  // px4-style needs the wing and elevons of its fixed-wing mode: on tt1 (five inputs, no wing) the
+  // scenario is refused as it loads (exit 2, the controller file and line, why), nothing written; evaluate
+  // flies it there only when named, as an error row, and its default selection leaves the pair out.
+  const fs::path dir = Scratch();
+  std::ofstream(dir / "px4-on-tt1.yaml") << "vehicle: " << TILTROTOR_SOURCE_DIR << "/configs/vehicles/tt1.yaml\n"
+                                         << "duration_s: 1\ninitial_state: {z: -10}\ncontrol:\n  controller: "
+                                         << TILTROTOR_SOURCE_DIR << "/configs/controllers/px4-style.yaml\n"
+                                         << "  reference: {type: setpoint, position_m: [0, 0, -10]}\n";
+  CliResult r = Cli(fmt::format("simulate '{}' -o '{}'", (dir / "px4-on-tt1.yaml").string(), (dir / "out").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("configs/controllers/px4-style.yaml:"), std::string::npos) << r.err;  // at its type
+  EXPECT_NE(r.err.find("px4-style flies a vehicle with a wing and elevons"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  r = Cli(fmt::format("evaluate -q --controllers px4-style --scenarios hover-recovery-roll30 -o '{}'", (dir / "e").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  const auto rows = TextRows(dir / "e" / "evaluation.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][20], "error");
+  r = Cli(fmt::format("evaluate -q --scenarios hover-recovery-roll30 -o '{}'", (dir / "d").string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const auto& row : TextRows(dir / "d" / "evaluation.csv")) EXPECT_NE(row[0], "px4-style");
 }
 
 TEST(CliSimulate, ClosedLoopScenarioWritesMetricsAndTheReference) {

@@ -6,9 +6,11 @@
 // soft; in calm air, in steady wind, in a gust, and (not all met: docs/CONTROL.md) in turbulence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "../test_support.hpp"
 #include "tiltrotor/control/mission.hpp"
@@ -92,6 +94,89 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
   // back-transition, downwind, ends with the wing in reversed flow (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
   ExpectMissionFlown(f, 2.0);
+}
+
+TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
+  // The back rotor at 60 % (the controller does not know): it flies the whole mission and lands on
+  // the point, but the back-transition loses 2.3 m and comes within 1.1° of the stall (docs/CONTROL.md).
+  const Flown f = Fly("vtol-mission-degraded-tail");
+  ExpectMissionFlown(f, 3.0);
+}
+
+}  // namespace
+}  // namespace tiltrotor
+
+namespace tiltrotor {
+namespace {
+
+/// The mission flown by px4-style instead of the scenario's own controller.
+Flown FlyPx4(const std::string& name) {
+  Flown f{LoadScenario(test::SourcePath("configs/scenarios/" + name + ".yaml")), {}};
+  f.scenario.control->controller = LoadController(test::SourcePath("configs/controllers/px4-style.yaml"));
+  f.result = RunScenario(f.scenario);
+  return f;
+}
+
+std::vector<std::string> Modes(const Flown& f) {
+  std::vector<std::string> modes;
+  for (const ModeChange& m : f.result.closed_loop->stats.modes) modes.push_back(m.mode);
+  return modes;
+}
+
+TEST(MissionFlight, Px4StyleFliesTheCalmMissionThroughItsModes) {
+  // The anchor: PX4's mode machine, each switch where the reference's phase or the airspeed says so.
+  const Flown f = FlyPx4("vtol-mission");
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"}));
+  const auto& modes = f.result.closed_loop->stats.modes;
+  const auto& spans = dynamic_cast<const MissionReference&>(*f.scenario.control->reference).spans();
+  EXPECT_EQ(modes[0].t, 0.0);
+  EXPECT_NEAR(modes[1].t, spans[2].t_start, 0.01);  // the transition leg begins: FRONT_P1
+  EXPECT_GE(modes[2].t - modes[1].t, 5.0);          // P1 lasts at least vt_f_trans_dur
+  EXPECT_NEAR(modes[3].t - modes[2].t, 1.0, 0.01);  // P2: vt_trans_p2_dur
+  EXPECT_NEAR(modes[4].t, spans[4].t_start, 0.01);  // the back-transition leg: BACK
+  EXPECT_NEAR(modes[5].t, spans[5].t_start, 0.01);  // hovering again: MC
+  // It completes the mission and lands on the point; its back transition loses more than
+  // lqr-corridor's (docs/CONTROL.md has both), less than its 20 m quad-chute limit.
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
+  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);
+  EXPECT_LT(f.Leg(Type::kBackTransition).altitude_loss_m, 5.0);
+  // FW on the wing: the tilts at 90°, the tail stopped, the cruise at the airplane's power.
+  const ActuatorLayout layout(f.scenario.vehicle);
+  for (const Sample& s : f.result.simulation.samples) {
+    if (s.t < spans[3].t_start + 5 || s.t > spans[3].t_start + 8) continue;
+    EXPECT_NEAR(s.u_actual[layout.tilt(0)], M_PI / 2, 0.02) << s.t;
+    EXPECT_LT(s.u_actual[layout.omega(kBack)], 1.0) << s.t;
+  }
+  EXPECT_NEAR(f.Leg(Type::kCruise).mean_power_W, 41.6, 0.15 * 41.6);
+}
+
+TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
+  const Flown f = FlyPx4("vtol-mission-headwind12");
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"}));
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
+}
+
+TEST(MissionFlight, Px4StyleQuadchutesWithADegradedTailAndLandsWhereItAborted) {
+  // The back rotor at 60 %: the forward transition loses altitude and attitude, the quad-chute
+  // aborts to hover over the point where it happened and lands there, upright and slowly.
+  const Flown f = FlyPx4("vtol-mission-degraded-tail");
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  const std::vector<std::string> modes = Modes(f);
+  ASSERT_EQ(modes, (std::vector<std::string>{"MC", "FRONT_P1", "QUADCHUTE"}));
+  const ModeChange& abort = f.result.closed_loop->stats.modes[2];
+  const auto& S = f.result.simulation.samples;
+  const auto at = std::find_if(S.begin(), S.end(), [&](const Sample& s) { return s.t >= abort.t; });
+  ASSERT_NE(at, S.end());
+  const Sample& end = S.back();
+  EXPECT_LT((end.x.head<2>() - at->x.head<2>()).norm(), 0.5);  // over the abort point
+  EXPECT_NEAR(end.x[2], -0.1, 0.01);                           // on the gear
+  EXPECT_LT(std::abs(end.x[6]), 0.05);
+  EXPECT_LT(std::abs(end.x[7]), 0.05);
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
 }
 
 }  // namespace

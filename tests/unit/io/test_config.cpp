@@ -988,7 +988,8 @@ TEST_F(ConfigTest, DocsReferenceTablesMatchTheLoader) {
                                         {"actuators", {"actuators"}, ""},
                                         {"integrator", {"integrator"}, ""},
                                         {"output", {"output"}, ""},
-                                        {"termination", {"termination"}, ""}};
+                                        {"termination", {"termination"}, ""},
+                                        {"faults", {"faults"}, ""}};
   for (const char* type : {"constant", "trim", "step", "ramp", "table", "sine"})
     scenario_levels.push_back({std::string("inputs.<channel>[") + type + "]", {"inputs", "omega_l"}, type});
   for (const Level& level : scenario_levels) {
