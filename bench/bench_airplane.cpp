@@ -178,10 +178,13 @@ void BM_VtolCorridor(benchmark::State& state) {
 BENCHMARK(BM_VtolCorridor)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 /// The first 120 s of configs/scenarios/vtol-mission.yaml (take-off to the end of the back-transition)
-/// at 1 kHz RK4 with lqr-corridor at 500 Hz (issue 15: ≤ 0.25 s of CPU). `design` includes building
-/// the controller (13 min-power trims by Ipopt and their LQR designs); `fly` is the flight alone.
+/// at 1 kHz RK4 (issue 15: ≤ 0.25 s of CPU), with `controller` 0: its own, lqr-corridor at 500 Hz, or
+/// 1: px4-style at 250 Hz. `design` includes building the controller (lqr-corridor: 13 min-power trims
+/// by Ipopt and their LQR designs; px4-style: the airplane trim and lqi); `design:0` is the flight alone.
 void BM_VtolMission120s(benchmark::State& state) {
   Scenario sc = LoadScenario(std::string(TILTROTOR_SOURCE_DIR) + "/configs/scenarios/vtol-mission.yaml");
+  if (state.range(1) == 1)
+    sc.control->controller = LoadController(std::string(TILTROTOR_SOURCE_DIR) + "/configs/controllers/px4-style.yaml");
   sc.options.duration = 120;
   const bool with_design = state.range(0) == 1;
   const Model<double> model(sc.vehicle, sc.environment);
@@ -201,6 +204,10 @@ void BM_VtolMission120s(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_VtolMission120s)->Arg(0)->Arg(1)->ArgNames({"design"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_VtolMission120s)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"design", "controller"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
