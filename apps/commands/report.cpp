@@ -235,6 +235,7 @@ int RunReport(const ReportArgs& a) {
                          {"metrics", get("metrics")},
                          {"controller_stats", get("controller_stats")},
                          {"mission", get("mission")},
+                         {"mode_timeline", get("mode_timeline")},
                          {"final_state", get("final_state")},
                          {"geometry", geometry}};
   // The run data, inlined as JSON in a <script> element: '<' only occurs inside JSON strings, where

@@ -380,3 +380,35 @@ def test_mission_page_has_the_leg_timeline(tmp_path):
     transition = next(x for x in r["timeline"] if x["leg"] == "transition")
     loss = next(l for l in legs if l["type"] == "transition")["altitude_loss_m"]
     assert f"lost {loss:.2f} m" in transition["title"], transition
+
+
+def test_px4_style_page_has_its_modes_under_the_legs(tmp_path):
+    """px4-style's mode machine in the report: summary.json's mode_timeline drawn as a second strip,
+    each mode from its switch to the next."""
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
+    scenario = tmp_path / "px4.yaml"
+    text = (SOURCE_DIR / "configs" / "scenarios" / "vtol-mission-headwind12.yaml").read_text()
+    scenario.write_text(text.replace("../controllers/lqr-corridor.yaml", str(SOURCE_DIR / "configs" / "controllers" / "px4-style.yaml"))
+                            .replace("../vehicles/", str(SOURCE_DIR / "configs" / "vehicles") + "/"))
+    d = tmp_path / "px4"
+    run_cli("simulate", scenario, "-o", d, "-q")
+    p = run_cli("report", d, "-q", check=False)
+    if p.returncode != 0 and "built without the report" in p.stderr:
+        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    summary = json.loads((d / "summary.json").read_text())
+    modes = summary["mode_timeline"]
+    assert [m["mode"] for m in modes] == ["MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"]
+    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "NODE_PATH": str(WEB_BUILD / "node_modules"), "CHROMIUM": CHROMIUM})
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    assert r["first"]["modes"] == "6", r["first"]
+    span = summary["t_final"]
+    ends = [m["t_s"] for m in modes[1:]] + [span]
+    for shown, m, end in zip(r["modes"], modes, ends):
+        assert shown["mode"] == m["mode"]
+        assert float(shown["left"].rstrip("%")) == pytest.approx(100 * m["t_s"] / span, abs=1e-3)
+        assert float(shown["width"].rstrip("%")) == pytest.approx(100 * (end - m["t_s"]) / span, abs=2e-3)

@@ -6,7 +6,8 @@
 //   first frame read back with gl.readPixels), data-replay-time, data-replay-playing, data-errors, for a
 //   vehicle with a wing data-wing ("drawn", or "missing" when the geometry records none), data-elevons-deg
 //   (the elevons' drawn deflection) and data-elevons-te-drop (their trailing edges' drop below the hinge, m),
-//   data-mission-legs (the legs in the mission timeline under the plots; 0 without a mission), and
+//   data-mission-legs (the legs in the mission timeline under the plots; 0 without a mission), data-modes
+//   (the controller's modes drawn under them; 0 without a mode machine), and
 //   a list of the errors (window.onerror and unhandled rejections, captured from the first script).
 // URL hash options: #autoplay starts the replay, #speed=2 sets its speed, #t=3.5 seeks (join with &).
 import './style.css';
@@ -267,6 +268,7 @@ function main() {
   plotHost.setTime = timeline ? (x) => { plots.setTime(x); timeline.setTime(x); } : plots.setTime;
   setStatus('plots', plots.count);
   setStatus('missionLegs', timeline ? timeline.count : 0);
+  setStatus('modes', timeline ? timeline.modes : 0);
   buildReplay(document.getElementById('replay'), run, plotHost);
   let timer = null;
   window.addEventListener('resize', () => { clearTimeout(timer); timer = setTimeout(() => plots.resize(), 100); });

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mission's leg timeline under the plots (summary.json "mission".legs, a `mission` reference):
 // one segment per leg on the run's time axis, labelled with the leg and what it measured (altitude
-// lost, stall margin, mean shaft power); a marker follows the replay time, and a click on a leg seeks
-// the replay to its start.
+// lost, stall margin, mean shaft power), and below it the controller's modes if it has a mode machine
+// (summary.json "mode_timeline", px4-style); a marker follows the replay time, and a click on a
+// segment seeks the replay to its start.
 
 const LEG_COLORS = { takeoff: '#8c564b', hover: '#7f7f7f', transition: '#ff7f0e', cruise: '#1f77b4',
   'back-transition': '#9467bd', land: '#2ca02c' };
@@ -21,10 +22,14 @@ function describe(leg) {
   return parts.join(', ');
 }
 
+const MODE_COLORS = { MC: '#7f7f7f', FRONT_P1: '#ff7f0e', FRONT_P2: '#d62728', FW: '#1f77b4', BACK: '#9467bd',
+  QUADCHUTE: '#000000' };
+
 export function buildTimeline(container, run, onSeek) {
   const legs = (run.mission && Array.isArray(run.mission.legs)) ? run.mission.legs : [];
   const t = run.cols.t;
   if (!legs.length || !t || !t.length) return null;
+  const modes = Array.isArray(run.mode_timeline) ? run.mode_timeline : [];
   const t0 = t[0], t1 = t[t.length - 1] > t0 ? t[t.length - 1] : t0 + 1;
   const share = (time) => 100 * (Math.min(t1, Math.max(t0, time)) - t0) / (t1 - t0);
   const pct = (time) => `${share(time).toFixed(4)}%`;
@@ -47,9 +52,34 @@ export function buildTimeline(container, run, onSeek) {
     seg.addEventListener('click', () => onSeek(leg.t_start_s));
     bar.appendChild(seg);
   }
-  const marker = document.createElement('div');
-  marker.className = 'time-marker';
-  bar.appendChild(marker);
+  const markers = [];
+  const addMarker = (strip) => {
+    const m = document.createElement('div');
+    m.className = 'time-marker';
+    strip.appendChild(m);
+    markers.push(m);
+  };
+  addMarker(bar);
+  // The controller's modes, each from its switch to the next (the last to the run's end).
+  let modeBar = null;
+  if (modes.length) {
+    modeBar = document.createElement('div');
+    modeBar.className = 'timeline modes';
+    modes.forEach((m, k) => {
+      const end = k + 1 < modes.length ? modes[k + 1].t_s : t1;
+      const seg = document.createElement('div');
+      seg.className = 'mode';
+      seg.dataset.mode = m.mode;
+      seg.style.left = pct(m.t_s);
+      seg.style.width = `${(share(end) - share(m.t_s)).toFixed(4)}%`;
+      seg.style.background = MODE_COLORS[m.mode] || '#999';
+      seg.title = `${m.mode} from ${m.t_s.toFixed(2)} s`;
+      seg.textContent = m.mode;
+      seg.addEventListener('click', () => onSeek(m.t_s));
+      modeBar.appendChild(seg);
+    });
+    addMarker(modeBar);
+  }
   const captions = document.createElement('ul');
   captions.className = 'timeline-legs';
   for (const leg of legs) {
@@ -57,10 +87,18 @@ export function buildTimeline(container, run, onSeek) {
     li.textContent = describe(leg);
     captions.appendChild(li);
   }
-  box.append(title, bar, captions);
+  box.append(title, bar);
+  if (modeBar) {
+    const modeTitle = document.createElement('div');
+    modeTitle.className = 'timeline-title';
+    modeTitle.textContent = 'Controller modes';
+    box.append(modeTitle, modeBar);
+  }
+  box.append(captions);
   container.appendChild(box);
   return {
     count: legs.length,
-    setTime(time) { marker.style.left = pct(time); },
+    modes: modes.length,
+    setTime(time) { for (const m of markers) m.style.left = pct(time); },
   };
 }

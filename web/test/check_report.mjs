@@ -44,6 +44,8 @@ try {
   // The mission's leg timeline, if any: each leg's name, its left edge and width (CSS), its tooltip.
   out.timeline = await page.evaluate(() => [...document.querySelectorAll('.timeline .leg')].map((l) => ({
     leg: l.dataset.leg, left: l.style.left, width: l.style.width, title: l.title })));
+  out.modes = await page.evaluate(() => [...document.querySelectorAll('.timeline .mode')].map((l) => ({
+    mode: l.dataset.mode, left: l.style.left, width: l.style.width })));
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
