@@ -35,6 +35,32 @@ def csv_columns(path):
     return {n: [r[i] for r in rows] for i, n in enumerate(names)}
 
 
+def open_in_chromium(html, out_dir, **env):
+    """check_report.mjs on `html` in headless Chromium (skips without it): its JSON, after checking that
+    it ran and the page had no errors. `env`: HOVER=..., REPORT_HASH=..."""
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
+    node_modules = WEB_BUILD / "node_modules"
+    assert (node_modules / "playwright-core").is_dir(), f"{node_modules}: npm ci did not install playwright-core"
+    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(html), str(out_dir)],
+                       capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "NODE_PATH": str(node_modules), "CHROMIUM": CHROMIUM, **env})
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    return r
+
+
+def simulate_and_report(scenario, d):
+    """`tiltrotor simulate` then `tiltrotor report` into d (skips if the CLI has no report)."""
+    run_cli("simulate", scenario, "-o", d, "-q")
+    p = run_cli("report", d, "-q", check=False)
+    if p.returncode != 0 and "built without the report" in p.stderr:
+        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    assert p.returncode == 0, p.stderr
+    return d
+
+
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     d = tmp_path_factory.mktemp("report") / "step"
@@ -179,17 +205,7 @@ def test_failed_report_leaves_the_old_file(run, tmp_path):
 
 
 def test_page_in_headless_chromium(run, tmp_path):
-    if not os.access(CHROMIUM, os.X_OK):
-        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
-    node_modules = WEB_BUILD / "node_modules"
-    assert (node_modules / "playwright-core").is_dir(), f"{node_modules}: npm ci did not install playwright-core"
-    html = run / "report.html"
-    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(html), str(tmp_path)],
-                       capture_output=True, text=True, timeout=300,
-                       env={**os.environ, "NODE_PATH": str(node_modules), "CHROMIUM": CHROMIUM})
-    assert p.returncode == 0, p.stderr
-    r = json.loads(p.stdout)
-    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    r = open_in_chromium(run / "report.html", tmp_path)
     assert r["externalRequests"] == []  # opened from file:// and asked for nothing else
     first, second = r["first"], r["second"]
     assert first["status"] == "ok", first
@@ -302,16 +318,9 @@ def test_five_input_report_keeps_its_columns(run):
 
 
 def test_seven_input_page_in_chromium(vtol, tmp_path):
-    if not os.access(CHROMIUM, os.X_OK):
-        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
-    node_modules = WEB_BUILD / "node_modules"
     d, _ = vtol
-    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
-                       capture_output=True, text=True, timeout=300,
-                       env={**os.environ, "NODE_PATH": str(node_modules), "CHROMIUM": CHROMIUM, "HOVER": "air_data@0.6"})
-    assert p.returncode == 0, p.stderr
-    r = json.loads(p.stdout)
-    assert r["pageErrors"] == [] and r["consoleErrors"] == [] and r["externalRequests"] == [], r
+    r = open_in_chromium(d / "report.html", tmp_path, HOVER="air_data@0.6")
+    assert r["externalRequests"] == [], r
     first = r["first"]
     assert first["status"] == "ok" and first["errors"] == "0", first
     assert int(first["plots"]) == PLOTS_VTOL and first["plotsInDom"] == PLOTS_VTOL
@@ -353,22 +362,11 @@ def test_seven_input_page_in_chromium(vtol, tmp_path):
 def test_mission_page_has_the_leg_timeline(tmp_path):
     """The VTOL mission's report: summary.json's mission in the page, its legs on a timeline under the
     plots at their times (CSS left/width as shares of the run), the mission section in the summary."""
-    d = tmp_path / "mission"
-    run_cli("simulate", SOURCE_DIR / "configs" / "scenarios" / "vtol-mission.yaml", "-o", d, "-q")
-    p = run_cli("report", d, "-q", check=False)
-    if p.returncode != 0 and "built without the report" in p.stderr:
-        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    d = simulate_and_report(SOURCE_DIR / "configs" / "scenarios" / "vtol-mission.yaml", tmp_path / "mission")
     data = run_data((d / "report.html").read_text(encoding="utf-8"))
     summary = json.loads((d / "summary.json").read_text())
     assert data["mission"] == summary["mission"]
-    if not os.access(CHROMIUM, os.X_OK):
-        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
-    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
-                       capture_output=True, text=True, timeout=300,
-                       env={**os.environ, "NODE_PATH": str(WEB_BUILD / "node_modules"), "CHROMIUM": CHROMIUM})
-    assert p.returncode == 0, p.stderr
-    r = json.loads(p.stdout)
-    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    r = open_in_chromium(d / "report.html", tmp_path)
     assert r["first"]["status"] == "ok" and r["first"]["missionLegs"] == "6", r["first"]
     legs = summary["mission"]["legs"]
     assert [x["leg"] for x in r["timeline"]] == [l["type"] for l in legs]
@@ -385,26 +383,15 @@ def test_mission_page_has_the_leg_timeline(tmp_path):
 def test_px4_style_page_has_its_modes_under_the_legs(tmp_path):
     """px4-style's mode machine in the report: summary.json's mode_timeline drawn as a second strip,
     each mode from its switch to the next."""
-    if not os.access(CHROMIUM, os.X_OK):
-        pytest.skip(f"no Chromium at {CHROMIUM} (scripts/setup.sh installs Debian's chromium)")
     scenario = tmp_path / "px4.yaml"
     text = (SOURCE_DIR / "configs" / "scenarios" / "vtol-mission-headwind12.yaml").read_text()
     scenario.write_text(text.replace("../controllers/lqr-corridor.yaml", str(SOURCE_DIR / "configs" / "controllers" / "px4-style.yaml"))
                             .replace("../vehicles/", str(SOURCE_DIR / "configs" / "vehicles") + "/"))
-    d = tmp_path / "px4"
-    run_cli("simulate", scenario, "-o", d, "-q")
-    p = run_cli("report", d, "-q", check=False)
-    if p.returncode != 0 and "built without the report" in p.stderr:
-        pytest.skip("this tiltrotor was built with TILTROTOR_BUILD_REPORT=OFF")
+    d = simulate_and_report(scenario, tmp_path / "px4")
     summary = json.loads((d / "summary.json").read_text())
     modes = summary["mode_timeline"]
     assert [m["mode"] for m in modes] == ["MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"]
-    p = subprocess.run(["node", str(SOURCE_DIR / "web" / "test" / "check_report.mjs"), str(d / "report.html"), str(tmp_path)],
-                       capture_output=True, text=True, timeout=300,
-                       env={**os.environ, "NODE_PATH": str(WEB_BUILD / "node_modules"), "CHROMIUM": CHROMIUM})
-    assert p.returncode == 0, p.stderr
-    r = json.loads(p.stdout)
-    assert r["pageErrors"] == [] and r["consoleErrors"] == [], r
+    r = open_in_chromium(d / "report.html", tmp_path)
     assert r["first"]["modes"] == "6", r["first"]
     span = summary["t_final"]
     ends = [m["t_s"] for m in modes[1:]] + [span]

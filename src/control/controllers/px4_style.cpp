@@ -24,6 +24,7 @@
 #include <string>
 
 #include "tiltrotor/analysis/forward_trim.hpp"
+#include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 
@@ -77,7 +78,6 @@ const char* Name(Mode m) {
 struct FwDesign {
   InputVector<double> u;   ///< trim input (tilts at the airplane tilt, tail rotor stopped)
   double theta = 0;        ///< trim pitch [rad]
-  double airspeed = 0;     ///< [m/s]
   double dudot_domega = 0;  ///< ∂u̇/∂ω of both front rotors together [m/s² per rad/s]
   double dqdot_deta_e = 0;  ///< ∂q̇/∂η_e, η_e = (η_l + η_r)/2 [1/s² per rad]
   double dpdot_deta_a = 0;  ///< ∂ṗ/∂η_a, η_a = (η_l − η_r)/2
@@ -89,7 +89,7 @@ class Px4Style final : public Controller {
   Px4Style(const VehicleParams& vehicle, std::unique_ptr<Controller> mc, const InputVector<double>& hover_u,
            const FwDesign& fw, const Px4Params& p, double period, double gravity)
       : Controller("px4-style"), layout_(vehicle), mc_(std::move(mc)), hover_u_(hover_u), fw_(fw), p_(p),
-        period_(period), g_(gravity) {}
+        period_(period), g_(gravity), airspeed_gain_(period / (period + kAirspeedTau)) {}
 
  private:
   void DoReset(double t, const Vector12<double>& x, const ReferenceSample& r) override {
@@ -105,10 +105,9 @@ class Px4Style final : public Controller {
   }
 
   InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) override {
-    const double a = 0.2 * period_ / (0.2 * period_ + 0.05);  // the airspeed's low-pass: τ = 50 ms
     const double previous = airspeed_f_;
-    airspeed_f_ += a * (airspeed() - airspeed_f_);
-    airspeed_rate_ += 0.1 * ((airspeed_f_ - previous) / period_ - airspeed_rate_);
+    airspeed_f_ += airspeed_gain_ * (airspeed() - airspeed_f_);
+    airspeed_rate_ += airspeed_gain_ * ((airspeed_f_ - previous) / period_ - airspeed_rate_);
     Step(t, x, r);
     last_u_ = Command(t, x, r, t - t_mode_);
     return last_u_;
@@ -313,7 +312,9 @@ class Px4Style final : public Controller {
   InputVector<double> hover_u_;
   FwDesign fw_;
   Px4Params p_;
-  double period_, g_;
+  /// The measured airspeed's low-pass (and its rate's): time constant [s], gain per update.
+  static constexpr double kAirspeedTau = 0.25;
+  double period_, g_, airspeed_gain_;
   Mode mode_ = Mode::kMc;
   double t_mode_ = 0, transition_start_ = 0, entry_altitude_ = 0;
   double airspeed_f_ = 0, airspeed_rate_ = 0, thrust_int_ = 0, pitch_int_ = 0, ground_z_ = 0;
@@ -342,7 +343,6 @@ FwDesign DesignFw(const ControllerSetup& setup, double airspeed) {
   FwDesign d;
   d.u = trim.u;
   d.theta = trim.x[7];
-  d.airspeed = airspeed;
   d.dudot_domega = p.B(3, wl) + p.B(3, wr);
   d.dqdot_deta_e = p.B(10, el) + p.B(10, er);
   d.dpdot_deta_a = p.B(9, el) - p.B(9, er);
@@ -404,7 +404,7 @@ ControllerType Px4StyleType() {
             // MC: the multicopter position and attitude law, lqi at its defaults (integral action, as
             // PX4's multicopter position controller has).
             std::unique_ptr<Controller> mc = MakeController("lqi", setup, ControllerOptions{});
-            const DesignPoint hover = HoverDesignPoint(setup, ControllerOptions{});
+            const HoverTrim hover = SolveHoverTrim(Model<double>(setup.vehicle, setup.environment));
             const FwDesign fw = DesignFw(setup, p.fw_airspeed_trim);
             return std::make_unique<Px4Style>(setup.vehicle, std::move(mc), hover.u, fw, p, 1.0 / setup.rate,
                                               setup.environment.gravity);
