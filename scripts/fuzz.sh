@@ -35,6 +35,11 @@ seed 04 configs/sitl
 { printf '\x05\x1a\x48\xb0\x04\x01\x00\x00\x00'; for _ in $(seq 16); do printf '\xdc\x05'; done; } >"$work/corpus/05-packet"
 # -detect_leaks: LeakSanitizer at exit of every run; -timeout/-rss_limit_mb: a hang or memory blow-up
 # is a finding. The corpus grows in $work/corpus (scratch, rebuilt from configs/ on every call).
+# -entropic_scale_per_exec_time: mutate fast inputs more often. A mission scenario's seed designs
+# its controllers on every load (lqr-corridor: about 0.5 s under ASan); without this, those seeds
+# took most of the time (1 440 inputs in 60 s, against 22 534 with it, coverage features 7 684 and
+# 9 479, measured in one run). It makes the run nondeterministic for a given -seed.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   "$work/build/fuzz_config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+  -entropic_scale_per_exec_time=1 \
   -artifact_prefix="$work/findings/" -print_final_stats=1 "$work/corpus"
