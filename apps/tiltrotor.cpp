@@ -8,12 +8,14 @@
 #include "commands/common.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/mat.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 int main(int argc, char** argv) {
   using namespace tiltrotor;
   CLI::App app{"tiltrotor: model, simulate, analyse and control tilt-rotor drones"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "tiltrotor 0.1.0");
+  app.set_version_flag("--version", "tiltrotor " + Version() + " (" + BuildId() + ")");
+  SetCommandLine(std::vector<std::string>(argv, argv + argc));
   const std::vector<cli::Command> commands{cli::RegisterSimulate(app), cli::RegisterRhs(app), cli::RegisterLinearize(app),
                                           cli::RegisterAnalyze(app), cli::RegisterTrim(app), cli::RegisterCorridor(app),
                                           cli::RegisterEvaluate(app),

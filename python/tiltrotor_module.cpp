@@ -31,6 +31,7 @@
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/corridor_output.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/control/lqr.hpp"
@@ -345,7 +346,15 @@ angles, body rates). SI units, radians, numpy arrays. See docs/python.md.
 Functions: load_vehicle, load_scenario, rhs, wrenches, simulate, trim, hover_trim, linearize,
 analyze, zoh, lqr, dlqr; Env (a scenario stepped one command period at a time). Errors: ConfigError (bad YAML or dict, with file:line:column), ParameterError (bad
 parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
-  m.attr("__version__") = "0.1.0";
+  m.attr("__version__") = Version();
+  // Provenance (summary.json): the Python process's command line, as `python3 script.py ARGS`.
+  {
+    const py::module_ sys = py::module_::import("sys");
+    std::vector<std::string> command{py::str(sys.attr("executable"))};
+    if (py::hasattr(sys, "argv"))
+      for (const py::handle a : sys.attr("argv")) command.push_back(py::str(a));
+    SetCommandLine(std::move(command));
+  }
   m.attr("STATE_NAMES") = std::vector<std::string>(StateNames().begin(), StateNames().end());
   std::vector<std::string> sets;
   for (auto s : OutputSetNames()) sets.emplace_back(s);

@@ -10,8 +10,8 @@ find_library(IPOPT_LIBRARY NAMES ipopt HINTS ${IPOPT_LIBRARY_DIRS} REQUIRED)
 list(TRANSFORM IPOPT_INCLUDE_DIRS PREPEND "-isystem" OUTPUT_VARIABLE _ipopt_includes)  # joined: one token each
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/analysis/nlp.cpp PROPERTIES
   COMPILE_OPTIONS "${_ipopt_includes};${IPOPT_CFLAGS_OTHER}")
-# The build's identity (BuildId(): campaign.json's "build", so sweep-merge refuses shards of two
-# builds): version, compiler, build type, -march=native or not, and the git commit at configure time.
+# The build's identity (io/provenance.cpp; BuildId() is campaign.json's "build", so sweep-merge refuses
+# shards of two builds): version, compiler, build type, -march=native or not, and the git commit at configure time.
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD OUTPUT_VARIABLE _git_commit
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT _git_commit)
@@ -39,8 +39,8 @@ if(TILTROTOR_NATIVE)
 else()
   set(_march "generic")
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/campaign.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TILTROTOR_BUILD_ID=\"tiltrotor ${PROJECT_VERSION} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${_march} ${_git_commit}\"")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TILTROTOR_BUILD_ID=\"tiltrotor ${PROJECT_VERSION} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${_march} ${_git_commit}\";TILTROTOR_VERSION=\"${PROJECT_VERSION}\";TILTROTOR_GIT_COMMIT=\"${_git_commit}\"")
 add_library(tiltrotor::tiltrotor ALIAS tiltrotor)
 target_include_directories(tiltrotor PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

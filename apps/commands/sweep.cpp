@@ -299,7 +299,7 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
   if (!distributed) fresh = RunCampaignIndices(c, todo, a.threads, on_done);
   progress.Finish();
   all.insert(all.end(), fresh.begin(), fresh.end());
-  nlohmann::json extra = nlohmann::json::object();
+  nlohmann::json extra = {{"provenance", ScenarioProvenanceJson(c.base)}};  // the base scenario and the campaign file
   if (shard.count > 1) extra["shard"] = shard.Text();
   WriteCampaignResults(dir, header, all, extra);
   if (!a.quiet) {

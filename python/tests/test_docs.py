@@ -181,6 +181,12 @@ def check_simulate(run):
     near(m["settle_time_s"], run.stated(r"it settles after\s+([\d.]+) s"), 2, "settle time")
     near(m["final_position_error_m"] * 1e6, run.stated(r"ends ([\d.]+) µm from the set point"), 1, "final error")
     assert "ref_x_N" in (roll / "trajectory.csv").read_text().split("\n", 1)[0].split(",")
+    # Provenance: the page's script prints the version and commit, the command, and the files read.
+    version, commit, command = run.script_out("python", '["provenance"]').splitlines()[0].split(" ", 2)
+    assert re.fullmatch(r"\d+\.\d+\.\d+", version) and re.fullmatch(r"[0-9a-f]{12}|no-git", commit)
+    assert command == "simulate configs/scenarios/hover-recovery-roll30.yaml -o results/roll30"
+    assert run.script_out("python", '["provenance"]').splitlines()[1] == str(
+        ["configs/scenarios/hover-recovery-roll30.yaml", "configs/vehicles/tt1.yaml", "configs/controllers/lqr.yaml"])
     # From a state and an input, 2 s at 100 Hz, rotors stopped: it drops, less than in vacuum.
     z = np.genfromtxt(run.dir / "results" / "drop" / "trajectory.csv", delimiter=",", names=True)["z"]
     assert len(z) == 201

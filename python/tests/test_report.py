@@ -8,6 +8,7 @@ import math
 import os
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -166,6 +167,11 @@ def test_python_written_run_records_what_the_cli_does(run, tmp_path):
     for key in ("scenario", "vehicle", "geometry", "integrator", "metrics"):
         assert py[key] == cli[key], key
     assert py["note"] == "from python"
+    # Provenance: this interpreter's command line; the same build, configuration and files as the CLI's.
+    pp, cp = py["provenance"], cli["provenance"]
+    assert pp["command_line"][0] == sys.executable and pp["command_line"][1:] == sys.argv
+    assert pp["tiltrotor"] == cp["tiltrotor"] and pp["tiltrotor"]["version"] == tiltrotor.__version__
+    assert pp["configuration"] == cp["configuration"]
     assert (d / "trajectory.csv").read_text() == (run / "trajectory.csv").read_text()
     run_cli("report", d, "-q")
     g = run_data((d / "report.html").read_text(encoding="utf-8"))["geometry"]

@@ -27,7 +27,7 @@ const ControllerOptions::Value* ControllerOptions::Find(const std::string& key) 
 
 double ControllerOptions::Number(const std::string& key, double fallback, double min, double max) const {
   const Value* v = Find(key);
-  if (!v) return fallback;
+  if (!v) return std::get<double>(defaults_[key] = fallback);
   const double* d = std::get_if<double>(v);
   if (!d) throw ParameterError(key, "expected a number");
   CheckRange(key, *d, min, max);
@@ -45,7 +45,7 @@ double ControllerOptions::RequiredNumber(const std::string& key, double min, dou
 std::vector<double> ControllerOptions::Numbers(const std::string& key, std::size_t n,
                                                const std::vector<double>& fallback, double min, double max) const {
   const Value* v = Find(key);
-  if (!v) return fallback;
+  if (!v) return std::get<std::vector<double>>(defaults_[key] = fallback);
   const auto* list = std::get_if<std::vector<double>>(v);
   if (!list) throw ParameterError(key, fmt::format("expected a list of {} numbers", n));
   if (list->size() != n)
@@ -57,11 +57,18 @@ std::vector<double> ControllerOptions::Numbers(const std::string& key, std::size
 std::string ControllerOptions::Choice(const std::string& key, const std::vector<std::string>& choices,
                                       const std::string& fallback) const {
   const Value* v = Find(key);
-  if (!v) return fallback;
+  if (!v) return std::get<std::string>(defaults_[key] = fallback);
   const auto* s = std::get_if<std::string>(v);
   if (!s || std::find(choices.begin(), choices.end(), *s) == choices.end())
     throw ParameterError(key, fmt::format("expected one of {}", fmt::join(choices, ", ")));
   return *s;
+}
+
+std::map<std::string, ControllerOptions::Value> ControllerOptions::Resolved() const {
+  std::map<std::string, Value> out = defaults_;
+  for (const auto& [key, value] : values_)
+    if (read_.count(key)) out[key] = value;
+  return out;
 }
 
 void ControllerOptions::CheckAllUsed() const {

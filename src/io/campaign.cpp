@@ -346,6 +346,8 @@ void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vec
   std::sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
   nlohmann::json info = h.ToJson();
   info.update(extra);
+  const nlohmann::json provenance = ProvenanceJson();
+  if (!info.contains("provenance")) info["provenance"] = provenance;
   WriteFileAtomic(dir / "campaign.json", [&](std::ostream& os) { os << info.dump(2) << "\n"; });
   WriteFileAtomic(dir / "runs.csv", [&](std::ostream& os) {
     os << CsvHeaderLine(h) << "\n";
@@ -368,9 +370,10 @@ void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vec
     status.push_back(runs[i].status);
   }
   WriteMatFile(dir / "runs.mat", {{"columns", columns}, {"data", data}, {"status", status}});
-  const nlohmann::json a = AggregateRuns(h, runs);
+  nlohmann::json a = AggregateRuns(h, runs);
+  a["provenance"] = provenance;
   WriteFileAtomic(dir / "aggregate.json", [&](std::ostream& os) { os << a.dump(2) << "\n"; });
-  WriteFileAtomic(dir / "aggregate.md", [&](std::ostream& os) { os << AggregateMarkdown(h, a); });
+  WriteFileAtomic(dir / "aggregate.md", [&](std::ostream& os) { os << AggregateMarkdown(h, a) << ProvenanceMarkdown(provenance); });
 }
 
 std::pair<CampaignHeader, std::vector<RunRecord>> ReadCampaignResults(const fs::path& dir) {
@@ -424,11 +427,6 @@ void MergeCampaignResults(const std::vector<fs::path>& dirs, const fs::path& out
 }
 
 // ---- lock and journal ---------------------------------------------------------------------------
-
-const std::string& BuildId() {
-  static const std::string id = TILTROTOR_BUILD_ID;
-  return id;
-}
 
 DirectoryLock::DirectoryLock(const fs::path& dir) {
   const fs::path file = dir / ".lock";

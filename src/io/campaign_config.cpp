@@ -349,6 +349,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
   if (const auto why = NotAFile(base_path))
     throw base.Error(fmt::format("value {} names the base scenario '{}', {}", base.Text(), base_path.string(), *why));
   c.base = LoadScenario(base_path);
+  c.base.sources.insert(c.base.sources.begin(), SourceFile{file.string(), doc.text});  // provenance: the campaign first
   const YamlValue runs = m.Require("runs", "a number of runs >= 1");
   const std::uint64_t n = runs.Unsigned("a number of runs >= 1");
   if (n < 1 || n > 100000000) throw runs.Error("expected a number of runs in [1, 1e8]");

@@ -337,9 +337,12 @@ VehicleParams ParseVehicle(const YamlValue& value) {
   return v;
 }
 
-VehicleParams LoadVehicleFile(const std::filesystem::path& file, std::string note) {
+VehicleParams LoadVehicleFile(const std::filesystem::path& file, std::string note,
+                              std::vector<SourceFile>* sources = nullptr) {
   const YamlDocument doc = ParseYamlFile(file, std::move(note));
-  return ParseVehicle(YamlValue::Root(doc));
+  VehicleParams v = ParseVehicle(YamlValue::Root(doc));
+  if (sources) sources->push_back({file.string(), doc.text});
+  return v;
 }
 
 // ---- scenario schema ---------------------------------------------------------------------------------
@@ -754,6 +757,7 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
                        const YamlValue& root) {
   const YamlMap m = root.Map(kScenarioKeys);
   Scenario s;
+  s.sources.push_back({file.string(), root.document().text});
   s.name = file.stem().string();
   if (const auto name = m.Find("name")) s.name = name->String("a scenario name");
   if (const auto d = m.Find("description")) s.description = d->String("a description (text)");
@@ -768,7 +772,7 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
     const std::filesystem::path path = (base_dir / text).lexically_normal();
     if (const auto why = NotAFile(path))
       throw vehicle.Error(fmt::format("value {} names the vehicle file '{}', {}", vehicle.Text(), path.string(), *why));
-    s.vehicle = LoadVehicleFile(path, "vehicle file referenced at " + vehicle.Where());
+    s.vehicle = LoadVehicleFile(path, "vehicle file referenced at " + vehicle.Where(), &s.sources);
   }
 
   FieldLocations options_at;  // where each SimulationOptions field was given (for its Validate())
@@ -809,7 +813,7 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   if (inputs) s.inputs = ReadInputs(*inputs, layout, &trim, &s.options.input_rate, &options_at);
   else s.inputs = InputSchedule(std::vector<std::vector<ScheduleTerm>>(static_cast<std::size_t>(layout.size())));
   if (control) {
-    s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, s.environment);
+    s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, s.environment, &s.sources);
     s.options.input_rate = s.control->controller.rate;
   }
   if (const auto a = m.Find("initial_actuators")) s.initial.actuators = ReadInitialActuators(*a, layout);

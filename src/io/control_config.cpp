@@ -33,9 +33,12 @@ ControllerOptions::Value ReadOptionValue(const YamlValue& v) {
   return v.String("a number, a list of numbers or a name");
 }
 
-ControllerConfig LoadControllerFile(const std::filesystem::path& file, std::string note) {
+ControllerConfig LoadControllerFile(const std::filesystem::path& file, std::string note,
+                                    std::vector<SourceFile>* sources = nullptr) {
   const YamlDocument doc = ParseYamlFile(file, std::move(note));
-  return ReadControllerConfig(YamlValue::Root(doc), file.stem().string());
+  ControllerConfig c = ReadControllerConfig(YamlValue::Root(doc), file.stem().string());
+  if (sources) sources->push_back({file.string(), doc.text});
+  return c;
 }
 
 }  // namespace
@@ -70,7 +73,8 @@ ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string&
 }
 
 ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& scenario_file,
-                           const VehicleParams& plant, const EnvironmentParams& environment) {
+                           const VehicleParams& plant, const EnvironmentParams& environment,
+                           std::vector<SourceFile>* sources) {
   const YamlMap m = value.Map(kControlKeys);
   ClosedLoopSpec spec;
   const YamlValue ctrl = m.Require("controller", "a controller file path (relative to this file) or a mapping");
@@ -81,7 +85,7 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
     const std::filesystem::path path = (scenario_file.parent_path() / text).lexically_normal();
     if (const auto why = NotAFile(path))
       throw ctrl.Error(fmt::format("value {} names the controller file '{}', {}", ctrl.Text(), path.string(), *why));
-    spec.controller = LoadControllerFile(path, "controller file referenced at " + ctrl.Where());
+    spec.controller = LoadControllerFile(path, "controller file referenced at " + ctrl.Where(), sources);
   }
   spec.reference = ReadReference(m.Require("reference", "a reference trajectory mapping (docs/references.md)"));
   if (const auto s = m.Find("sensor")) {

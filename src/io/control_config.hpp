@@ -14,7 +14,9 @@ namespace tiltrotor {
 ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string& default_name);
 /// The `control:` section of `scenario_file` (controller paths are relative to that file). The
 /// controller is built once against the scenario's vehicle, so a bad option fails here, at its key.
+/// A controller file it reads is appended to `sources` (as read).
 ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& scenario_file,
-                           const VehicleParams& plant, const EnvironmentParams& environment);
+                           const VehicleParams& plant, const EnvironmentParams& environment,
+                           std::vector<SourceFile>* sources);
 
 }  // namespace tiltrotor

@@ -11,6 +11,7 @@
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/mat.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -148,6 +149,8 @@ void WriteEvaluation(const std::filesystem::path& dir, const std::vector<Evaluat
   text(columns[2 + kNumbers], [](const EvaluationRow& r) { return r.status; });
   text(columns[3 + kNumbers], Reason);
   vars.push_back({"columns", columns});
+  const nlohmann::json provenance = ProvenanceJson();
+  vars.push_back({"provenance", provenance.dump()});  // JSON text: jsondecode(provenance) in MATLAB
   WriteMatFile(dir / "evaluation.mat", vars);
   WriteFileAtomic(dir / "evaluation.md", [&](std::ostream& os) {
     os << "# Controller evaluation\n\nOne row per (controller, scenario); the stability criterion is at the end.\n\n";
@@ -182,6 +185,7 @@ void WriteEvaluation(const std::filesystem::path& dir, const std::vector<Evaluat
                           r.metrics.stable_criterion);
         break;
       }
+    os << ProvenanceMarkdown(provenance);
   });
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -173,7 +174,7 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
     j["controller_stats"] = {{"updates", c->stats.updates}, {"saturated_updates", c->stats.saturated_updates}};
     if (!c->stats.modes.empty()) {
       nlohmann::json modes = nlohmann::json::array();
-      for (const ModeChange& m : c->stats.modes) modes.push_back({{"t_s", m.t}, {"mode", m.mode}});
+      for (const ModeChange& change : c->stats.modes) modes.push_back({{"t_s", change.t}, {"mode", change.mode}});
       j["mode_timeline"] = modes;
     }
     if (const auto& mm = c->mission) {
@@ -226,7 +227,8 @@ nlohmann::json ScenarioDescriptionJson(const Scenario& scenario) {
   return {{"scenario", scenario.name},
           {"vehicle", scenario.vehicle.name},
           {"geometry", VehicleGeometryJson(scenario.vehicle)},
-          {"integrator", ToString(scenario.options.integrator.type)}};
+          {"integrator", ToString(scenario.options.integrator.type)},
+          {"provenance", ScenarioProvenanceJson(scenario)}};
 }
 
 void WriteTrajectoryOutputs(const std::filesystem::path& dir, const TrajectoryTable& table,

@@ -93,7 +93,7 @@ std::string SuggestionText(std::string_view word, std::span<const std::string_vi
 }  // namespace
 
 YamlDocument ParseYamlText(const std::string& text, std::string name, std::string note) {
-  YamlDocument doc{std::move(name), std::move(note), {}};
+  YamlDocument doc{std::move(name), std::move(note), {}, text};
   const std::string suffix = doc.note.empty() ? "" : " (" + doc.note + ")";
   try {
     doc.root = YAML::Load(text);

@@ -50,6 +50,7 @@ struct YamlDocument {
   std::string file;
   std::string note;
   YAML::Node root;
+  std::string text;  ///< the text parsed
 };
 
 /// Why `path`, named by a config file, cannot be read as a file: "which does not exist" or "which is

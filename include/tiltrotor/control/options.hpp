@@ -36,11 +36,15 @@ class ControllerOptions {
 
   /// Throws ParameterError for the first key that was never read (did-you-mean among the read keys).
   void CheckAllUsed() const;
+  /// Every option read so far with the value the reader got: the given one, or the reader's default
+  /// (provenance: the controller as it ran, defaults filled in).
+  std::map<std::string, Value> Resolved() const;
 
  private:
   const Value* Find(const std::string& key) const;
   std::map<std::string, Value> values_;
   mutable std::map<std::string, bool> read_;
+  mutable std::map<std::string, Value> defaults_;  ///< the fallback of each absent key that was read
 };
 
 }  // namespace tiltrotor

@@ -31,6 +31,12 @@ struct SourceLocation {
   std::string key;  ///< the dotted key path written there, if any
 };
 
+/// A configuration file as it was read (a scenario's provenance: summary.json records each).
+struct SourceFile {
+  std::string path;  ///< as the loader opened it (relative to the working directory, or absolute)
+  std::string text;
+};
+
 /// A controller configuration (configs/controllers/NAME.yaml).
 struct ControllerConfig {
   std::string name;         ///< shown in results: the file stem (e.g. "lqr")
@@ -82,6 +88,9 @@ struct Scenario {
   InputSchedule inputs;               ///< open loop: the schedule, SI, trims resolved to numbers
   std::optional<ClosedLoopSpec> control;  ///< closed loop (then `inputs` is unused)
   SimulationOptions options;          ///< closed loop: input_rate is the controller's rate
+  /// The files it was loaded from, as read: the scenario, then its vehicle and controller files
+  /// (those given by path; an inline mapping is in the scenario's text). Empty: built in code.
+  std::vector<SourceFile> sources;
 };
 
 /// The outcome of a closed-loop run.

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tiltrotor/control/scenario.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor {
 
@@ -131,11 +132,6 @@ struct CampaignHeader {
   static CampaignHeader FromJson(const nlohmann::json& j);
 };
 CampaignHeader MakeHeader(const Campaign& campaign);
-/// This build of tiltrotor: version, compiler, build type, -march=native or not and the git commit
-/// at configure time, e.g. "tiltrotor 0.1.0 GNU 12.2.0 Release native 06a28bb". Results of two
-/// builds may differ in the last bits, so their shards are not merged.
-const std::string& BuildId();
-
 /// An advisory lock (flock(2)) on DIR/.lock while the object lives, so that an output directory
 /// holds one campaign at a time; the file holds the holder's pid.
 class DirectoryLock {

@@ -57,7 +57,8 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result);
 nlohmann::json VehicleGeometryJson(const VehicleParams& vehicle);
 
 /// What summary.json records about the scenario a run came from: "scenario" and "vehicle" (names),
-/// "geometry" (VehicleGeometryJson of the vehicle flown) and "integrator". Added by `tiltrotor simulate`,
+/// "geometry" (VehicleGeometryJson of the vehicle flown), "integrator" and "provenance"
+/// (ScenarioProvenanceJson: version, commit, command line, the configuration). Added by `tiltrotor simulate`,
 /// `evaluate --runs`, `sweep --only` and Python's Result.write.
 nlohmann::json ScenarioDescriptionJson(const Scenario& scenario);
 

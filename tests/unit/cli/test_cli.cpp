@@ -8,6 +8,8 @@
 #include "../test_support.hpp"
 #include "cli_support.hpp"
 #include "tiltrotor/analysis/trim.hpp"
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -62,6 +64,42 @@ TEST(Cli, EveryShippedScenarioRuns) {
     ++n;
   }
   EXPECT_GE(n, 2);
+}
+
+TEST(Cli, SummaryRecordsTheVersionCommandLineAndResolvedConfiguration) {
+  const fs::path out = Scratch() / "run";
+  const std::string scenario = "configs/scenarios/mismatch-plus20.yaml";
+  const CliResult r = Cli(fmt::format("simulate {} --duration 0.5 -q -o '{}'", scenario, out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json p = nlohmann::json::parse(Slurp(out / "summary.json"))["provenance"];
+  EXPECT_EQ(p["tiltrotor"]["version"], Version());
+  EXPECT_EQ(p["tiltrotor"]["git_commit"], GitCommit());
+  EXPECT_EQ(p["tiltrotor"]["build"], BuildId());
+  EXPECT_EQ(p["command_line"], nlohmann::json({TILTROTOR_CLI, "simulate", scenario, "--duration", "0.5", "-q", "-o",
+                                               out.string()}));
+  EXPECT_EQ(fs::path(p["working_directory"].get<std::string>()), fs::path(TILTROTOR_SOURCE_DIR));
+  const nlohmann::json& c = p["configuration"];
+  // The files as read: the scenario, its vehicle and its controller.
+  const fs::path src(TILTROTOR_SOURCE_DIR);
+  const std::vector<std::string> files{scenario, "configs/vehicles/tt1.yaml", "configs/controllers/lqr.yaml"};
+  ASSERT_EQ(c["files"].size(), files.size()) << c["files"];
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    EXPECT_EQ(fs::path(c["files"][i]["path"].get<std::string>()).lexically_normal(), files[i]);
+    EXPECT_EQ(c["files"][i]["text"], Slurp(src / files[i])) << files[i];
+  }
+  // Defaults filled in, SI: the command-line duration, the vehicle's numbers, the tilt range in
+  // radians, and the controller's options that lqr.yaml leaves at their defaults.
+  const Scenario loaded = LoadScenario(src / scenario);
+  EXPECT_EQ(c["options"]["duration"], 0.5);
+  EXPECT_EQ(c["options"]["integrator"]["type"], "rk4");
+  EXPECT_EQ(c["vehicle"]["mass"], loaded.vehicle.mass);
+  EXPECT_EQ(c["vehicle"]["tilt"]["delta_max"], loaded.vehicle.tilt.delta_max);
+  EXPECT_EQ(c["vehicle"]["rotors"][2]["k_T"], loaded.vehicle.rotors[2].k_T);
+  EXPECT_EQ(c["vehicle"]["inertia"][0][2], loaded.vehicle.inertia(0, 2));
+  EXPECT_EQ(c["control"]["mismatch"]["mass_scale"], 1.2);
+  EXPECT_EQ(c["control"]["controller"]["type"], "lqr");
+  EXPECT_EQ(c["control"]["controller"]["options"]["max_position_error_m"], nlohmann::json({1.0, 1.0, 0.5}));
+  EXPECT_EQ(c["control"]["controller"]["options"]["position_error_limit_m"], 2.0);
 }
 
 TEST(Cli, QuickRunHoldsInputWithoutStepAtStart) {

@@ -12,6 +12,7 @@
 
 #include "../octave.hpp"
 #include "cli_support.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor::test {
 namespace {
@@ -63,6 +64,14 @@ TEST(CliEvaluate, OneRowPerControllerAndScenarioWithTheRequiredColumns) {
   EXPECT_NE(md.find("| lqr | hover-recovery-roll30 | yes |"), std::string::npos) << md;
   EXPECT_NE(md.find("Stability criterion"), std::string::npos);
   EXPECT_NE(r.err.find("4/4 runs"), std::string::npos) << r.err;  // plain progress lines (not a terminal)
+  // Provenance: the last line names the build and the command (the scratch path needs no quotes).
+  const std::string footer = fmt::format("Written by tiltrotor {} (commit {}; build {}) in `{}`: `{} evaluate "
+                                         "--controllers lqr,ndi --scenarios hover-recovery-roll30,position-step-10m "
+                                         "-o {}`\n",
+                                         Version(), GitCommit(), BuildId(), TILTROTOR_SOURCE_DIR, TILTROTOR_CLI,
+                                         dir.string());
+  ASSERT_GE(md.size(), footer.size());
+  EXPECT_EQ(md.substr(md.size() - footer.size()), footer);
 }
 
 TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
@@ -114,6 +123,12 @@ TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
   const Eigen::RowVectorXd expected{{1, 4, 1, 4, 1, 1, 1, 1, 1, 1, 1, 22}};
   ASSERT_EQ(text.size(), expected.size()) << text;
   for (Eigen::Index k = 0; k < expected.size(); ++k) EXPECT_EQ(text(0, k), expected[k]) << "entry " << k;
+  // `provenance` is JSON text: Octave's jsondecode reads the version and the command.
+  const Eigen::MatrixXd provenance = OctaveMatrix(fmt::format(
+      "load('{}'); p = jsondecode(provenance); disp_matrix([strcmp(p.tiltrotor.version, '{}') "
+      "strcmp(p.tiltrotor.git_commit, '{}') strcmp(p.command_line{{2}}, 'evaluate') numel(p.command_line)])",
+      mat, Version(), GitCommit()));
+  EXPECT_EQ(provenance, Eigen::RowVector4d(1, 1, 1, 9)) << provenance;
 }
 
 TEST(CliEvaluate, QuietPrintsNothingAndRunsWritesEachRun) {
@@ -325,8 +340,9 @@ TEST(CliEvaluate, TheBenchmarkMeetsItsAcceptanceAndMatchesDocsControl) {
     if (scenario == "figure8-3ms") best_figure8 = std::min(best_figure8, std::stod(cells[4]));
     // Issue 15 §4: the linear laws track with the reference's feed-forward, lqr and lqi on the
     // figure-8 within 0.15 m RMS (1.1 m as regulators chasing the setpoint).
-    if (scenario == "figure8-3ms" && (controller == "lqr" || controller == "lqi"))
+    if (scenario == "figure8-3ms" && (controller == "lqr" || controller == "lqi")) {
       EXPECT_LE(std::stod(cells[4]), 0.15) << controller;
+    }
   }
   EXPECT_LE(best_figure8, 0.15);
   // docs/CONTROL.md shows this table: same rows, same verdicts, numbers within 10 % (+ 2 mm, 0.5°):

@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "cli_support.hpp"
+#include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 extern char** environ;
 
@@ -26,10 +28,30 @@ using namespace test;  // NOLINT: test helpers
 
 const std::string kCampaign = "configs/campaigns/tt1-open-loop-sweep.yaml";
 
-/// The byte content of the result files that must match between equivalent campaigns.
+/// A result file without its provenance (the command line and directory that made it differ
+/// between equivalent campaigns): aggregate.json without "provenance", aggregate.md without its
+/// "Written by" footer; other files as they are.
+std::string WithoutProvenance(const fs::path& file) {
+  const std::string text = Slurp(file);
+  if (file.filename() == "aggregate.json") {
+    nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_TRUE(j.contains("provenance")) << file;
+    j.erase("provenance");
+    return j.dump(2);
+  }
+  if (file.filename() == "aggregate.md") {
+    const auto footer = text.rfind("\n---\nWritten by tiltrotor ");
+    EXPECT_NE(footer, std::string::npos) << file;
+    return text.substr(0, footer);
+  }
+  return text;
+}
+
+/// The content of the result files that must match between equivalent campaigns (byte for byte,
+/// but for the provenance of the aggregate files).
 void ExpectSameResults(const fs::path& a, const fs::path& b) {
   for (const char* f : {"runs.csv", "aggregate.json", "aggregate.md"}) {
-    const std::string x = Slurp(a / f), y = Slurp(b / f);
+    const std::string x = WithoutProvenance(a / f), y = WithoutProvenance(b / f);
     EXPECT_FALSE(x.empty()) << a / f;
     EXPECT_EQ(x, y) << f;
   }
@@ -74,6 +96,21 @@ TEST(CliSweep, ThreadsGiveIdenticalResultsInRunOrder) {
   EXPECT_EQ(a["runs"], 24);
   EXPECT_EQ(a["passed"], passed);
   EXPECT_TRUE(fs::exists(d / "t1" / "runs.mat"));
+  // Provenance: the aggregate names the command that made it; campaign.json also the configuration,
+  // the campaign file first, then the base scenario, each with its text as read.
+  const nlohmann::json& command = a["provenance"]["command_line"];
+  ASSERT_EQ(command.size(), 10u) << command;
+  EXPECT_EQ(command[1], "sweep");
+  EXPECT_EQ(command[4], (d / "t1").string());
+  EXPECT_EQ(a["provenance"]["tiltrotor"]["version"], Version());
+  const nlohmann::json info = nlohmann::json::parse(Slurp(d / "t1" / "campaign.json"));
+  const nlohmann::json& files = info["provenance"]["configuration"]["files"];
+  ASSERT_EQ(files.size(), 3u) << files;  // the campaign, its base scenario and the scenario's vehicle
+  EXPECT_EQ(files[0]["path"], kCampaign);
+  EXPECT_EQ(files[0]["text"], Slurp(fs::path(TILTROTOR_SOURCE_DIR) / kCampaign));
+  EXPECT_EQ(fs::path(files[1]["path"].get<std::string>()).lexically_normal(), "configs/scenarios/tt1-open-loop.yaml");
+  EXPECT_EQ(info["provenance"]["configuration"]["vehicle"]["name"],
+            LoadScenario(fs::path(TILTROTOR_SOURCE_DIR) / "configs/scenarios/tt1-open-loop.yaml").vehicle.name);
 }
 
 TEST(CliSweep, OnlyReproducesOneRunBitForBit) {

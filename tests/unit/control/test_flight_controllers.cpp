@@ -267,6 +267,26 @@ TEST_P(EveryController, RejectsBadOptions) {
   EXPECT_THROW(MakeController(GetParam(), cs, negative), ParameterError);
 }
 
+TEST(ControllerOptions, ResolvedHoldsTheGivenValuesAndTheDefaultsThatWereRead) {
+  ControllerOptions o;
+  o.Set("gain", 3.0);
+  o.Set("unread", 1.0);
+  EXPECT_EQ(o.Number("gain", 1.0), 3.0);
+  EXPECT_EQ(o.Number("limit", 2.5), 2.5);
+  EXPECT_EQ(o.Numbers("weights", 2, {1.0, 4.0}), (std::vector<double>{1.0, 4.0}));
+  EXPECT_EQ(o.Choice("mode", {"a", "b"}, "b"), "b");
+  const std::map<std::string, ControllerOptions::Value> r = o.Resolved();
+  const std::map<std::string, ControllerOptions::Value> expected{
+      {"gain", 3.0}, {"limit", 2.5}, {"weights", std::vector<double>{1.0, 4.0}}, {"mode", std::string("b")}};
+  EXPECT_EQ(r, expected);  // "unread" was never read: not part of what the controller used
+  // What a real design reads: every option of pid with its default, none given.
+  ControllerSetup cs;
+  cs.vehicle = Tt1();
+  const ControllerOptions none;
+  (void)MakeController("pid", cs, none);
+  EXPECT_GE(none.Resolved().size(), 5u);
+}
+
 INSTANTIATE_TEST_SUITE_P(FlightControllers, EveryController, ::testing::Values("pid", "ndi", "smc"));
 
 TEST(PidTuning, GainsFromBandwidthsAreTheHoverClosedForms) {

@@ -125,7 +125,9 @@ TEST(SitlProtocol, ServoPacketsRoundTripAndMalformedOnesAreRejectedWithAReason) 
     const std::vector<std::byte> d = EncodeServoPacket(p);
     ASSERT_EQ(d.size(), n == 16 ? kSitlPacketSize16 : kSitlPacketSize32);
     // Little-endian on the wire: magic 18458 = 0x481a.
-    if (n == 16) EXPECT_EQ(std::to_integer<int>(d[0]), 0x1a);
+    if (n == 16) {
+      EXPECT_EQ(std::to_integer<int>(d[0]), 0x1a);
+    }
     const auto q = DecodeServoPacket(d);
     ASSERT_TRUE(q);
     EXPECT_EQ(q->num_servos, n);
