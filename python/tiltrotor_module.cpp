@@ -34,9 +34,9 @@
 #include "tiltrotor/io/provenance.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/model.hpp"
-#include "tiltrotor/control/lqr.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/sim/simulator.hpp"
+#include "bindings.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -89,8 +89,6 @@ std::string DictToYaml(const py::dict& d) {
 bool IsPath(const py::handle& o) {
   return py::isinstance<py::str>(o) || py::isinstance(o, py::module_::import("os").attr("PathLike"));
 }
-std::string PathString(const py::handle& o) { return py::str(py::module_::import("os").attr("fspath")(o)); }
-
 VehicleParams LoadVehicleObject(const py::object& source) {
   if (py::isinstance<py::dict>(source)) return LoadVehicleFromText(DictToYaml(source.cast<py::dict>()), "<dict>");
   if (IsPath(source)) return LoadVehicle(PathString(source));
@@ -158,10 +156,20 @@ py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("j
 
 Model<double> MakeModel(const VehicleParams& v) { return Model<double>(v, EnvironmentParams{}); }
 
+/// How often a simulate() without Python callbacks looks for Ctrl-C [s of wall time].
+constexpr double kSignalCheckInterval_s = 0.05;
+
 Result RunSimulation(Scenario sc, const py::object& commands) {
   sc.options.Validate();
   if (commands.is_none()) {
-    py::gil_scoped_release release;  // no Python inside: other Python threads may run meanwhile
+    // Ctrl-C: every 50 ms of wall time the run looks for a pending signal (in the main thread) and
+    // ends with the KeyboardInterrupt it raised.
+    sc.options.progress_interval_s = kSignalCheckInterval_s;
+    sc.options.progress = [](double) {
+      const py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    };
+    py::gil_scoped_release release;  // no Python inside but the check: other Python threads may run meanwhile
     return Result(RunScenario(sc), sc);  // open loop, or the scenario's closed loop (control: section)
   }
   if (!py::hasattr(commands, "__call__"))
@@ -172,10 +180,6 @@ Result RunSimulation(Scenario sc, const py::object& commands) {
   return Result(Simulate(model, sc.initial, source, wind, sc.options), sc);
 }
 
-Vector12<double> Vec12(const Eigen::VectorXd& v, const char* what) {
-  if (v.size() != 12) throw py::value_error(fmt::format("{} must have 12 elements [x y z u v w phi theta psi p q r], got {}", what, v.size()));
-  return v;
-}
 /// One value per actuator channel of the vehicle (ValueError naming the channels otherwise).
 InputVector<double> Inputs(const VehicleParams& vehicle, const Eigen::VectorXd& v, const char* what) {
   const ActuatorLayout layout(vehicle);
@@ -344,7 +348,8 @@ x = [x, y, z, u, v, w, phi, theta, psi, p, q, r] (NED position, FRD body velocit
 angles, body rates). SI units, radians, numpy arrays. See docs/python.md.
 
 Functions: load_vehicle, load_scenario, rhs, wrenches, simulate, trim, hover_trim, linearize,
-analyze, zoh, lqr, dlqr; Env (a scenario stepped one command period at a time). Errors: ConfigError (bad YAML or dict, with file:line:column), ParameterError (bad
+analyze, zoh, lqr, dlqr; Env (a scenario stepped one command period at a time); Controller (a
+shipped controller called step by step). Errors: ConfigError (bad YAML or dict, with file:line:column), ParameterError (bad
 parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
   m.attr("__version__") = Version();
   // Provenance (summary.json): the Python process's command line, as `python3 script.py ARGS`.
@@ -438,6 +443,15 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
       .def_property_readonly(
           "controller", [](const Scenario& s) { return s.control ? py::object(py::str(s.control->controller.name)) : py::object(py::none()); },
           "the controller's name for a closed-loop scenario (control: section), else None")
+      .def(
+          "reference",
+          [](const Scenario& s, double t) {
+            if (!s.control) throw py::value_error(fmt::format("Scenario.reference: '{}' has no control: section", s.name));
+            return ReferenceDict(s.control->reference->At(t));
+          },
+          "t"_a,
+          "The closed loop's reference at time t [s]: {position, velocity, acceleration, jerk (NED), yaw, yaw_rate, "
+          "phase}, as Controller.update takes it.")
       .def("__copy__", [](const Scenario& s) { return s; })
       .def("__deepcopy__", [](const Scenario& s, py::dict) { return s; }, "memo"_a)
       .def("__repr__", [](const Scenario& s) {
@@ -855,24 +869,5 @@ participation, Gramian condition. Returns a dict with the keys of `tiltrotor ana
       },
       "A"_a, "B"_a, "T"_a, "Zero-order-hold discretization with period T [s]: returns (A_d, B_d) = (e^{AT}, (int_0^T e^{As} ds) B).");
 
-  const auto gain_tuple = [](const RiccatiSolution& r) { return py::make_tuple(r.K, r.S, r.E); };
-  m.def("lqr",
-        [gain_tuple](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R, const std::optional<Eigen::MatrixXd>& N) {
-          return gain_tuple(Care(A, B, Q, R, N.value_or(Eigen::MatrixXd())));
-        },
-        "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(),
-        "Continuous LQR like MATLAB/python-control lqr: minimises the integral of x'Qx + u'Ru + 2x'Nu for "
-        "dx/dt = Ax + Bu with u = -Kx. Returns (K, S, E): the gain, the stabilising CARE solution and the "
-        "closed-loop eigenvalues eig(A - BK). SLICOT SB02MD (Hamiltonian Schur), falling back to SB02OD; the "
-        "Riccati residual is checked. Raises RuntimeError "
-        "saying why (R not positive definite, (A, B) not stabilisable, residual too large).");
-  m.def("dlqr",
-        [gain_tuple](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R, const std::optional<Eigen::MatrixXd>& N) {
-          return gain_tuple(Dare(A, B, Q, R, N.value_or(Eigen::MatrixXd())));
-        },
-        "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(),
-        "Discrete LQR like MATLAB/python-control dlqr: x[k+1] = Ax[k] + Bu[k], u = -Kx. Returns (K, S, E) with "
-        "E = eig(A - BK) (|E| < 1). Discretize first with zoh(A, B, T).");
+  BindControl(m);
 }

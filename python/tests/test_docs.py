@@ -346,6 +346,10 @@ def check_python(run):
             near(float(got[3]), float(stated[3]), 4, "final position error")
     stated = re.search(r"# (<dict>:.*?); \.\.\.\n", run.text).group(1)
     assert lines[2].startswith(stated), lines[2]
+    # The step-by-step controller: as many updates as the page says, and the same flight as simulate.
+    out = run.script_out("python", "Controller.for_scenario").strip()
+    updates = int(run.stated(r"# \.\.\. (\d+) updates; same as simulate"))
+    assert out.endswith(f"{updates} updates; same as simulate: True"), out
 
 
 def check_matlab(run):

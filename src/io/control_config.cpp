@@ -145,9 +145,14 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
 }
 
 void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment) {
+  (void)BuildController(config, model, environment);
+}
+
+std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
+                                            const EnvironmentParams& environment) {
   ControllerSetup setup{model, ControllerEnvironment(environment), config.rate};
   try {
-    (void)MakeController(config.type, setup, config.options);
+    return MakeController(config.type, setup, config.options);
   } catch (const ParameterError& e) {
     std::string key = e.field();
     if (const auto b = key.find('['); b != std::string::npos) key.resize(b);

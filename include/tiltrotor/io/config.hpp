@@ -4,6 +4,7 @@
 /// Loading and validating vehicle and scenario YAML files (schema: docs/simulate.md). Every error
 /// names the file, line and column, the key, the value and what was expected.
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -35,8 +36,12 @@ Scenario LoadScenario(const std::filesystem::path& file);
 /// Load a controller file (e.g. configs/controllers/lqr.yaml); its name defaults to the file stem.
 /// The options are checked only when the controller is built (CheckController, RunScenario).
 ControllerConfig LoadController(const std::filesystem::path& file);
-/// Build the controller once for the vehicle model `model`; a bad option becomes a ConfigError at
-/// its key in the controller file.
+/// Build (design) the controller for the vehicle model `model` in the plant's `environment` (the
+/// controller's own model has it without the ground: ControllerEnvironment) at config.rate; a bad
+/// option becomes a ConfigError at its key in the controller file.
+std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
+                                            const EnvironmentParams& environment);
+/// BuildController, for its checks only.
 void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment);
 
 /// Load a vehicle from YAML text (same schema and checks as LoadVehicle); `source` stands for the

@@ -1,0 +1,136 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# tiltrotor.Controller: a shipped controller called step by step from Python. Checked: the scenario's
+# controller stepped through Env is simulate(scenario) to the last bit (the closed loop does exactly
+# this: reset at the first update, one update per period, the pitot's airspeed); the first command
+# at the hover trim is the trim; bad references, states, rates and options are refused with their
+# reason; lqr/dlqr take a system object; Ctrl-C stops a running simulate.
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+
+import tiltrotor
+from conftest import SOURCE_DIR, TT1
+
+SCENARIOS = SOURCE_DIR / "configs" / "scenarios"
+
+
+def pitot(x):
+    """What the closed loop's forward pitot reads in calm air: max(0, u) (body x velocity)."""
+    return max(0.0, float(x[3]))
+
+
+@pytest.mark.parametrize("name", ["hover-recovery-roll30", "figure8-3ms"])  # lqr; ndi on a moving reference
+def test_the_scenarios_controller_through_env_is_simulate_to_the_last_bit(name):
+    sc = tiltrotor.load_scenario(SCENARIOS / f"{name}.yaml")
+    sc.duration = 4.0
+    ref = tiltrotor.simulate(sc)
+    ctrl = tiltrotor.Controller.for_scenario(sc)
+    assert ctrl.name == sc.controller and ctrl.action_names == sc.vehicle.input_names
+    env = tiltrotor.Env(sc)
+    assert env.dt == ctrl.dt
+    obs, _ = env.reset()
+    done = False
+    while not done:
+        u = ctrl.update(env.t, obs, sc.reference(env.t), pitot(obs))
+        obs, _, terminated, truncated, _ = env.step(u)
+        done = terminated or truncated
+    assert truncated and not terminated
+    got = env.result()
+    common = [c for c in got.columns if c in ref.columns]
+    assert len(common) == len(got.columns)  # ref lacks nothing of Env's; it adds the ref_* columns
+    for c in common:
+        np.testing.assert_array_equal(got[c], ref[c], err_msg=c)
+    assert ctrl.stats["updates"] == round(4.0 * ctrl.rate_hz)
+
+
+def test_first_command_at_the_hover_trim_is_the_trim():
+    v = tiltrotor.load_vehicle(TT1)
+    trim = tiltrotor.trim(v)
+    ctrl = tiltrotor.Controller(SOURCE_DIR / "configs" / "controllers" / "lqr.yaml", v, rate_hz=250)
+    assert ctrl.type == "lqr" and ctrl.rate_hz == 250 and ctrl.dt == 1 / 250
+    x = np.zeros(12)
+    x[2] = -10.0
+    u = ctrl.update(0.0, x, {"position": [0, 0, -10], "yaw": 0.0})
+    # Rotor speeds to 1e-9 relative, tilts to 1e-10 rad (as the C++ EveryController test).
+    np.testing.assert_allclose(u[:3], trim.u[:3], rtol=1e-9)
+    np.testing.assert_allclose(u[3:], trim.u[3:], atol=1e-10)
+    # The same from a position alone, after an explicit reset.
+    ctrl.reset(0.0, x, [0, 0, -10])
+    np.testing.assert_array_equal(ctrl.update(0.0, x, [0, 0, -10]), u)
+
+
+def test_bad_input_is_refused_with_its_reason(tmp_path):
+    v = tiltrotor.load_vehicle(TT1)
+    lqr = SOURCE_DIR / "configs" / "controllers" / "lqr.yaml"
+    ctrl = tiltrotor.Controller(lqr, v)
+    x = np.zeros(12)
+    with pytest.raises(ValueError, match="unknown key 'positon'"):
+        ctrl.update(0.0, x, {"positon": [0, 0, 0]})
+    with pytest.raises(ValueError, match="phase 'cruise' is not one of hover"):
+        ctrl.update(0.0, x, {"phase": "cruise"})
+    with pytest.raises(ValueError, match="'velocity' must have 3 elements"):
+        ctrl.update(0.0, x, {"velocity": [1, 2]})
+    with pytest.raises(ValueError, match="x must have 12 elements"):
+        ctrl.update(0.0, np.zeros(11), [0, 0, 0])
+    with pytest.raises(ValueError, match="rate_hz must be a finite rate > 0 Hz"):
+        tiltrotor.Controller(lqr, v, rate_hz=0)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("type: lqr\noptions:\n  max_position_eror_m: [1, 1, 1]\n")
+    with pytest.raises(tiltrotor.ConfigError, match="did you mean 'max_position_error_m'") as e:
+        tiltrotor.Controller(bad, v)
+    assert e.value.file == str(bad) and e.value.line == 3
+    with pytest.raises(ValueError, match="has no control: section"):
+        tiltrotor.Controller.for_scenario(tiltrotor.load_scenario(SCENARIOS / "tt1-open-loop.yaml"))
+
+
+def test_lqr_and_dlqr_take_a_system_object():
+    v = tiltrotor.load_vehicle(TT1)
+    lin = tiltrotor.linearize(v)  # a LinearModel: attributes A and B
+    Q, R = np.eye(12), np.eye(5)
+    K, S, E = tiltrotor.lqr(lin.A, lin.B, Q, R)
+    for sys_ in (lin, pytest.importorskip("scipy.signal").StateSpace(lin.A, lin.B, np.eye(12), np.zeros((12, 5)))):
+        K2, S2, E2 = tiltrotor.lqr(sys_, Q, R)
+        np.testing.assert_array_equal(K2, K)
+        np.testing.assert_array_equal(S2, S)
+    Ad, Bd = tiltrotor.zoh(lin.A, lin.B, 0.002)
+
+    class Discrete:
+        A, B = Ad, Bd
+
+    np.testing.assert_array_equal(tiltrotor.dlqr(Discrete(), Q, R)[0], tiltrotor.dlqr(Ad, Bd, Q, R)[0])
+    with pytest.raises(TypeError, match="sys must have attributes A and B"):
+        tiltrotor.lqr(object(), Q, R)
+
+
+def test_ctrl_c_stops_a_running_simulate():
+    # A 10-minute flight in a child Python; SIGINT once it runs. It must end with KeyboardInterrupt
+    # long before the flight could finish (the check runs every 50 ms of wall time; the bound here is
+    # generous for a loaded machine, the flight itself takes minutes).
+    script = textwrap.dedent(f"""
+        import sys, time, tiltrotor
+        sc = tiltrotor.load_scenario({str(SCENARIOS / "hover-recovery-roll30.yaml")!r})
+        sc.duration = 600.0
+        print("start", flush=True)
+        try:
+            tiltrotor.simulate(sc)
+        except KeyboardInterrupt:
+            print("interrupted", time.monotonic(), flush=True)
+            sys.exit(3)
+        print("finished", flush=True)
+    """)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=env)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(0.5)  # inside the run
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 3, out
+    word, at = out.split()
+    assert word == "interrupted" and float(at) - sent < 2.0
