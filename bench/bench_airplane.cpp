@@ -19,7 +19,7 @@
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
-#include "tiltrotor/sim/integrator_rhs.hpp"
+#include "tiltrotor/sim/steppers.hpp"
 
 #ifndef TILTROTOR_SOURCE_DIR
 #error "TILTROTOR_SOURCE_DIR must be defined (bench/CMakeLists.txt)"
@@ -79,7 +79,7 @@ const VtolFixture* Get(benchmark::State& state) {
 /// One RK4 step of the simulator's integrator state from (x, u) with command cmd and wind.
 void Rk4StepLoop(benchmark::State& state, const Model<double>& model, const Vector12<double>& x,
                  const InputVector<double>& u, const InputVector<double>& cmd, const Eigen::Vector3d& wind_N) {
-  using Rk4 = odeint::runge_kutta4<IntegratorState, double, IntegratorState, double, odeint::vector_space_algebra>;
+  using Rk4 = Rk4Stepper;
   WindParams wp;
   wp.constant_N = wind_N;
   const WindField wind(wp, 10);

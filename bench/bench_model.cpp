@@ -26,6 +26,7 @@
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/model/wind.hpp"
 #include "tiltrotor/sim/input_schedule.hpp"
+#include "tiltrotor/sim/steppers.hpp"
 #include "tiltrotor/sim/integrator_rhs.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 
@@ -137,7 +138,7 @@ const Fixture* Get(benchmark::State& state) {
 // ---------------------------------------------------------------------------------------------
 
 using SimState = IntegratorState;
-using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
+using Rk4 = Rk4Stepper;
 
 WindField ConstantWind(const Eigen::Vector3d& w_N, double duration) {
   WindParams wp;

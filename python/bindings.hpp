@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the binding files of the tiltrotor Python module share (tiltrotor_module.cpp: the module,
-// model, simulation and analysis; control_binding.cpp: controllers, references and LQR).
+// model, simulation and analysis; control_binding.cpp: controllers, references and LQR;
+// vec_env_binding.cpp: the vectorised environment).
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <fmt/format.h>
 
 #include <string>
+#include <vector>
 
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/math/types.hpp"
+#include "tiltrotor/model/actuator_layout.hpp"
 
 namespace tiltrotor::python {
 
@@ -26,10 +31,36 @@ inline Vector12<double> Vec12(const Eigen::VectorXd& v, const char* what) {
   return v;
 }
 
+/// Gymnasium-style space descriptions (gymnasium.spaces.Box when gymnasium is installed, else a dict
+/// with low, high, shape, dtype and names).
+inline pybind11::object Box(const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                            const std::vector<std::string>& names) {
+  using namespace pybind11::literals;
+  try {
+    const pybind11::module_ spaces = pybind11::module_::import("gymnasium.spaces");
+    const pybind11::module_ np = pybind11::module_::import("numpy");
+    return spaces.attr("Box")("low"_a = low, "high"_a = high, "dtype"_a = np.attr("float64"));
+  } catch (const pybind11::error_already_set&) {
+    pybind11::dict d;
+    d["low"] = low;
+    d["high"] = high;
+    d["shape"] = pybind11::make_tuple(low.size());
+    d["dtype"] = "float64";
+    d["names"] = names;
+    return d;
+  }
+}
+
+/// The actuator ranges of `layout` as a Box, and the unbounded 12-state.
+pybind11::object ActionBox(const ActuatorLayout& layout);
+pybind11::object ObservationBox();
+
 /// A reference sample as Python sees it: {position, velocity, acceleration, jerk, yaw, yaw_rate, phase}.
 pybind11::dict ReferenceDict(const ReferenceSample& r);
 
 /// Controller, lqr, dlqr (control_binding.cpp).
 void BindControl(pybind11::module_& m);
+/// VecEnv (vec_env_binding.cpp).
+void BindVecEnv(pybind11::module_& m);
 
 }  // namespace tiltrotor::python

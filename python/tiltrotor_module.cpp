@@ -290,24 +290,6 @@ class Env {
   bool done_ = false;
 };
 
-/// Gymnasium-style space descriptions (gymnasium.spaces.Box when gymnasium is installed, else a dict
-/// with low, high, shape, dtype and names).
-py::object Box(const Eigen::VectorXd& low, const Eigen::VectorXd& high, const std::vector<std::string>& names) {
-  try {
-    const py::module_ spaces = py::module_::import("gymnasium.spaces");
-    const py::module_ np = py::module_::import("numpy");
-    return spaces.attr("Box")("low"_a = low, "high"_a = high, "dtype"_a = np.attr("float64"));
-  } catch (const py::error_already_set&) {
-    py::dict d;
-    d["low"] = low;
-    d["high"] = high;
-    d["shape"] = py::make_tuple(low.size());
-    d["dtype"] = "float64";
-    d["names"] = names;
-    return d;
-  }
-}
-
 const char* kSimulateDoc = R"doc(Run one simulation and return a Result (named columns, numpy arrays).
 
 Two forms:
@@ -336,6 +318,19 @@ that ends early (ground impact below ground_altitude [m], NaN, state limit) stil
 check Result.status and Result.reason.)doc";
 
 }  // namespace
+
+py::object ActionBox(const ActuatorLayout& layout) {
+  Eigen::VectorXd lo(layout.size()), hi(layout.size());
+  for (int i = 0; i < layout.size(); ++i) lo[i] = layout[i].min, hi[i] = layout[i].max;
+  return Box(lo, hi, layout.names());
+}
+
+py::object ObservationBox() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return Box(Eigen::VectorXd::Constant(12, -inf), Eigen::VectorXd::Constant(12, inf),
+             std::vector<std::string>(StateNames().begin(), StateNames().end()));
+}
+
 }  // namespace tiltrotor::python
 
 PYBIND11_MODULE(tiltrotor, m) {
@@ -612,21 +607,10 @@ columns). Driven by the scenario's own commands an episode is simulate(scenario)
       .def_property_readonly("action_names", [](const Env& e) { return e.layout().names(); })
       .def_property_readonly("observation_names", [](const Env&) { return std::vector<std::string>(StateNames().begin(), StateNames().end()); })
       .def_property_readonly(
-          "action_space",
-          [](const Env& e) {
-            Eigen::VectorXd lo(e.layout().size()), hi(e.layout().size());
-            for (int i = 0; i < e.layout().size(); ++i) lo[i] = e.layout()[i].min, hi[i] = e.layout()[i].max;
-            return Box(lo, hi, e.layout().names());
-          },
+          "action_space", [](const Env& e) { return ActionBox(e.layout()); },
           "the actuator ranges (a gymnasium Box if gymnasium is installed, else a dict)")
       .def_property_readonly(
-          "observation_space",
-          [](const Env&) {
-            const double inf = std::numeric_limits<double>::infinity();
-            return Box(Eigen::VectorXd::Constant(12, -inf), Eigen::VectorXd::Constant(12, inf),
-                       std::vector<std::string>(StateNames().begin(), StateNames().end()));
-          },
-          "unbounded 12-state");
+          "observation_space", [](const Env&) { return ObservationBox(); }, "unbounded 12-state");
 
   // ---- trim ----
   py::class_<TrimResult>(m, "Trim", "A steady-flight trim (x*, u*) with f(x*, u*) = x_dot* (docs/trim.md).")
@@ -870,4 +854,5 @@ participation, Gramian condition. Returns a dict with the keys of `tiltrotor ana
       "A"_a, "B"_a, "T"_a, "Zero-order-hold discretization with period T [s]: returns (A_d, B_d) = (e^{AT}, (int_0^T e^{As} ds) B).");
 
   BindControl(m);
+  BindVecEnv(m);
 }

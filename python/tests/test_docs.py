@@ -346,6 +346,10 @@ def check_python(run):
             near(float(got[3]), float(stated[3]), 4, "final position error")
     stated = re.search(r"# (<dict>:.*?); \.\.\.\n", run.text).group(1)
     assert lines[2].startswith(stated), lines[2]
+    # VecEnv: the 64 randomised vehicles of the numpy-policy example all end within 1 m.
+    m = re.fullmatch(r"64 vehicles, mass x([\d.]+) to x([\d.]+): worst final error ([\d.]+) m",
+                     run.script_out("python", "tiltrotor.VecEnv(").strip())
+    assert m and float(m.group(1)) < 1 < float(m.group(2)) and float(m.group(3)) < 1.0, m
     # The step-by-step controller: as many updates as the page says, and the same flight as simulate.
     out = run.script_out("python", "Controller.for_scenario").strip()
     updates = int(run.stated(r"# \.\.\. (\d+) updates; same as simulate"))

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/sim/simulator.hpp"
 
-#include "tiltrotor/sim/integrator_rhs.hpp"
+#include "tiltrotor/sim/steppers.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -29,7 +29,7 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 
 using SimState = IntegratorState;
 using Rhs = IntegratorRhs;
-using Rk4 = odeint::runge_kutta4<SimState, double, SimState, double, odeint::vector_space_algebra>;
+using Rk4 = Rk4Stepper;
 /// Heun's method (explicit trapezoidal rule, Simulink's ode2): Butcher tableau c = [0, 1], a21 = 1,
 /// b = [½, ½]; second order, two RHS evaluations per step.
 class Heun : public odeint::explicit_generic_rk<2, 2, SimState, double, SimState, double, odeint::vector_space_algebra> {
@@ -110,6 +110,21 @@ class SuccessiveLinearization {
   Eigen::Vector3d wind_k_;
   bool ideal_ = true;
   Augmented M_;  ///< [[A_k, F_k], [0, 0]] (actuator dynamics only)
+};
+
+/// The output instants j / rate, j = 0 … ⌊duration · rate⌋, then the duration if it is not one of
+/// them: computed, not stored (a stepped run without samples may have millions).
+class OutputTimes {
+ public:
+  OutputTimes(double duration, double rate)
+      : rate_(rate), duration_(duration), grid_(static_cast<std::size_t>(std::floor(duration * rate + 1e-9)) + 1),
+        size_(grid_ + (duration - static_cast<double>(grid_ - 1) / rate > 1e-12 ? 1 : 0)) {}
+  std::size_t size() const { return size_; }
+  double operator[](std::size_t j) const { return j < grid_ ? static_cast<double>(j) / rate_ : duration_; }
+
+ private:
+  double rate_, duration_;
+  std::size_t grid_, size_;  ///< instants on the grid; all of them
 };
 
 /// The fewest equal steps no longer than h_max [s] that cover [a, b]. The count is bounded by
@@ -199,10 +214,7 @@ class Simulation::Impl {
     if (v.landing_gear && v.components.On("ground_contact")) on_gear_ = &v;  // once, not per step
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
     result_.input_names = model.layout().names();
-    const double n_out = std::floor(opt.duration * opt.output_rate + 1e-9);
-    for (long j = 0; j <= static_cast<long>(n_out); ++j) out_times_.push_back(static_cast<double>(j) / opt.output_rate);
-    if (opt.duration - out_times_.back() > 1e-12) out_times_.push_back(opt.duration);
-    result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
+    if (opt.keep_samples) result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
     s_.head<13>() = QuaternionStateFromEulerState(init.x0);
   }
 
@@ -389,6 +401,7 @@ class Simulation::Impl {
 
   void Record(double t, const SimState& s) {
     while (next_out_ < out_times_.size() && out_times_[next_out_] <= t + 1e-12) ++next_out_;
+    if (!opt_.keep_samples) return;
     Sample smp;
     smp.t = t;
     smp.x = EulerStateFromQuaternionState(s.head<13>());
@@ -417,7 +430,7 @@ class Simulation::Impl {
   std::optional<SuccessiveLinearization> sl_;  ///< only for IntegratorType::kSuccessiveLinearization
   double dopri_dt_ = 1e-3;
   InputVector<double> cmd_;
-  std::vector<double> out_times_;
+  OutputTimes out_times_{opt_.duration, opt_.output_rate};
   std::size_t next_out_ = 0;
   SimulationResult result_;
 };
@@ -491,8 +504,14 @@ void SimulationOptions::Validate() const {
   if (integrator.type == IntegratorType::kSuccessiveLinearization)
     bounded("integrator.linearization_rate", fmt::format("the linearization rate {:g} Hz", integrator.linearization_rate),
             std::ceil(duration * integrator.linearization_rate), "linearizations", kMaxSimulationSteps, cpu);
-  bounded("output_rate", fmt::format("the output rate {:g} Hz", output_rate), std::floor(duration * output_rate) + 2,
-          "output samples", kMaxOutputSamples, "about 3 GB of memory");
+  // Stored samples take memory; without them (keep_samples false) the output instants still end
+  // integrator sub-intervals, a matter of CPU.
+  if (keep_samples)
+    bounded("output_rate", fmt::format("the output rate {:g} Hz", output_rate), std::floor(duration * output_rate) + 2,
+            "output samples", kMaxOutputSamples, "about 3 GB of memory");
+  else
+    bounded("output_rate", fmt::format("the output rate {:g} Hz", output_rate), std::floor(duration * output_rate) + 2,
+            "output instants", kMaxSimulationSteps, cpu);
 }
 
 namespace {

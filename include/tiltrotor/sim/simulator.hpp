@@ -91,6 +91,9 @@ struct SimulationOptions {
   double input_rate = 500;     ///< command update (ZOH) rate [Hz]
   double output_rate = 100;    ///< sample rate of the logged trajectory [Hz]
   bool ideal_actuators = false;  ///< actual = commanded (saturated), with the jump rule at updates
+  /// false: the samples are not stored (a stepped environment: SimulationBatch). The output instants
+  /// still end the fixed-step integrators' sub-intervals, so the steps are those of a logged run.
+  bool keep_samples = true;
   IntegratorOptions integrator{};
   TerminationOptions termination{};
   /// Called with the simulated time t [s] every progress_interval_s of wall time while the run lasts
