@@ -185,43 +185,38 @@ it explicitly. Bad options raise ConfigError at their key in the file.)doc")
         return fmt::format("<tiltrotor.Controller '{}' ({}, {} Hz)>", c.config().name, c.config().type, c.config().rate);
       });
 
-  const auto gain_tuple = [](const RiccatiSolution& r) { return py::make_tuple(r.K, r.S, r.E); };
-  const auto care = [gain_tuple](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                                 const Eigen::MatrixXd& R, const std::optional<Eigen::MatrixXd>& N) {
-    return gain_tuple(Care(A, B, Q, R, N.value_or(Eigen::MatrixXd())));
+  // Each Riccati design twice: from (A, B), and from a system object with attributes A and B.
+  using Solver = RiccatiSolution (*)(const Eigen::MatrixXd&, const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                     const Eigen::MatrixXd&, const Eigen::MatrixXd&, double, RiccatiSolver);
+  const auto define = [&m](const char* name, Solver solve, const char* doc) {
+    const auto matrices = [solve](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                                  const Eigen::MatrixXd& R, const std::optional<Eigen::MatrixXd>& N) {
+      const RiccatiSolution r =
+          solve(A, B, Q, R, N.value_or(Eigen::MatrixXd()), kRiccatiResidualTolerance, RiccatiSolver::kAuto);
+      return py::make_tuple(r.K, r.S, r.E);
+    };
+    m.def(name, matrices, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(), doc);
+    m.def(
+        name,
+        [matrices, name](const py::object& sys, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+                         const std::optional<Eigen::MatrixXd>& N) {
+          const auto [A, B] = SystemMatrices(sys, name);
+          return matrices(A, B, Q, R, N);
+        },
+        "sys"_a, "Q"_a, "R"_a, "N"_a = py::none());
   };
-  const auto dare = [gain_tuple](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                                 const Eigen::MatrixXd& R, const std::optional<Eigen::MatrixXd>& N) {
-    return gain_tuple(Dare(A, B, Q, R, N.value_or(Eigen::MatrixXd())));
-  };
-  m.def("lqr", care, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(),
-        "Continuous LQR like MATLAB/python-control lqr: minimises the integral of x'Qx + u'Ru + 2x'Nu for "
-        "dx/dt = Ax + Bu with u = -Kx. Returns (K, S, E): the gain, the stabilising CARE solution and the "
-        "closed-loop eigenvalues eig(A - BK). SLICOT SB02MD (Hamiltonian Schur), falling back to SB02OD; the "
-        "Riccati residual is checked. Raises RuntimeError "
-        "saying why (R not positive definite, (A, B) not stabilisable, residual too large). "
-        "Also lqr(sys, Q, R, N=None) for any sys with attributes A and B (python-control's StateSpace, "
-        "a LinearModel).");
-  m.def(
-      "lqr",
-      [care](const py::object& sys, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-             const std::optional<Eigen::MatrixXd>& N) {
-        const auto [A, B] = SystemMatrices(sys, "lqr");
-        return care(A, B, Q, R, N);
-      },
-      "sys"_a, "Q"_a, "R"_a, "N"_a = py::none());
-  m.def("dlqr", dare, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(),
-        "Discrete LQR like MATLAB/python-control dlqr: x[k+1] = Ax[k] + Bu[k], u = -Kx. Returns (K, S, E) with "
-        "E = eig(A - BK) (|E| < 1). Discretize first with zoh(A, B, T). Also dlqr(sys, Q, R, N=None) for a "
-        "discrete sys with attributes A and B.");
-  m.def(
-      "dlqr",
-      [dare](const py::object& sys, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-             const std::optional<Eigen::MatrixXd>& N) {
-        const auto [A, B] = SystemMatrices(sys, "dlqr");
-        return dare(A, B, Q, R, N);
-      },
-      "sys"_a, "Q"_a, "R"_a, "N"_a = py::none());
+  define("lqr", &Care,
+         "Continuous LQR like MATLAB/python-control lqr: minimises the integral of x'Qx + u'Ru + 2x'Nu for "
+         "dx/dt = Ax + Bu with u = -Kx. Returns (K, S, E): the gain, the stabilising CARE solution and the "
+         "closed-loop eigenvalues eig(A - BK). SLICOT SB02MD (Hamiltonian Schur), falling back to SB02OD; the "
+         "Riccati residual is checked. Raises RuntimeError "
+         "saying why (R not positive definite, (A, B) not stabilisable, residual too large). "
+         "Also lqr(sys, Q, R, N=None) for any sys with attributes A and B (python-control's StateSpace, "
+         "a LinearModel).");
+  define("dlqr", &Dare,
+         "Discrete LQR like MATLAB/python-control dlqr: x[k+1] = Ax[k] + Bu[k], u = -Kx. Returns (K, S, E) with "
+         "E = eig(A - BK) (|E| < 1). Discretize first with zoh(A, B, T). Also dlqr(sys, Q, R, N=None) for a "
+         "discrete sys with attributes A and B.");
 }
 
 }  // namespace tiltrotor::python
