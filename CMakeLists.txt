@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
-option(TILTROTOR_NATIVE "Tune for the build machine (-march=native); off for portable binaries" ON)
+option(TILTROTOR_NATIVE "Tune for the build machine (-march=native; then consumers of the package compile with it too). Off: portable binaries" OFF)
 option(TILTROTOR_BUILD_TESTS "Build the test suite" ON)
 option(TILTROTOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TILTROTOR_BUILD_REPORT "Build `tiltrotor report` (HTML reports; needs Node.js and npm at build time)" ON)
@@ -72,9 +72,11 @@ install(TARGETS tiltrotor_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/tiltrotor)
 install(EXPORT tiltrotorTargets NAMESPACE tiltrotor::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor)
+set(TILTROTOR_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/tiltrotor/configs)
 configure_package_config_file(cmake/tiltrotorConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tiltrotor
+  PATH_VARS TILTROTOR_INSTALL_CONFIG_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tiltrotorConfig.cmake

@@ -16,6 +16,30 @@
 
 namespace tiltrotor::cli {
 
+std::optional<std::filesystem::path> InstalledDataDirectory() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return std::nullopt;
+  const std::filesystem::path dir = exe.parent_path().parent_path() / TILTROTOR_DATADIR_RELATIVE;
+  if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
+  return dir;
+}
+
+std::optional<std::filesystem::path> DefaultConfigDirectory(const std::string& sub, bool* installed) {
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::path("configs") / sub;
+  if (installed) *installed = false;
+  if (std::filesystem::is_directory(here, ec)) return here;
+  if (const auto data = InstalledDataDirectory()) {
+    const std::filesystem::path there = *data / "configs" / sub;
+    if (std::filesystem::is_directory(there, ec)) {
+      if (installed) *installed = true;
+      return there;
+    }
+  }
+  return std::nullopt;
+}
+
 Eigen::VectorXd ParseVector(const std::string& flag, const std::string& text, int n) {
   std::vector<double> values;
   std::stringstream ss(text);

@@ -3,6 +3,7 @@
 // Shared pieces of the `tiltrotor` subcommands: each command lives in one file under apps/commands/
 // and registers itself with Register<Name>(CLI::App&), returning the function that runs it.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -38,6 +39,14 @@ TrimPoint ResolveTrimPoint(const Model<double>& model, const std::string& at, do
                            const std::optional<double>& tilt_deg, double yaw_deg);
 /// The `--at` names ResolveTrimPoint takes.
 inline const std::vector<std::string> kTrimPointNames{"trim", "airplane", "min-power", "corridor"};
+
+/// The installed data directory PREFIX/share/tiltrotor of this executable (PREFIX/bin/tiltrotor),
+/// if it exists: the configs/, the plot script.
+std::optional<std::filesystem::path> InstalledDataDirectory();
+/// A default directory of shipped configuration files, configs/SUB ("controllers", "scenarios"):
+/// ./configs/SUB when the working directory has one (the source tree, or a project of one's own),
+/// else the installed PREFIX/share/tiltrotor/configs/SUB. `installed` says which; nullopt: neither.
+std::optional<std::filesystem::path> DefaultConfigDirectory(const std::string& sub, bool* installed = nullptr);
 
 /// A registered subcommand: the CLI11 app and the function that runs it (returns the exit code).
 struct Command {

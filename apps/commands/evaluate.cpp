@@ -21,8 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvaluateArgs {
-  std::string controllers, scenarios, controllers_dir = "configs/controllers", scenarios_dir = "configs/scenarios",
-                                      output_dir;
+  /// The directories: given, or empty for the default (DefaultConfigDirectory).
+  std::string controllers, scenarios, controllers_dir, scenarios_dir, output_dir;
   bool runs = false;
   bool quiet = false;
 };
@@ -60,7 +60,22 @@ std::vector<std::string> Select(const std::map<std::string, fs::path>& files, co
   return names;
 }
 
-int RunEvaluate(const EvaluateArgs& a) {
+/// `given`, or the default configs/SUB (saying so when it is the installed one).
+std::string Directory(const std::string& given, const std::string& sub, const char* flag, bool quiet) {
+  if (!given.empty()) return given;
+  bool installed = false;
+  const auto dir = DefaultConfigDirectory(sub, &installed);
+  if (!dir)
+    throw UsageError(fmt::format("evaluate: no configs/{} in the working directory and none installed beside the CLI "
+                                 "(PREFIX/share/tiltrotor/configs/{}): give {} DIR",
+                                 sub, sub, flag));
+  if (installed && !quiet) std::cerr << fmt::format("evaluate: using the installed {} in {}\n", sub, dir->string());
+  return dir->string();
+}
+
+int RunEvaluate(EvaluateArgs a) {
+  a.controllers_dir = Directory(a.controllers_dir, "controllers", "--controllers-dir", a.quiet);
+  a.scenarios_dir = Directory(a.scenarios_dir, "scenarios", "--scenarios-dir", a.quiet);
   const auto controller_files = YamlFiles(a.controllers_dir, "--controllers-dir");
   const auto scenario_files = YamlFiles(a.scenarios_dir, "--scenarios-dir");
   const std::vector<std::string> controllers =
@@ -153,8 +168,11 @@ Command RegisterEvaluate(CLI::App& parent) {
                  "Comma-separated controller names (files NAME.yaml in --controllers-dir; default: all)");
   ev->add_option("--scenarios", a->scenarios,
                  "Comma-separated scenario names (files NAME.yaml in --scenarios-dir; default: all closed-loop ones)");
-  ev->add_option("--controllers-dir", a->controllers_dir, "Directory of controller files")->capture_default_str();
-  ev->add_option("--scenarios-dir", a->scenarios_dir, "Directory of scenario files")->capture_default_str();
+  ev->add_option("--controllers-dir", a->controllers_dir,
+                 "Directory of controller files (default: ./configs/controllers, else the installed "
+                 "PREFIX/share/tiltrotor/configs/controllers)");
+  ev->add_option("--scenarios-dir", a->scenarios_dir,
+                 "Directory of scenario files (default: ./configs/scenarios, else the installed one)");
   ev->add_flag("--runs", a->runs, "Also write every run's trajectory.csv and summary.json to DIR/runs/CONTROLLER/SCENARIO/");
   ev->add_flag("-q,--quiet", a->quiet, "No progress and no summary line");
   return {ev, [a] { return RunEvaluate(*a); }};

@@ -29,12 +29,8 @@ struct PlotArgs {
 std::filesystem::path PlotScript() {
   if (const char* env = std::getenv("TILTROTOR_PLOT_SCRIPT")) return env;
   std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path installed =
-        exe.parent_path().parent_path() / TILTROTOR_DATADIR_RELATIVE / "tiltrotor_plot.py";
-    if (std::filesystem::is_regular_file(installed, ec)) return installed;
-  }
+  if (const auto data = InstalledDataDirectory())
+    if (std::filesystem::is_regular_file(*data / "tiltrotor_plot.py", ec)) return *data / "tiltrotor_plot.py";
   return TILTROTOR_PLOT_SCRIPT_SOURCE;
 }
 

@@ -1,4 +1,21 @@
-# ctest driver: install the build tree to a scratch prefix, then configure, build and run the consumer.
+# ctest driver: install the build tree to a scratch prefix, then configure, build and run the consumer
+# (README's C++ and CMake snippets, checked to be this project's code), and run the installed CLI and
+# Python module from a directory without configs/ (they find the installed ones).
+get_filename_component(_source ${SRC}/../.. ABSOLUTE)
+file(READ ${_source}/README.md _readme)
+foreach(_pair "cpp;main.cpp" "cmake;CMakeLists.txt")
+  list(GET _pair 0 _lang)
+  list(GET _pair 1 _file)
+  string(REGEX MATCH "```${_lang}\n([^`]*)```" _block "${_readme}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "README.md has no ```${_lang} block")
+  endif()
+  file(READ ${SRC}/${_file} _code)
+  string(FIND "${_code}" "${CMAKE_MATCH_1}" _at)
+  if(_at LESS 0)
+    message(FATAL_ERROR "README.md's ```${_lang} block is not the code of tests/consumer/${_file}:\n${CMAKE_MATCH_1}")
+  endif()
+endforeach()
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)
@@ -13,11 +30,22 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE r
 if(rc)
   message(FATAL_ERROR "consumer build failed: ${rc}")
 endif()
-execute_process(COMMAND ${WORK}/build/consumer ${WORK}/prefix/share/tiltrotor/configs/vehicles/tt1.yaml
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+execute_process(COMMAND ${WORK}/build/consumer WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message(STATUS "${out}")
 if(rc)
   message(FATAL_ERROR "consumer run failed: ${rc}")
+endif()
+# The installed CLI outside the source tree: evaluate's default controllers and scenarios are the
+# installed ones, and it says so.
+execute_process(COMMAND ${WORK}/prefix/bin/tiltrotor evaluate --controllers lqr --scenarios hover-recovery-yaw90 -o eval
+                WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${out}${err}")
+if(rc)
+  message(FATAL_ERROR "the installed CLI's evaluate failed outside the source tree: ${rc}\n${err}")
+endif()
+string(FIND "${err}" "evaluate: using the installed controllers in ${WORK}/prefix/share/tiltrotor/configs/controllers" _at)
+if(_at LESS 0 OR NOT EXISTS ${WORK}/eval/evaluation.csv)
+  message(FATAL_ERROR "evaluate did not name the installed controllers it used, or wrote no table:\n${err}")
 endif()
 # The installed Python module (python/CMakeLists.txt) imports from the prefix and reads the installed configs.
 if(EXISTS ${WORK}/prefix/lib/python3/dist-packages AND EXISTS /usr/bin/python3)

@@ -131,6 +131,27 @@ TEST(CliEvaluate, OctaveLoadsEvaluationMatWithTheCsvValues) {
   EXPECT_EQ(provenance, Eigen::RowVector4d(1, 1, 1, 9)) << provenance;
 }
 
+TEST(CliEvaluate, OutsideASourceTreeWithoutAnInstallItAsksForTheDirectories) {
+  // The build tree's CLI has no PREFIX/share/tiltrotor beside it; from a directory without configs/
+  // it cannot guess (the installed case is InstallConsumer.FindPackageBuildsAndRuns).
+  const fs::path dir = Scratch();
+  const CliResult r = Shell(fmt::format("cd '{}' && '{}' evaluate -o out", dir.string(), TILTROTOR_CLI));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("evaluate: no configs/controllers in the working directory and none installed beside the CLI "
+                       "(PREFIX/share/tiltrotor/configs/controllers): give --controllers-dir DIR"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // Given directories work from anywhere.
+  const fs::path src(TILTROTOR_SOURCE_DIR);
+  const CliResult ok = Shell(fmt::format(
+      "cd '{}' && '{}' evaluate -q --controllers lqr --scenarios hover-recovery-yaw90 --controllers-dir '{}' "
+      "--scenarios-dir '{}' -o out",
+      dir.string(), TILTROTOR_CLI, (src / "configs/controllers").string(), (src / "configs/scenarios").string()));
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "evaluation.csv"));
+}
+
 TEST(CliEvaluate, QuietPrintsNothingAndRunsWritesEachRun) {
   const fs::path dir = Scratch();
   const CliResult r =
