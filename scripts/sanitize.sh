@@ -18,11 +18,13 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 # The unit tests (the CLI tests run the sanitized CLI); the install-consumer test builds with the
 # default flags and is not a sanitizer run.
-ctest --test-dir build-sanitize --output-on-failure -j2 -E '^InstallConsumer|Mpi' "$@"
+# --timeout 1800: at ASan speed the slowest tests (the corridor grids, the controller benchmark) take
+# 5-15 minutes, beyond the suite's 300 s.
+ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1800 -E '^InstallConsumer|Mpi' "$@"
 # The MPI runs with full (DWARF) stacks at every allocation: OpenMPI's plugins are dlclose'd before
 # LeakSanitizer reports, so their frames are <unknown module>, and only the slow unwinder reaches the
 # libmpi / libopen-pal frames below them that scripts/lsan.supp names (too slow for the whole suite).
-ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" ctest --test-dir build-sanitize --output-on-failure -R Mpi "$@"
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" ctest --test-dir build-sanitize --output-on-failure --timeout 1800 -R Mpi "$@"
 cli=build-sanitize/bin/tiltrotor
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

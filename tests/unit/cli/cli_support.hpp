@@ -29,10 +29,16 @@ inline std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
+/// The scratch root of this build's CLI tests: one per build tree, so that two test suites running
+/// at once (e.g. the sanitizer build's beside the normal one) never share a directory.
+inline fs::path ScratchRoot() {
+  return fs::temp_directory_path() / fmt::format("tiltrotor-cli-tests-{:016x}", std::hash<std::string>{}(TILTROTOR_CLI));
+}
+
 /// A fresh, empty scratch directory per test.
 inline fs::path Scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests" / (std::string(info->test_suite_name()) + "." + info->name());
+  const fs::path d = ScratchRoot() / (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -40,7 +46,7 @@ inline fs::path Scratch() {
 
 /// Run a shell command from the source directory (so relative config paths work).
 inline CliResult Shell(const std::string& command) {
-  const fs::path d = fs::temp_directory_path() / "tiltrotor-cli-tests";
+  const fs::path d = ScratchRoot();
   fs::create_directories(d);
   const fs::path out = d / fmt::format("stdout-{}", ::getpid()), err = d / fmt::format("stderr-{}", ::getpid());
   const std::string cmd =

@@ -252,9 +252,10 @@ TEST(CliSweep, ASecondWriterIsRefusedNamingTheHolder) {
   ASSERT_GE(head.size(), 3u) << "the first sweep did not start";
   // Both exited 0 before, and a later resume mixed the two campaigns' rows under one header.
   for (const char* resume : {"", " --resume"}) {
-    const auto t0 = std::chrono::steady_clock::now();
     const CliResult second = Cli(fmt::format("sweep {} -o '{}' --runs 3 -q{}", kCampaign, out_s, resume));
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+    // Refused at once, not after waiting for the lock: the first sweep (5000 runs) still runs.
+    int running = 0;
+    EXPECT_EQ(::waitpid(pid, &running, WNOHANG), 0) << "the second sweep returned only after the first ended";
     EXPECT_EQ(second.code, 2) << resume;
     EXPECT_NE(second.err.find(fmt::format("output directory '{}' is in use by another sweep (pid {}", out_s, pid)),
               std::string::npos)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Campaign files: validation before any run, seeds, sampling, CSV round trip, aggregate statistics.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -18,7 +19,8 @@ namespace fs = std::filesystem;
 
 fs::path Dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "tiltrotor-campaign-tests" / info->name();
+  // One directory per process: two test suites at once (the sanitizer build's) do not share it.
+  const fs::path d = fs::temp_directory_path() / ("tiltrotor-campaign-tests-" + std::to_string(::getpid())) / info->name();
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

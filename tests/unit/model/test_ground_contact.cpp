@@ -3,6 +3,7 @@
 // the closed form m g/(3k), a soft and a hard touchdown (termination), Coulomb sliding against
 // v²/(2 μ g), no force without a ground, and AutoDiff against central differences in contact.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -22,7 +23,7 @@ constexpr double kG = 9.80665;
 
 /// tt1-vtol with its rotors stopped, from `initial` (an initial_state mapping), on the ground plane z = 0.
 Scenario OnTheGround(const std::string& name, const std::string& initial, double duration = 3) {
-  const fs::path dir = fs::temp_directory_path() / "tiltrotor-ground-contact";
+  const fs::path dir = fs::temp_directory_path() / ("tiltrotor-ground-contact-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path f = dir / (name + ".yaml");
   std::ofstream(f) << "name: " << name << "\nvehicle: " << TILTROTOR_SOURCE_DIR << "/configs/vehicles/tt1-vtol.yaml\n"
