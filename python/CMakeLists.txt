@@ -14,6 +14,7 @@ pybind11_add_module(tiltrotor_python MODULE NO_EXTRAS tiltrotor_module.cpp contr
 set_target_properties(tiltrotor_python PROPERTIES OUTPUT_NAME tiltrotor
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(tiltrotor_python PRIVATE tiltrotor tiltrotor_warnings)
+target_compile_definitions(tiltrotor_python PRIVATE TILTROTOR_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 
 # Relative to the install prefix: `--prefix /usr` puts it on Debian's path (/usr/lib/python3/dist-packages);
 # for another prefix add PREFIX/lib/python3/dist-packages to PYTHONPATH, or set this to an absolute path.

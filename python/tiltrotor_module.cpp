@@ -355,6 +355,27 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
       for (const py::handle a : sys.attr("argv")) command.push_back(py::str(a));
     SetCommandLine(std::move(command));
   }
+  m.def(
+      "config_dir",
+      []() -> py::object {
+        const py::module_ os = py::module_::import("os");
+        const py::object path = py::module_::import("pathlib").attr("Path");
+        std::vector<py::object> candidates;
+        const py::object env = os.attr("environ").attr("get")("TILTROTOR_CONFIG_DIR");
+        if (!env.is_none()) candidates.push_back(path(env));
+        candidates.push_back(path(py::module_::import("sys").attr("prefix")).attr("joinpath")("share/tiltrotor/configs"));
+        const py::object here = path(py::module_::import("tiltrotor").attr("__file__")).attr("resolve")();
+        const py::object parents = here.attr("parents");
+        if (py::len(parents) > 3)  // cmake --install: PREFIX/lib/python3/dist-packages/tiltrotor*.so
+          candidates.push_back(parents[py::int_(3)].attr("joinpath")("share/tiltrotor/configs"));
+        candidates.push_back(path(TILTROTOR_SOURCE_CONFIGS));  // the source tree this module was built from
+        for (const py::object& c : candidates)
+          if (c.attr("is_dir")().cast<bool>()) return c;
+        return py::none();
+      },
+      "The shipped configs/ (vehicles, scenarios, controllers, campaigns) as a pathlib.Path: $TILTROTOR_CONFIG_DIR, "
+      "else sys.prefix/share/tiltrotor/configs (pip install), else PREFIX/share/tiltrotor/configs beside the module "
+      "(cmake --install), else the source tree's; None if none exists.");
   m.attr("STATE_NAMES") = std::vector<std::string>(StateNames().begin(), StateNames().end());
   std::vector<std::string> sets;
   for (auto s : OutputSetNames()) sets.emplace_back(s);

@@ -33,7 +33,8 @@ from conftest import CLI, SOURCE_DIR
 
 PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md",
          "airplane.md", "corridor.md", "ardupilot.md"]
-PYTHON = "/usr/bin/python3"  # Debian's, with numpy and scipy (docs/python.md)
+# Debian's, with numpy and scipy (docs/python.md); test_pip.py runs the pages with a venv's instead.
+PYTHON = os.environ.get("TILTROTOR_DOCS_PYTHON", "/usr/bin/python3")
 TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
 
 FENCE = re.compile(r"^```(\S*)[ \t]*([^\n]*)\n(.*?)^```[ \t]*$", re.S | re.M)
@@ -121,7 +122,9 @@ def run_page(name, tmp_path):
     for d in ("configs", "scripts", "examples"):
         (work / d).symlink_to(SOURCE_DIR / d)
     (bin_dir / "tiltrotor").symlink_to(Path(CLI).resolve())
-    (bin_dir / "python3").symlink_to(PYTHON)
+    # A wrapper, not a symlink: a venv's python finds its venv from the path it is started by.
+    (bin_dir / "python3").write_text(f'#!/bin/sh\nexec "{PYTHON}" "$@"\n')
+    (bin_dir / "python3").chmod(0o755)
     env = {**os.environ, "PATH": f"{bin_dir}:{os.environ.get('PATH', '/usr/bin:/bin')}",
            "PYTHONPATH": os.environ.get("PYTHONPATH", str(SOURCE_DIR / "build" / "python")),
            "OPENBLAS_NUM_THREADS": "1", "MPLBACKEND": "Agg", "PYTHONDONTWRITEBYTECODE": "1"}
@@ -327,8 +330,7 @@ def check_control(run):
 
 
 def check_python(run):
-    assert "simulate(scenario, commands=None)" in run.out(
-        '/usr/bin/python3 -c "import tiltrotor; help(tiltrotor.simulate)"')
+    assert "simulate(scenario, commands=None)" in run.out('python3 -c "import tiltrotor; help(tiltrotor.simulate)"')
     # The LQR snippet prints "completed <final position error>", "< 0.05 m" by the page.
     status, err = run.script_out("python", "solve_continuous_are").split()
     assert status == "completed" and float(err) < run.stated(r"# completed, < ([\d.]+) m")
