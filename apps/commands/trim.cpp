@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "tiltrotor/util/suggest.hpp"
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/config.hpp"
@@ -130,8 +131,14 @@ std::pair<std::string, double> ParseFix(const std::string& text, const ActuatorL
   };
   const bool deg = strip("_deg"), rpm = !deg && strip("_rpm");
   const bool is_speed = name.starts_with("omega_");
-  if (std::find(names.begin(), names.end(), name) == names.end() || (deg && is_speed) || (rpm && !is_speed))
-    throw UsageError(fmt::format("--fix: unknown variable '{}' in '{}'; {}", text.substr(0, eq), text, valid));
+  if (std::find(names.begin(), names.end(), name) == names.end() || (deg && is_speed) || (rpm && !is_speed)) {
+    std::vector<std::string> spelled(names);  // with their unit-suffixed forms
+    for (const std::string& n : names) spelled.push_back(n + (n.starts_with("omega_") ? "_rpm" : "_deg"));
+    const std::vector<std::string_view> candidates(spelled.begin(), spelled.end());
+    const auto best = Suggest(text.substr(0, eq), candidates);
+    throw UsageError(fmt::format("--fix: unknown variable '{}' in '{}'{}; {}", text.substr(0, eq), text,
+                                 best ? fmt::format(" (did you mean '{}'?)", *best) : "", valid));
+  }
   if (deg) factor = kDegToRad;
   if (rpm) factor = kRpmToRadPerSecond;
   return {name, factor * ParseVector("--fix " + text.substr(0, eq), text.substr(eq + 1), 1)[0]};

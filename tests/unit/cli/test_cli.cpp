@@ -47,7 +47,32 @@ TEST(Cli, HelpOnEveryCommand) {
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
   }
   EXPECT_EQ(Cli("").code, 2);
-  EXPECT_EQ(Cli("frobnicate").code, 2);
+  const CliResult unknown = Cli("frobnicate");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'; the commands are simulate, rhs,"), std::string::npos)
+      << unknown.err;
+  const CliResult typo = Cli("simulat configs/scenarios/tt1-open-loop.yaml -o x");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.err.find("unknown command 'simulat' (did you mean 'simulate'?)"), std::string::npos) << typo.err;
+}
+
+TEST(Cli, BashCompletionCompletesCommandsAndEachCommandsOptions) {
+  // The generated script, sourced by bash, asked as bash asks it (COMP_WORDS, COMP_CWORD).
+  const auto complete = [](const std::string& words, int cword) {
+    return Shell(fmt::format("bash -c 'source <(\"{}\" completion bash); COMP_WORDS=({}); COMP_CWORD={}; _tiltrotor; "
+                             "echo \"${{COMPREPLY[*]}}\"'",
+                             TILTROTOR_CLI, words, cword));
+  };
+  CliResult r = complete("tiltrotor sw", 1);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "sweep sweep-merge\n");
+  r = complete("tiltrotor simulate --out", 2);
+  EXPECT_EQ(r.out, "--output --output-rate\n");
+  r = complete("tiltrotor sitl --phys", 2);
+  EXPECT_EQ(r.out, "--physics-rate\n");
+  r = complete("tiltrotor simulate configs/scenarios/tt1-open-l", 2);  // files otherwise
+  EXPECT_EQ(r.out, "configs/scenarios/tt1-open-loop.yaml\n");
+  EXPECT_EQ(Cli("completion zsh").code, 2);
 }
 
 TEST(Cli, EveryShippedScenarioRuns) {

@@ -83,7 +83,7 @@ TEST(CliTrim, BadFixIsBadInputNamingTheValidNames) {
     EXPECT_NE(r.err.find("--fix"), std::string::npos) << fix << ": " << r.err;
   }
   const CliResult r = Cli("trim --vehicle configs/vehicles/tt1.yaml --fix thta=0");
-  EXPECT_NE(r.err.find("unknown variable 'thta'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown variable 'thta' in 'thta=0' (did you mean 'theta'?)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("valid names: phi, theta, omega_l, omega_r, omega_b, delta_l, delta_r"), std::string::npos)
       << r.err;
   const CliResult twice = Cli("trim --vehicle configs/vehicles/tt1.yaml --fix theta=0 --fix theta_deg=1");
