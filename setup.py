@@ -40,6 +40,7 @@ class CMakeBuild(build_ext):
         target = Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(built[0], target)
+        shutil.copyfile(build / "python" / "tiltrotor.pyi", target.parent / "tiltrotor.pyi")  # the type stubs
         # The CLI, where data_files takes it from (bin/ of the prefix).
         CLI.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(build / "bin" / "tiltrotor", CLI)

@@ -15,12 +15,18 @@ set_target_properties(tiltrotor_python PROPERTIES OUTPUT_NAME tiltrotor
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(tiltrotor_python PRIVATE tiltrotor tiltrotor_warnings)
 target_compile_definitions(tiltrotor_python PRIVATE TILTROTOR_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
+# Type stubs (tiltrotor.pyi) beside the module, generated from the module's own signatures.
+add_custom_command(TARGET tiltrotor_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stubgen.py ${PROJECT_BINARY_DIR}/python/tiltrotor.pyi
+  COMMENT "Type stubs: python/tiltrotor.pyi" VERBATIM)
 
 # Relative to the install prefix: `--prefix /usr` puts it on Debian's path (/usr/lib/python3/dist-packages);
 # for another prefix add PREFIX/lib/python3/dist-packages to PYTHONPATH, or set this to an absolute path.
 set(TILTROTOR_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where `cmake --install` puts the tiltrotor Python module (relative to the prefix, or absolute)")
 install(TARGETS tiltrotor_python LIBRARY DESTINATION ${TILTROTOR_PYTHON_INSTALL_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/python/tiltrotor.pyi DESTINATION ${TILTROTOR_PYTHON_INSTALL_DIR})
 
 if(TILTROTOR_BUILD_TESTS)
   # One ctest per pytest file (Python.test_module, ...), so `ctest -j2` runs them side by side.

@@ -38,6 +38,7 @@ def test_the_module_and_the_cli_run_from_the_venv(venv, tmp_path):
     assert p.returncode == 0, p.stderr
     module, configs, version = p.stdout.split()
     assert Path(module).is_relative_to(venv) and Path(module).name.startswith("tiltrotor")
+    assert (Path(module).parent / "tiltrotor.pyi").exists()  # the type stubs beside it
     assert Path(configs) == venv / "share" / "tiltrotor" / "configs"
     assert (Path(configs) / "vehicles" / "tt1.yaml").read_text() == (SOURCE_DIR / "configs/vehicles/tt1.yaml").read_text()
     assert version == "0.1.0"
