@@ -125,6 +125,14 @@ class PyCommandSource final : public CommandSource {
 
 // ---- results ----------------------------------------------------------------------------------------
 
+/// The inverse of ToString(SimStatus) (an unpickled Result).
+SimStatus SimStatusFromName(const std::string& name) {
+  for (const SimStatus s : {SimStatus::kCompleted, SimStatus::kNanDetected, SimStatus::kGroundImpact,
+                            SimStatus::kStepSizeUnderflow, SimStatus::kStateLimitExceeded, SimStatus::kInterrupted})
+    if (name == ToString(s)) return s;
+  throw py::value_error(fmt::format("Result: unknown status '{}'", name));
+}
+
 /// A simulation result: the trajectory as a samples × columns table with named columns.
 struct Result {
   ScenarioResult run;
@@ -134,8 +142,13 @@ struct Result {
   Result(ScenarioResult r, const Scenario& sc)
       : run(std::move(r)), table(MakeTrajectoryTable(run)), description(ScenarioDescriptionJson(sc)) {}
   Result(SimulationResult r, const Scenario& sc) : Result(ScenarioResult{std::move(r), std::nullopt}, sc) {}
+  /// An unpickled result: the table, the summary and the scalars, without the per-sample log.
+  Result(ScenarioResult r, TrajectoryTable t, nlohmann::json summary)
+      : run(std::move(r)), table(std::move(t)), stored_summary(std::move(summary)) {}
+  std::optional<nlohmann::json> stored_summary;  ///< set for an unpickled result
   /// summary.json's content: the run's summary and the scenario description, as `tiltrotor simulate` writes it.
   nlohmann::json Summary() const {
+    if (stored_summary) return *stored_summary;
     nlohmann::json j = ScenarioSummary(run);
     j.update(description);
     return j;
@@ -405,7 +418,9 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
   });
 
   // ---- Vehicle ----
-  py::class_<VehicleParams>(m, "Vehicle", "Vehicle parameters (SI), from load_vehicle(). Copyable with copy.copy().")
+  py::class_<VehicleParams>(m, "Vehicle", "Vehicle parameters (SI), from load_vehicle(). Copyable with copy.copy(); picklable (every field).")
+      .def(py::pickle([](const VehicleParams& v) { return VehicleJson(v).dump(); },
+                      [](const std::string& json) { return VehicleFromJson(nlohmann::json::parse(json)); }))
       .def_readwrite("name", &VehicleParams::name)
       .def_readonly("mass", &VehicleParams::mass, "m [kg]")
       .def_property_readonly("inertia", [](const VehicleParams& v) { return Eigen::Matrix3d(v.inertia); }, "J about the CoM, body FRD [kg m^2]")
@@ -468,6 +483,31 @@ parameter), both ValueError; TrimError (no trim exists), a RuntimeError.)doc";
           "t"_a,
           "The closed loop's reference at time t [s]: {position, velocity, acceleration, jerk (NED), yaw, yaw_rate, "
           "phase}, as Controller.update takes it.")
+      .def(py::pickle(
+          [](const Scenario& s) {
+            if (s.sources.empty() || s.base_dir.empty())
+              throw py::type_error("Scenario: only a loaded scenario (load_scenario) can be pickled");
+            const SimulationOptions& o = s.options;
+            return py::make_tuple(s.sources[0].path, s.sources[0].text, s.base_dir, s.name, VehicleJson(s.vehicle).dump(),
+                                  o.duration, Vector12<double>(s.initial.x0), std::string(ToString(o.integrator.type)),
+                                  o.integrator.dt, o.output_rate, o.input_rate, o.ideal_actuators);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 12) throw py::value_error("Scenario: not a pickled Scenario");
+            // Reloaded from its text (the controller file it names is read again), then what Python
+            // can change set as it was.
+            Scenario s = LoadScenarioFromText(t[1].cast<std::string>(), t[0].cast<std::string>(), t[2].cast<std::string>());
+            s.name = t[3].cast<std::string>();
+            s.vehicle = VehicleFromJson(nlohmann::json::parse(t[4].cast<std::string>()));
+            s.options.duration = t[5].cast<double>();
+            s.initial.x0 = t[6].cast<Vector12<double>>();
+            s.options.integrator.type = IntegratorTypeFromName(t[7].cast<std::string>());
+            s.options.integrator.dt = t[8].cast<double>();
+            s.options.output_rate = t[9].cast<double>();
+            s.options.input_rate = t[10].cast<double>();
+            s.options.ideal_actuators = t[11].cast<bool>();
+            return s;
+          }))
       .def("__copy__", [](const Scenario& s) { return s; })
       .def("__deepcopy__", [](const Scenario& s, py::dict) { return s; }, "memo"_a)
       .def("__repr__", [](const Scenario& s) {
@@ -560,14 +600,37 @@ rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic terms); wind: c
       .def(
           "write",
           [](const Result& r, const py::object& dir, const py::dict& extra) {
-            nlohmann::json summary = r.description;
+            nlohmann::json summary = r.Summary();
             summary.update(nlohmann::json::parse(py::module_::import("json").attr("dumps")(extra).cast<std::string>()));
-            WriteScenarioOutputs(PathString(dir), r.run, summary);  // adds ScenarioSummary(r.run)
+            WriteTrajectoryOutputs(PathString(dir), r.table, summary);
           },
           "dir"_a, "extra"_a = py::dict(),
           "Write DIR/trajectory.csv, trajectory.mat and summary.json (as `tiltrotor simulate`: with the scenario and "
           "vehicle names, the vehicle geometry for `tiltrotor report` and the integrator); `extra` is merged into the "
           "summary")
+      .def(py::pickle(
+          [](const Result& r) {
+            const SimulationResult& sim = r.sim();
+            return py::make_tuple(r.table.columns, r.table.data, r.Summary().dump(), std::string(ToString(sim.status)),
+                                  sim.reason, sim.t_final, Vector12<double>(sim.final_state), sim.steps,
+                                  sim.component_names, sim.input_names);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 10) throw py::value_error("Result: not a pickled Result");
+            ScenarioResult run;
+            SimulationResult& sim = run.simulation;
+            sim.status = SimStatusFromName(t[3].cast<std::string>());
+            sim.reason = t[4].cast<std::string>();
+            sim.t_final = t[5].cast<double>();
+            sim.final_state = t[6].cast<Vector12<double>>();
+            sim.steps = t[7].cast<long>();
+            sim.component_names = t[8].cast<std::vector<std::string>>();
+            sim.input_names = t[9].cast<std::vector<std::string>>();
+            TrajectoryTable table;
+            table.columns = t[0].cast<std::vector<std::string>>();
+            table.data = t[1].cast<Eigen::MatrixXd>();
+            return Result(std::move(run), std::move(table), nlohmann::json::parse(t[2].cast<std::string>()));
+          }))
       .def("__repr__", [](const Result& r) {
         return fmt::format("<tiltrotor.Result {}, {} samples, t_final = {} s>", ToString(r.sim().status), r.table.data.rows(), r.sim().t_final);
       });

@@ -758,6 +758,8 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
   const YamlMap m = root.Map(kScenarioKeys);
   Scenario s;
   s.sources.push_back({file.string(), root.document().text});
+  std::error_code ec;
+  s.base_dir = std::filesystem::absolute(base_dir, ec).lexically_normal().string();
   s.name = file.stem().string();
   if (const auto name = m.Find("name")) s.name = name->String("a scenario name");
   if (const auto d = m.Find("description")) s.description = d->String("a description (text)");

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
+#include <type_traits>
 
 #include "tiltrotor/model/component.hpp"
 
@@ -15,73 +17,115 @@ namespace {
 using nlohmann::json;
 
 json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-json Mat(const Eigen::Matrix3d& m) { return {Vec(m.row(0)), Vec(m.row(1)), Vec(m.row(2))}; }
 template <typename T, typename F>
 json Optional(const std::optional<T>& v, F&& to_json) {
   return v ? to_json(*v) : json(nullptr);
 }
 json Number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
-json Propeller(const PropellerParams& p) { return {{"diameter", p.diameter}, {"C_T", p.C_T}, {"C_Q", p.C_Q}}; }
+// ---- the vehicle, both ways: one field list per struct (Fields), a writer and a reader ----------
 
-json Rotor(const RotorParams& r) {
-  return {{"position_B", Vec(r.position_B)}, {"k_T", r.k_T},         {"k_Q", r.k_Q},
-          {"sigma", r.sigma},                {"inertia", r.inertia}, {"omega_min", r.omega_min},
-          {"omega_max", r.omega_max},        {"tau_up", r.tau_up},   {"tau_down", r.tau_down},
-          {"k_drag", r.k_drag},              {"propeller", Optional(r.propeller, Propeller)}};
+template <typename V> void Fields(PropellerParams& p, V&& f) {
+  f("diameter", p.diameter), f("C_T", p.C_T), f("C_Q", p.C_Q);
+}
+template <typename V> void Fields(RotorParams& r, V&& f) {
+  f("position_B", r.position_B), f("k_T", r.k_T), f("k_Q", r.k_Q), f("sigma", r.sigma), f("inertia", r.inertia);
+  f("omega_min", r.omega_min), f("omega_max", r.omega_max), f("tau_up", r.tau_up), f("tau_down", r.tau_down);
+  f("k_drag", r.k_drag), f("propeller", r.propeller);
+}
+template <typename V> void Fields(TiltServoParams& t, V&& f) {
+  f("delta_min", t.delta_min), f("delta_max", t.delta_max), f("tau", t.tau), f("rate_max", t.rate_max);
+}
+template <typename V> void Fields(ElevonServoParams& e, V&& f) {
+  f("eta_max", e.eta_max), f("tau", e.tau), f("rate_max", e.rate_max);
+}
+template <typename V> void Fields(WingParams& w, V&& f) {
+  f("area", w.area), f("span", w.span), f("efficiency", w.efficiency), f("r_ac_B", w.r_ac_B);
+  f("C_L_0", w.C_L_0), f("C_L_alpha", w.C_L_alpha), f("C_L_q", w.C_L_q), f("C_L_eta", w.C_L_eta);
+  f("C_D_p", w.C_D_p), f("C_D_eta", w.C_D_eta), f("stall_rate", w.stall_rate), f("stall_angle", w.stall_angle);
+  f("C_N_90", w.C_N_90), f("C_m_0", w.C_m_0), f("C_m_alpha", w.C_m_alpha), f("C_m_q", w.C_m_q);
+  f("C_m_eta", w.C_m_eta), f("C_Y_beta", w.C_Y_beta), f("C_Y_p", w.C_Y_p), f("C_Y_r", w.C_Y_r);
+  f("C_l_beta", w.C_l_beta), f("C_l_p", w.C_l_p), f("C_l_r", w.C_l_r), f("C_l_eta", w.C_l_eta);
+  f("C_n_beta", w.C_n_beta), f("C_n_p", w.C_n_p), f("C_n_r", w.C_n_r), f("C_n_eta", w.C_n_eta);
+}
+template <typename V> void Fields(LandingGearParams& g, V&& f) {
+  f("points_B", g.points_B), f("stiffness", g.stiffness), f("damping", g.damping), f("friction", g.friction);
+  f("friction_speed", g.friction_speed);
+}
+template <typename V> void Fields(AeroParams& a, V&& f) {
+  f("area", a.area), f("cd", a.cd), f("wetted_area", a.wetted_area), f("reference_length", a.reference_length);
+  f("center_of_pressure_B", a.center_of_pressure_B);
+}
+template <typename V> void Fields(VehicleParams& v, V&& f) {
+  f("name", v.name), f("mass", v.mass), f("inertia", v.inertia), f("rotors", v.rotors), f("tilt", v.tilt);
+  f("elevons", v.elevons), f("wing", v.wing), f("landing_gear", v.landing_gear), f("aero", v.aero);
+  f("components", v.components);
 }
 
-json Wing(const WingParams& w) {
-  return {{"area", w.area},           {"span", w.span},           {"efficiency", w.efficiency},
-          {"r_ac_B", Vec(w.r_ac_B)},  {"C_L_0", w.C_L_0},         {"C_L_alpha", w.C_L_alpha},
-          {"C_L_q", w.C_L_q},         {"C_L_eta", w.C_L_eta},     {"C_D_p", w.C_D_p},
-          {"C_D_eta", w.C_D_eta},     {"stall_rate", w.stall_rate}, {"stall_angle", w.stall_angle},
-          {"C_N_90", w.C_N_90},       {"C_m_0", w.C_m_0},         {"C_m_alpha", w.C_m_alpha},
-          {"C_m_q", w.C_m_q},         {"C_m_eta", w.C_m_eta},     {"C_Y_beta", w.C_Y_beta},
-          {"C_Y_p", w.C_Y_p},         {"C_Y_r", w.C_Y_r},         {"C_l_beta", w.C_l_beta},
-          {"C_l_p", w.C_l_p},         {"C_l_r", w.C_l_r},         {"C_l_eta", w.C_l_eta},
-          {"C_n_beta", w.C_n_beta},   {"C_n_p", w.C_n_p},         {"C_n_r", w.C_n_r},
-          {"C_n_eta", w.C_n_eta}};
+template <typename T> constexpr bool kHasFields = requires(T& t) { Fields(t, [](const char*, auto&) {}); };
+template <typename T> struct IsOptional : std::false_type {};
+template <typename T> struct IsOptional<std::optional<T>> : std::true_type {};
+
+template <typename T> json ToJson(const T& x) {
+  if constexpr (kHasFields<T>) {
+    json j = json::object();
+    Fields(const_cast<T&>(x), [&j](const char* name, const auto& field) { j[name] = ToJson(field); });
+    return j;
+  } else if constexpr (IsOptional<T>::value) {
+    return x ? ToJson(*x) : json(nullptr);
+  } else if constexpr (std::is_same_v<T, ComponentSwitches>) {
+    json j = json::object();
+    for (const std::string_view name : ComponentNames()) j[std::string(name)] = x.On(name);
+    return j;
+  } else if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+    if constexpr (T::ColsAtCompileTime == 1) return std::vector<double>(x.data(), x.data() + x.size());
+    else {
+      json rows = json::array();
+      for (Eigen::Index r = 0; r < x.rows(); ++r) rows.push_back(ToJson(Eigen::Vector3d(x.row(r).transpose())));
+      return rows;
+    }
+  } else if constexpr (requires { x.begin(); } && !std::is_same_v<T, std::string>) {
+    json a = json::array();
+    for (const auto& e : x) a.push_back(ToJson(e));
+    return a;
+  } else {
+    return x;
+  }
 }
 
-json Gear(const LandingGearParams& g) {
-  json points = json::array();
-  for (const Eigen::Vector3d& p : g.points_B) points.push_back(Vec(p));
-  return {{"points_B", points},
-          {"stiffness", g.stiffness},
-          {"damping", g.damping},
-          {"friction", g.friction},
-          {"friction_speed", g.friction_speed}};
+template <typename T> void FromJson(const json& j, T& x) {
+  if constexpr (kHasFields<T>) {
+    Fields(x, [&j](const char* name, auto& field) { FromJson(j.at(name), field); });
+  } else if constexpr (IsOptional<T>::value) {
+    if (j.is_null()) {
+      x.reset();
+    } else {
+      x.emplace();
+      FromJson(j, *x);
+    }
+  } else if constexpr (std::is_same_v<T, ComponentSwitches>) {
+    for (const auto& item : j.items()) x.Set(item.key(), item.value().template get<bool>());
+  } else if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+    if constexpr (T::ColsAtCompileTime == 1) {
+      for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = j.at(static_cast<std::size_t>(i)).template get<double>();
+    } else {
+      for (Eigen::Index r = 0; r < x.rows(); ++r)
+        for (Eigen::Index c = 0; c < x.cols(); ++c)
+          x(r, c) = j.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).template get<double>();
+    }
+  } else if constexpr (requires { x.push_back(*x.begin()); } && !std::is_same_v<T, std::string>) {
+    x.clear();
+    for (const json& e : j) FromJson(e, x.emplace_back());
+  } else if constexpr (requires { x.begin(); } && !std::is_same_v<T, std::string>) {  // std::array
+    if (j.size() != x.size()) throw std::invalid_argument(fmt::format("expected {} elements, got {}", x.size(), j.size()));
+    std::size_t i = 0;
+    for (auto& e : x) FromJson(j.at(i++), e);
+  } else {
+    x = j.template get<T>();
+  }
 }
 
-json Vehicle(const VehicleParams& v) {
-  json rotors = json::array();
-  for (const RotorParams& r : v.rotors) rotors.push_back(Rotor(r));
-  json components = json::object();
-  for (const std::string_view name : ComponentNames()) components[std::string(name)] = v.components.On(name);
-  return {{"name", v.name},
-          {"mass", v.mass},
-          {"inertia", Mat(v.inertia)},
-          {"rotors", rotors},
-          {"tilt",
-           {{"delta_min", v.tilt.delta_min},
-            {"delta_max", v.tilt.delta_max},
-            {"tau", v.tilt.tau},
-            {"rate_max", v.tilt.rate_max}}},
-          {"elevons", Optional(v.elevons,
-                               [](const ElevonServoParams& e) -> json {
-                                 return {{"eta_max", e.eta_max}, {"tau", e.tau}, {"rate_max", e.rate_max}};
-                               })},
-          {"wing", Optional(v.wing, Wing)},
-          {"landing_gear", Optional(v.landing_gear, Gear)},
-          {"aero",
-           {{"area", Vec(v.aero.area)},
-            {"cd", Vec(v.aero.cd)},
-            {"wetted_area", Vec(v.aero.wetted_area)},
-            {"reference_length", v.aero.reference_length},
-            {"center_of_pressure_B", Vec(v.aero.center_of_pressure_B)}}},
-          {"components", components}};
-}
+json Vehicle(const VehicleParams& v) { return ToJson(v); }
 
 json Environment(const EnvironmentParams& e) {
   return {{"gravity", e.gravity},
@@ -164,6 +208,19 @@ std::vector<std::string>& CommandLineStorage() {
 }
 
 }  // namespace
+
+json VehicleJson(const VehicleParams& vehicle) { return ToJson(vehicle); }
+
+VehicleParams VehicleFromJson(const json& j) {
+  VehicleParams v;
+  try {
+    FromJson(j, v);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(fmt::format("VehicleFromJson: not a vehicle's JSON (VehicleJson): {}", e.what()));
+  }
+  v.Validate();
+  return v;
+}
 
 const std::string& BuildId() {
   static const std::string id = TILTROTOR_BUILD_ID;

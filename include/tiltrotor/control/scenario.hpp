@@ -91,6 +91,9 @@ struct Scenario {
   /// The files it was loaded from, as read: the scenario, then its vehicle and controller files
   /// (those given by path; an inline mapping is in the scenario's text). Empty: built in code.
   std::vector<SourceFile> sources;
+  /// Where its `vehicle:` and `control.controller:` paths were resolved (absolute; empty: built in
+  /// code): with sources[0], what reloads it (Python's pickling).
+  std::string base_dir;
 };
 
 /// The outcome of a closed-loop run.

@@ -42,6 +42,12 @@ std::string ProvenanceMarkdown(const nlohmann::json& provenance);
 /// the source files ("files": path and text of each file the scenario was loaded from).
 nlohmann::json ScenarioConfigurationJson(const Scenario& scenario);
 
+/// A vehicle as JSON: every field of VehicleParams (SI, the field names), as "configuration.vehicle".
+nlohmann::json VehicleJson(const VehicleParams& vehicle);
+/// The inverse of VehicleJson, validated (Python's pickling of a Vehicle). Throws std::invalid_argument
+/// (a missing or mistyped field) or ParameterError.
+VehicleParams VehicleFromJson(const nlohmann::json& json);
+
 /// ProvenanceJson() with "configuration": ScenarioConfigurationJson(scenario).
 nlohmann::json ScenarioProvenanceJson(const Scenario& scenario);
 
