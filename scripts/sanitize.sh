@@ -11,15 +11,15 @@ bash scripts/setup.sh
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined"
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DTILTROTOR_BUILD_BENCHMARKS=OFF -DTILTROTOR_BUILD_PYTHON=OFF >/dev/null
+      -DTILTROTOR_BUILD_BENCHMARKS=OFF -DTILTROTOR_BUILD_PYTHON=OFF -DTILTROTOR_TEST_TIMEOUT=3600 >/dev/null
 cmake --build build-sanitize
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 # The unit tests (the CLI tests run the sanitized CLI); the install-consumer test builds with the
 # default flags and is not a sanitizer run.
-# --timeout 1800: at ASan speed the slowest tests (the corridor grids, the controller benchmark) take
-# 5-15 minutes, beyond the suite's 300 s.
+# TILTROTOR_TEST_TIMEOUT=3600 and --timeout 1800 (the tests without the property): at ASan speed the
+# slowest tests (the corridor grids, the controller benchmark) take 5-15 minutes, beyond the suite's 300 s.
 ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1800 -E '^InstallConsumer|Mpi' "$@"
 # The MPI runs with full (DWARF) stacks at every allocation: OpenMPI's plugins are dlclose'd before
 # LeakSanitizer reports, so their frames are <unknown module>, and only the slow unwinder reaches the

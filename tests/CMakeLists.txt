@@ -5,7 +5,9 @@ add_executable(tiltrotor_tests ${TILTROTOR_TEST_SOURCES})
 target_link_libraries(tiltrotor_tests PRIVATE tiltrotor tiltrotor_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(tiltrotor_tests PRIVATE
   TILTROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TILTROTOR_CLI="$<TARGET_FILE:tiltrotor_cli>")
-gtest_discover_tests(tiltrotor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Per test; scripts/sanitize.sh raises it (at ASan speed the controller benchmark takes ~15 min).
+set(TILTROTOR_TEST_TIMEOUT 300 CACHE STRING "Seconds each unit test may take")
+gtest_discover_tests(tiltrotor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TILTROTOR_TEST_TIMEOUT})
 
 # find_package(tiltrotor) works for a downstream project against the installed package.
 add_test(NAME InstallConsumer.FindPackageBuildsAndRuns
