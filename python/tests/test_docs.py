@@ -32,7 +32,7 @@ import pytest
 from conftest import CLI, SOURCE_DIR
 
 PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md",
-         "airplane.md", "corridor.md", "ardupilot.md"]
+         "airplane.md", "corridor.md", "ardupilot.md", "thesis-open-loop.md"]
 # Debian's, with numpy and scipy (docs/python.md); test_pip.py runs the pages with a venv's instead.
 PYTHON = os.environ.get("TILTROTOR_DOCS_PYTHON", "/usr/bin/python3")
 TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
@@ -482,10 +482,29 @@ def check_ardupilot(run):
     assert len(outputs) == 7
 
 
+def check_thesis_open_loop(run):
+    # The two rhs lines: the reaction torque's moment and p_dot, r_dot as stated; without it, xdot = 0.
+    with_r, without = (json.loads(p.stdout) for label, b, p in run.outputs if label.startswith("tiltrotor rhs"))
+    near(with_r["wrenches"]["rotor_reaction"]["moment_B"][2], run.stated(r"moment_B = \[0, 0, ([\d.]+)\]"), 6, "Mz")
+    near(with_r["xdot"][9], run.stated(r"p_dot = ([\d.]+)"), 3, "p_dot")
+    near(with_r["xdot"][11], run.stated(r"r_dot = ([\d.]+)"), 4, "r_dot")
+    assert max(abs(v) for v in without["xdot"]) < 1e-12 and "rotor_reaction" not in without["wrenches"]
+    # The table's rows against the run: r, phi, x, y and the altitude at t = 1, 2, 4, 6 s.
+    t = np.genfromtxt(run.dir / "results" / "thesis-open-loop" / "trajectory.csv", delimiter=",", names=True)
+    rows = re.findall(r"^\| (\d) \| ([\d.−-]+) \| [\d.−-]+ \| ([\d.−-]+) \| [\d.−-]+ \| ([\d.−-]+) \| "
+                      r"([\d.−-]+) \| ([\d.]+) \|$", run.text, re.M)
+    assert len(rows) == 4, rows
+    for row in rows:
+        k = int(np.argmin(abs(t["t"] - float(row[0]))))
+        got = (t["r"][k], t["phi"][k], t["x"][k], t["y"][k], -t["z"][k])
+        for value, stated, what in zip(got, row[1:], ("r", "phi", "x", "y", "altitude")):
+            assert abs(value - float(stated.replace("−", "-"))) <= 0.0051, (row[0], what, value, stated)
+
+
 CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,
           "CONTROL.md": check_control, "python.md": check_python, "matlab.md": check_matlab,
           "report.md": check_report, "airplane.md": check_airplane, "corridor.md": check_corridor,
-          "ardupilot.md": check_ardupilot}
+          "ardupilot.md": check_ardupilot, "thesis-open-loop.md": check_thesis_open_loop}
 
 
 @pytest.mark.parametrize("name", PAGES)
