@@ -16,13 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-template <typename T, typename F>
-json Optional(const std::optional<T>& v, F&& to_json) {
-  return v ? to_json(*v) : json(nullptr);
-}
-json Number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
 // ---- the vehicle, both ways: one field list per struct (Fields), a writer and a reader ----------
 
 template <typename V> void Fields(PropellerParams& p, V&& f) {
@@ -62,6 +55,48 @@ template <typename V> void Fields(VehicleParams& v, V&& f) {
   f("components", v.components);
 }
 
+// The rest of a scenario (written only: provenance).
+template <typename V> void Fields(EnvironmentParams& e, V&& f) {
+  f("gravity", e.gravity), f("origin_altitude", e.origin_altitude), f("constant_atmosphere", e.constant_atmosphere);
+  f("ground_altitude", e.ground_altitude);
+}
+template <typename V> void Fields(GustParams& g, V&& f) {
+  f("t_start", g.t_start), f("duration", g.duration), f("amplitude_N", g.amplitude_N);
+}
+template <typename V> void Fields(TurbulenceParams& t, V&& f) {
+  f("sigma", t.sigma), f("scale_length", t.scale_length), f("airspeed", t.airspeed), f("sample_rate", t.sample_rate);
+  f("seed", t.seed);
+}
+template <typename V> void Fields(WindParams& w, V&& f) {
+  f("constant_N", w.constant_N), f("gusts", w.gusts), f("turbulence", w.turbulence);
+}
+template <typename V> void Fields(InitialConditions& i, V&& f) { f("x0", i.x0), f("actuators", i.actuators); }
+template <typename V> void Fields(IntegratorOptions& i, V&& f) {
+  f("type", i.type), f("dt", i.dt), f("rtol", i.rtol), f("atol", i.atol), f("dt_min", i.dt_min);
+  f("linearization_rate", i.linearization_rate);
+}
+template <typename V> void Fields(TerminationOptions& t, V&& f) {
+  f("ground_altitude", t.ground_altitude), f("touchdown_speed_max", t.touchdown_speed_max);
+  f("max_speed", t.max_speed), f("max_rate", t.max_rate), f("max_distance", t.max_distance);
+}
+template <typename V> void Fields(SimulationOptions& o, V&& f) {
+  f("duration", o.duration), f("input_rate", o.input_rate), f("output_rate", o.output_rate);
+  f("ideal_actuators", o.ideal_actuators), f("integrator", o.integrator), f("termination", o.termination);
+}
+template <typename V> void Fields(SensorParams& p, V&& f) {
+  f("noise_std", p.noise_std), f("airspeed_noise_std", p.airspeed_noise_std), f("delay_steps", p.delay_steps);
+  f("seed", p.seed);
+}
+template <typename V> void Fields(ModelMismatch& m, V&& f) {
+  f("mass_scale", m.mass_scale), f("inertia_scale", m.inertia_scale);
+  f("thrust_coefficient_scale", m.thrust_coefficient_scale);
+}
+template <typename V> void Fields(MetricOptions& m, V&& f) {
+  f("settle_position", m.settle_position), f("settle_yaw", m.settle_yaw), f("stable_position", m.stable_position);
+  f("stable_rate", m.stable_rate), f("stable_attitude", m.stable_attitude), f("final_window", m.final_window);
+}
+template <typename V> void Fields(SourceFile& s, V&& f) { f("path", s.path), f("text", s.text); }
+
 template <typename T> constexpr bool kHasFields = requires(T& t) { Fields(t, [](const char*, auto&) {}); };
 template <typename T> struct IsOptional : std::false_type {};
 template <typename T> struct IsOptional<std::optional<T>> : std::true_type {};
@@ -73,6 +108,8 @@ template <typename T> json ToJson(const T& x) {
     return j;
   } else if constexpr (IsOptional<T>::value) {
     return x ? ToJson(*x) : json(nullptr);
+  } else if constexpr (std::is_same_v<T, IntegratorType>) {
+    return ToString(x);
   } else if constexpr (std::is_same_v<T, ComponentSwitches>) {
     json j = json::object();
     for (const std::string_view name : ComponentNames()) j[std::string(name)] = x.On(name);
@@ -125,76 +162,17 @@ template <typename T> void FromJson(const json& j, T& x) {
   }
 }
 
-json Vehicle(const VehicleParams& v) { return ToJson(v); }
-
-json Environment(const EnvironmentParams& e) {
-  return {{"gravity", e.gravity},
-          {"origin_altitude", e.origin_altitude},
-          {"constant_atmosphere", e.constant_atmosphere},
-          {"ground_altitude", Number(e.ground_altitude)}};
-}
-
-json Wind(const WindParams& w) {
-  json gusts = json::array();
-  for (const GustParams& g : w.gusts)
-    gusts.push_back({{"t_start", g.t_start}, {"duration", g.duration}, {"amplitude_N", Vec(g.amplitude_N)}});
-  return {{"constant_N", Vec(w.constant_N)},
-          {"gusts", gusts},
-          {"turbulence", Optional(w.turbulence, [](const TurbulenceParams& t) -> json {
-             return {{"sigma", Vec(t.sigma)},
-                     {"scale_length", Vec(t.scale_length)},
-                     {"airspeed", Number(t.airspeed)},
-                     {"sample_rate", t.sample_rate},
-                     {"seed", t.seed}};
-           })}};
-}
-
-json Options(const SimulationOptions& o) {
-  const IntegratorOptions& i = o.integrator;
-  const TerminationOptions& t = o.termination;
-  return {{"duration", o.duration},
-          {"input_rate", o.input_rate},
-          {"output_rate", o.output_rate},
-          {"ideal_actuators", o.ideal_actuators},
-          {"integrator",
-           {{"type", ToString(i.type)},
-            {"dt", i.dt},
-            {"rtol", i.rtol},
-            {"atol", i.atol},
-            {"dt_min", i.dt_min},
-            {"linearization_rate", i.linearization_rate}}},
-          {"termination",
-           {{"ground_altitude", Number(t.ground_altitude)},
-            {"touchdown_speed_max", t.touchdown_speed_max},
-            {"max_speed", t.max_speed},
-            {"max_rate", t.max_rate},
-            {"max_distance", t.max_distance}}}};
-}
 
 json Control(const ClosedLoopSpec& c) {
   json options = json::object();
   for (const auto& [key, value] : c.controller.options.Resolved())
     std::visit([&options, &key](const auto& v) { options[key] = v; }, value);
-  const MetricOptions& m = c.metrics;
   return {{"controller",
            {{"name", c.controller.name}, {"type", c.controller.type}, {"rate", c.controller.rate}, {"options", options}}},
-          {"sensor",
-           {{"noise_std", std::vector<double>(c.sensor.noise_std.begin(), c.sensor.noise_std.end())},
-            {"airspeed_noise_std", c.sensor.airspeed_noise_std},
-            {"delay_steps", c.sensor.delay_steps},
-            {"seed", c.sensor.seed}}},
-          {"mismatch",
-           {{"mass_scale", c.mismatch.mass_scale},
-            {"inertia_scale", c.mismatch.inertia_scale},
-            {"thrust_coefficient_scale", c.mismatch.thrust_coefficient_scale}}},
-          {"model", Optional(c.model, Vehicle)},
-          {"metrics",
-           {{"settle_position", m.settle_position},
-            {"settle_yaw", m.settle_yaw},
-            {"stable_position", m.stable_position},
-            {"stable_rate", m.stable_rate},
-            {"stable_attitude", m.stable_attitude},
-            {"final_window", m.final_window}}},
+          {"sensor", ToJson(c.sensor)},
+          {"mismatch", ToJson(c.mismatch)},
+          {"model", ToJson(c.model)},
+          {"metrics", ToJson(c.metrics)},
           {"evaluate_with", c.evaluate_with}};
 }
 
@@ -276,22 +254,16 @@ std::string ProvenanceMarkdown(const json& p) {
 }
 
 json ScenarioConfigurationJson(const Scenario& s) {
-  json initial = {{"x0", std::vector<double>(s.initial.x0.begin(), s.initial.x0.end())},
-                  {"actuators", s.initial.actuators
-                                    ? json(std::vector<double>(s.initial.actuators->begin(), s.initial.actuators->end()))
-                                    : json(nullptr)}};
-  json files = json::array();
-  for (const SourceFile& f : s.sources) files.push_back({{"path", f.path}, {"text", f.text}});
-  return {{"units", "SI (m, kg, s, rad, N); keys are the C++ field names (docs/outputs.md)"},
+  return {{"units", "SI (m, kg, s, rad, N); keys are the C++ field names (docs/simulate.md, Provenance)"},
           {"name", s.name},
           {"description", s.description},
-          {"vehicle", Vehicle(s.vehicle)},
-          {"environment", Environment(s.environment)},
-          {"wind", Wind(s.wind)},
-          {"initial", initial},
-          {"options", Options(s.options)},
+          {"vehicle", ToJson(s.vehicle)},
+          {"environment", ToJson(s.environment)},
+          {"wind", ToJson(s.wind)},
+          {"initial", ToJson(s.initial)},
+          {"options", ToJson(s.options)},
           {"control", s.control ? Control(*s.control) : json(nullptr)},
-          {"files", files}};
+          {"files", ToJson(s.sources)}};
 }
 
 json ScenarioProvenanceJson(const Scenario& scenario) {
