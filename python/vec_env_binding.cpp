@@ -34,7 +34,7 @@ class VecEnv {
  public:
   /// `campaign`: the scenario (a campaign without parameters) or a loaded campaign file.
   VecEnv(Campaign campaign, std::size_t n, int threads)
-      : c_(std::move(campaign)), batch_(n, threads), episodes_(n, 0), pending_(n, 1), steps_(n, 0) {
+      : c_(std::move(campaign)), batch_(n, threads), episodes_(n, 0), pending_(n, 1) {
     if (n == 0 || n > kMaxVecEnvs)
       throw py::value_error(fmt::format("VecEnv: num_envs must be in [1, {}], got {}", kMaxVecEnvs, n));
     layout_.emplace(c_.base.vehicle);
@@ -84,7 +84,6 @@ class VecEnv {
         te(k) = tr(k) = false;
         continue;
       }
-      ++steps_[i];
       te(k) = batch_.stopped(i);
       tr(k) = batch_.finished(i);
       pending_[i] = te(k) || tr(k);
@@ -129,7 +128,6 @@ class VecEnv {
     references_[i] = s.control ? s.control->reference : nullptr;
     batch_.Start(i, {std::move(s.vehicle), s.environment, std::move(s.wind), s.initial, s.options});
     pending_[i] = 0;
-    steps_[i] = 0;
   }
   /// −‖p − p_ref(t)‖ [m] with the scenario's reference (a closed-loop scenario's): as Env.
   double Reward(std::size_t i, const Eigen::Vector3d& p_N) const {
@@ -166,7 +164,6 @@ class VecEnv {
   std::optional<ActuatorLayout> layout_;
   std::vector<long> episodes_;             ///< episodes started per vehicle
   std::vector<std::uint8_t> pending_;      ///< the episode ended: the next step restarts it
-  std::vector<long> steps_;
   std::vector<std::vector<double>> parameters_;
   std::vector<std::shared_ptr<const Reference>> references_;
 };

@@ -497,8 +497,9 @@ def check_thesis_open_loop(run):
     for row in rows:
         k = int(np.argmin(abs(t["t"] - float(row[0]))))
         got = (t["r"][k], t["phi"][k], t["x"][k], t["y"][k], -t["z"][k])
-        for value, stated, what in zip(got, row[1:], ("r", "phi", "x", "y", "altitude")):
-            assert abs(value - float(stated.replace("−", "-"))) <= 0.0051, (row[0], what, value, stated)
+        # Printed with 3 decimals, the altitude with 2.
+        for value, stated, what, digits in zip(got, row[1:], ("r", "phi", "x", "y", "altitude"), (3, 3, 3, 3, 2)):
+            near(value, float(stated.replace("−", "-")), digits, f"{what} at t = {row[0]} s")
 
 
 CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,

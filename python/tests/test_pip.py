@@ -47,8 +47,8 @@ def test_the_module_and_the_cli_run_from_the_venv(venv, tmp_path):
     p = subprocess.run([str(cli), "evaluate", "--controllers", "lqr", "--scenarios", "hover-recovery-yaw90", "-o", "ev"],
                        cwd=tmp_path, env=clean_env(), capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
-    assert f"using the installed controllers in {venv}/bin/../share/tiltrotor/configs/controllers" in p.stderr or \
-        f"using the installed controllers in {venv}/share/tiltrotor/configs/controllers" in p.stderr, p.stderr
+    # The CLI finds its prefix from /proc/self/exe (symlinks resolved).
+    assert f"using the installed controllers in {venv.resolve()}/share/tiltrotor/configs/controllers" in p.stderr, p.stderr
     assert (tmp_path / "ev" / "evaluation.csv").exists()
 
 

@@ -89,7 +89,7 @@ void SimulationBatch::Step(const Eigen::Ref<const Rows>& commands, const std::ve
         states.row(row).setZero();
         continue;
       }
-      if (active[i] && !s.sim->stopped() && s.sim->time() < s.End() - 1e-12) {
+      if (active[i] && !stopped_[i] && !finished_[i]) {  // the flags of the last Note
         u = commands.row(row).transpose();
         const double t_end = std::min(static_cast<double>(s.steps + 1) / s.run.options.input_rate, s.End());
         s.sim->Hold(u, t_end);
@@ -130,10 +130,6 @@ const Simulation& SimulationBatch::simulation(std::size_t i) const {
   CheckStarted(i);
   return *runs_[i]->sim;
 }
-const BatchRun& SimulationBatch::run(std::size_t i) const {
-  (void)simulation(i);
-  return At(i).run;
-}
 void SimulationBatch::CheckStarted(std::size_t i) const {
   if (i >= runs_.size()) throw std::out_of_range(fmt::format("SimulationBatch: run {} of {}", i, runs_.size()));
   if (channels_[i] == 0) throw std::logic_error(fmt::format("SimulationBatch: run {} was not started", i));
@@ -152,9 +148,5 @@ bool SimulationBatch::finished(std::size_t i) const {
 }
 SimStatus SimulationBatch::status(std::size_t i) const { return simulation(i).status(); }
 const std::string& SimulationBatch::reason(std::size_t i) const { return simulation(i).reason(); }
-int SimulationBatch::num_inputs(std::size_t i) const {
-  (void)simulation(i);
-  return At(i).model->num_inputs();
-}
 
 }  // namespace tiltrotor

@@ -56,9 +56,7 @@ class SimulationBatch {
   bool finished(std::size_t i) const;     ///< reached its duration
   SimStatus status(std::size_t i) const;  ///< valid once stopped()
   const std::string& reason(std::size_t i) const;
-  int num_inputs(std::size_t i) const;
   const Simulation& simulation(std::size_t i) const;  ///< a started run's Simulation
-  const BatchRun& run(std::size_t i) const;           ///< what a started run flies
 
  private:
   struct Slot;
