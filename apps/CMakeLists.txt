@@ -20,3 +20,10 @@ if(MPI_CXX_FOUND)
   target_link_libraries(tiltrotor_cli PRIVATE MPI::MPI_CXX)
   target_compile_definitions(tiltrotor_cli PRIVATE TILTROTOR_HAVE_MPI=1)
 endif()
+# The config files' JSON Schemas (docs/editors.md), written by the CLI itself after each link (from the
+# loaders' key tables and the shipped vehicles), installed beside the configs.
+add_custom_command(TARGET tiltrotor_cli POST_BUILD
+  COMMAND $<TARGET_FILE:tiltrotor_cli> schema -q --vehicles ${PROJECT_SOURCE_DIR}/configs/vehicles
+          -o ${PROJECT_BINARY_DIR}/schema
+  COMMENT "tiltrotor schema -> build/schema/*.schema.json")
+install(DIRECTORY ${PROJECT_BINARY_DIR}/schema DESTINATION ${CMAKE_INSTALL_DATADIR}/tiltrotor)

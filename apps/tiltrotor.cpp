@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                                           cli::RegisterAnalyze(app), cli::RegisterTrim(app), cli::RegisterCorridor(app),
                                           cli::RegisterEvaluate(app),
                                           cli::RegisterPlot(app), cli::RegisterReport(app), cli::RegisterSweep(app),
-                                          cli::RegisterSweepMerge(app), cli::RegisterSitl(app),
+                                          cli::RegisterSweepMerge(app), cli::RegisterSitl(app), cli::RegisterSchema(app),
                                           cli::RegisterCompletion(app)};
   // A mistyped subcommand: name it and the closest one (CLI11 would only say one is required).
   if (argc >= 2 && argv[1][0] != '-') {

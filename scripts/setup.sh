@@ -13,6 +13,7 @@ PACKAGES=(
   octave octave-control
   python3-numpy python3-matplotlib python3-scipy python3-pandas
   python3-pybind11 pybind11-dev python3-pytest python3-yaml
+  python3-jsonschema  # the config files' JSON Schemas are checked with it (python/tests/test_schema.py)
   python3-pip python3-venv python3-setuptools  # `pip install .` (pyproject.toml, setup.py) and its test
   chromium python3-pil  # `tiltrotor report` is tested in headless Chromium (python/tests/test_report.py)
   clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan, UBSan

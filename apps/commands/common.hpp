@@ -66,6 +66,7 @@ Command RegisterReport(CLI::App& parent);
 Command RegisterSweep(CLI::App& parent);
 Command RegisterSweepMerge(CLI::App& parent);
 Command RegisterSitl(CLI::App& parent);
+Command RegisterSchema(CLI::App& parent);
 Command RegisterCompletion(CLI::App& parent);
 
 }  // namespace tiltrotor::cli

@@ -32,7 +32,15 @@ import pytest
 from conftest import CLI, SOURCE_DIR
 
 PAGES = ["simulate.md", "trim.md", "linearize.md", "CONTROL.md", "python.md", "matlab.md", "report.md",
-         "airplane.md", "corridor.md", "ardupilot.md", "thesis-open-loop.md"]
+         "airplane.md", "corridor.md", "ardupilot.md", "thesis-open-loop.md", "editors.md",
+         "successive-linearization.md", "PERFORMANCE.md"]
+# The other pages, and why this test does not run them: none has a block to run (checked below).
+NOT_RUN = {
+    "thesis-reproduction.md": "run by tests/unit/docs/test_thesis_reproduction.cpp (every command and value)",
+    **{page: "reference: no command to run (synopses and examples are ```text or ```yaml)"
+       for page in ("ARCHITECTURE.md", "analyze.md", "control-lqr.md", "control-nonlinear.md",
+                    "control-px4-style.md", "limits.md", "model.md", "notation.md", "references.md", "sweep.md")},
+}
 # Debian's, with numpy and scipy (docs/python.md); test_pip.py runs the pages with a venv's instead.
 PYTHON = os.environ.get("TILTROTOR_DOCS_PYTHON", "/usr/bin/python3")
 TIMEOUT_S = 300              # per command; the slowest (the whole benchmark) takes a few seconds
@@ -121,6 +129,7 @@ def run_page(name, tmp_path):
     bin_dir.mkdir()
     for d in ("configs", "scripts", "examples"):
         (work / d).symlink_to(SOURCE_DIR / d)
+    (work / "build").symlink_to(Path(CLI).resolve().parents[1])  # the build tree under test (its bin/tiltrotor)
     (bin_dir / "tiltrotor").symlink_to(Path(CLI).resolve())
     # A wrapper, not a symlink: a venv's python finds its venv from the path it is started by.
     (bin_dir / "python3").write_text(f'#!/bin/sh\nexec "{PYTHON}" "$@"\n')
@@ -502,10 +511,50 @@ def check_thesis_open_loop(run):
             near(value, float(stated.replace("−", "-")), digits, f"{what} at t = {row[0]} s")
 
 
+def check_editors(run):
+    # The four schemas, as the page lists them; the script's verdicts; the completion script; the
+    # did-you-mean message, word for word.
+    assert run.out("tiltrotor schema -o schemas") in run.text
+    for kind in ("vehicle", "scenario", "controller", "campaign"):
+        assert json.loads((run.dir / "schemas" / f"{kind}.schema.json").read_text())["title"] == f"tiltrotor {kind}"
+    assert run.script_out("python", "Draft202012Validator") in run.text
+    assert run.script_out("python", "Draft202012Validator").splitlines() == ["figure8-3ms: valid",
+                                                                             "with type figure-8: invalid"]
+    assert "complete -o filenames -F _tiltrotor tiltrotor" in (run.dir / "tiltrotor-completion.bash").read_text()
+    message = run.proc("tiltrotor simulte configs/scenarios/tt1-open-loop.yaml").stderr
+    assert message.startswith("tiltrotor: error: unknown command 'simulte' (did you mean 'simulate'?)")
+    assert message in run.text
+
+
+def check_successive_linearization(run):
+    # The program's three CSVs and the script's two figures; the drone table is the CSV's, to the
+    # three significant digits printed.
+    d = run.dir / "results" / "thesis-linearization"
+    for f in ("thesis_fig5_8.csv", "errors.csv", "drone_rate_study.csv"):
+        assert (d / f).stat().st_size > 0, f
+    for f in ("thesis_fig5_8", "drone_rate_study"):
+        assert (d / f"{f}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and (d / f"{f}.svg").exists(), f
+    rows = csv_rows(d / "drone_rate_study.csv")
+    stated = re.findall(r"^\| (\d+) \| [\d.]+ \| ([\d.e-]+) \| [^|]+ \| ([\d.e-]+) \| [^|]+ \|$", run.text, re.M)
+    assert [r[0] for r in stated] == [row["linearization_rate_hz"] for row in rows]
+    for (rate, ideal, actuators), row in zip(stated, rows):
+        for text, column in ((ideal, "max_error"), (actuators, "max_error_actuators")):
+            got, value = float(row[column]), float(text)
+            assert abs(got - value) <= 10 ** (math.floor(math.log10(value)) - 2), (rate, column, got, value)
+
+
+def check_performance(run):
+    # The quick run of one benchmark group reports it (the page's figures come from the full suite).
+    out = run.out("build/bench/tiltrotor_bench --benchmark_filter='BM_Rk4Step/full$' --benchmark_min_time=0.05")
+    assert re.search(r"^BM_Rk4Step/full\s+\d+(\.\d+)? ns", out, re.M), out
+
+
 CHECKS = {"simulate.md": check_simulate, "trim.md": check_trim, "linearize.md": check_linearize,
           "CONTROL.md": check_control, "python.md": check_python, "matlab.md": check_matlab,
           "report.md": check_report, "airplane.md": check_airplane, "corridor.md": check_corridor,
-          "ardupilot.md": check_ardupilot, "thesis-open-loop.md": check_thesis_open_loop}
+          "ardupilot.md": check_ardupilot, "thesis-open-loop.md": check_thesis_open_loop,
+          "editors.md": check_editors, "successive-linearization.md": check_successive_linearization,
+          "PERFORMANCE.md": check_performance}
 
 
 @pytest.mark.parametrize("name", PAGES)
@@ -522,3 +571,12 @@ def test_runner_reads_blocks_and_commands():
     assert commands(bs[0].body) == ["tiltrotor a --b", "tiltrotor c  # note"]
     assert bare("tiltrotor c  # note") == "tiltrotor c"
     assert set(CHECKS) == set(PAGES)
+
+
+def test_every_page_is_run_or_has_nothing_to_run():
+    pages = {p.name for p in (SOURCE_DIR / "docs").glob("*.md")}
+    assert pages == set(PAGES) | set(NOT_RUN), "a page is neither run (PAGES) nor listed in NOT_RUN"
+    assert not set(PAGES) & set(NOT_RUN)
+    for name in set(NOT_RUN) - {"thesis-reproduction.md"}:
+        runnable = [b.line for b in blocks((SOURCE_DIR / "docs" / name).read_text()) if b.lang in ("sh", "python", "matlab")]
+        assert not runnable, f"docs/{name} has blocks to run at lines {runnable}: add it to PAGES with a check"

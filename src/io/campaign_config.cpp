@@ -11,6 +11,7 @@
 
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "schema_builder.hpp"
 #include "yaml_reader.hpp"
 
 namespace tiltrotor {
@@ -473,6 +474,26 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
   if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
   if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
   return s;
+}
+
+schema::Json schema::CampaignSchema() {
+  constexpr std::string_view kRequired[] = {"base", "runs"}, kDistRequired[] = {"dist"};
+  std::vector<std::string_view> paths;
+  for (const ParameterPathInfo& p : CampaignParameterPaths()) paths.push_back(p.path);
+  const std::vector<std::string_view> metrics = MetricNames();
+  const Json distribution =
+      Mapping(kDistKeys, {{"dist", Enum(kDistNames)}, {"values", ListOf(Number(), 1)}}, kDistRequired);
+  return Mapping(kCampaignKeys,
+                 {{"name", String()},
+                  {"description", String()},
+                  {"base", String()},
+                  {"runs", {{"type", "integer"}, {"minimum", 1}}},
+                  {"seed", {{"type", "integer"}, {"minimum", 0}}},
+                  {"parameters", MapOf(Enum(paths), AnyOf({Number(), distribution}))},
+                  {"metrics", ListOf(Enum(metrics))},
+                  {"pass", MapOf(Enum(metrics), AnyOf({Bool(), Mapping(kCriterionKeys, {{"min", Number()}, {"max", Number()}})}))},
+                  {"worst_by", Enum(metrics)}},
+                 kRequired);
 }
 
 }  // namespace tiltrotor

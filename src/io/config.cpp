@@ -19,6 +19,7 @@
 #include "tiltrotor/model/component.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "control_config.hpp"
+#include "schema_builder.hpp"
 #include "yaml_reader.hpp"
 
 namespace tiltrotor {
@@ -857,6 +858,95 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
 }
 
 }  // namespace
+
+// ---- JSON Schemas (tiltrotor/io/schema.hpp), from the key tables above ---------------------------------
+
+namespace schema {
+
+Json VehicleSchema() {
+  constexpr std::string_view kRotorRequired[] = {"position_m", "spin"};
+  constexpr std::string_view kInertiaRequired[] = {"xx", "yy", "zz"};
+  constexpr std::string_view kGearRequired[] = {"points_m", "stiffness_N_m"};
+  constexpr std::string_view kVehicleRequired[] = {"mass_kg", "inertia_kg_m2", "rotors"};
+  std::vector<std::string_view> wing_required;
+  for (const WingKey& w : kWingNumbers)
+    if (w.required) wing_required.push_back(w.key);
+  const Json rotor = Mapping(
+      kRotorKeys,
+      {{"position_m", Numbers(3)},
+       {"propeller", Mapping(kPropellerKeys, {{"diameter_m", Number()}, {"C_T", Numbers(3)}, {"C_Q", Numbers(3)}},
+                             kPropellerKeys)},
+       {"spin", Enum(kSpinNames)}},
+      kRotorRequired);
+  std::vector<Child> components;
+  for (std::string_view name : ComponentNames()) components.emplace_back(name, Bool());
+  std::vector<Child> wing;
+  for (const WingKey& w : kWingNumbers) wing.emplace_back(w.key, Number());
+  wing.emplace_back("aerodynamic_center_m", Numbers(3));
+  return Mapping(kVehicleKeys,
+                 {{"name", String()},
+                  {"description", String()},
+                  {"mass_kg", Number()},
+                  {"inertia_kg_m2", Mapping(kInertiaKeys, {}, kInertiaRequired)},
+                  {"rotors", Mapping(kRotorSetKeys, {{"left", rotor}, {"right", rotor}, {"back", rotor}}, kRotorSetKeys)},
+                  {"tilt", Mapping(kTiltKeys)},
+                  {"elevons", Mapping(kElevonKeys)},
+                  {"wing", Mapping(WingKeys(), std::move(wing), wing_required)},
+                  {"landing_gear", Mapping(kLandingGearKeys, {{"points_m", ListOf(Numbers(3), 1)}}, kGearRequired)},
+                  {"aero", Mapping(kAeroKeys, {{"area_m2", Numbers(3)}, {"cd", Numbers(3)}, {"wetted_area_m2", Numbers(3)},
+                                               {"center_of_pressure_m", Numbers(3)}})},
+                  {"components", Mapping(ComponentNames(), std::move(components))}},
+                 kVehicleRequired);
+}
+
+Json ScenarioSchema() {
+  constexpr std::string_view kScenarioRequired[] = {"vehicle", "duration_s"};
+  constexpr std::string_view kGustRequired[] = {"t_start_s", "duration_s", "amplitude_m_s"};
+  // Input channels: those of a vehicle with every kind of actuator (the loader names the ones this
+  // vehicle lacks).
+  VehicleParams every;
+  every.elevons = ElevonServoParams{};
+  const ActuatorLayout layout(every);
+  const ChannelKeys inputs(layout, {"rate_hz"}), initial(layout, {});
+  std::vector<Json> terms;
+  for (std::span<const std::string_view> keys : kTermKeys) terms.push_back(Mapping(keys));
+  const Json term = ByType(kTermTypes, std::move(terms));
+  const Json channel = AnyOf({Number(), term, ListOf(AnyOf({Number(), term}), 1)});
+  std::vector<Child> input_children{{"rate_hz", Number()}};
+  std::vector<Child> initial_children;
+  for (std::string_view k : initial.Keys()) {
+    input_children.emplace_back(k, Ref("channel"));
+    initial_children.emplace_back(k, Number());
+  }
+  constexpr std::string_view kCommanded[] = {"commanded"};
+  const Json gust = Mapping(kGustKeys, {{"amplitude_m_s", Numbers(3)}}, kGustRequired);
+  Json scenario = Mapping(
+      kScenarioKeys,
+      {{"name", String()},
+       {"description", String()},
+       {"vehicle", AnyOf({String(), Ref("vehicle")})},
+       {"duration_s", Number()},
+       {"environment", Mapping(kEnvironmentKeys, {{"atmosphere", Enum(kAtmosphereNames)}})},
+       {"wind", Mapping(kWindKeys, {{"constant_m_s", Numbers(3)},
+                                    {"gusts", ListOf(gust)},
+                                    {"turbulence", Mapping(kTurbulenceKeys, {{"intensity", Enum(kIntensityNames)},
+                                                                             {"sigma_m_s", Numbers(3)},
+                                                                             {"scale_length_m", Numbers(3)}})}})},
+       {"initial_state", Mapping(kInitialStateKeys)},
+       {"initial_actuators", AnyOf({Enum(kCommanded), Mapping(initial.Keys(), std::move(initial_children))})},
+       {"inputs", Mapping(inputs.Keys(), std::move(input_children))},
+       {"actuators", Mapping(kActuatorsKeys, {{"ideal", Bool()}})},
+       {"integrator", Mapping(kIntegratorKeys, {{"type", Enum(IntegratorTypeNames())}})},
+       {"output", Mapping(kOutputKeys)},
+       {"termination", Mapping(kTerminationKeys)},
+       {"control", ControlSchema()},
+       {"faults", Mapping(kFaultKeys, {{"rotor_thrust_scale", Numbers(3)}})}},
+      kScenarioRequired);
+  scenario["$defs"]["channel"] = channel;  // one input channel's schedule, shared by every channel key
+  return scenario;
+}
+
+}  // namespace schema
 
 ConfigError::ConfigError(std::string file, int line, int column, std::string key, std::string message)
     : std::runtime_error(FormatWhat(file, line, column, key, message)),

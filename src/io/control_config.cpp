@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "reference_config.hpp"
+#include "schema_builder.hpp"
 #include "tiltrotor/io/config.hpp"
 
 namespace tiltrotor {
@@ -143,6 +144,45 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
   CheckController(spec.controller, model, environment);
   return spec;
 }
+
+
+namespace schema {
+
+Json ControllerSchema(std::span<const VehicleParams> vehicles) {
+  std::vector<std::string_view> names;
+  std::vector<Json> variants;
+  for (const ControllerType& type : ControllerTypes()) {
+    // The options this type reads, with their defaults, when designed for each vehicle it flies.
+    Json options = Json::object();
+    for (const VehicleParams& vehicle : vehicles) {
+      if (type.needs_wing && !HasWingAndElevons(vehicle)) continue;
+      const ControllerOptions none;
+      (void)type.make(ControllerSetup{vehicle, ControllerEnvironment({}), 250}, none);
+      for (const auto& [key, value] : none.Resolved())
+        std::visit([&](const auto& v) { options[key] = {{"default", v}}; }, value);
+    }
+    names.push_back(type.name);
+    variants.push_back(Mapping(kControllerKeys, {{"name", String()},
+                                                 {"description", String()},
+                                                 {"rate_hz", Number()},
+                                                 {"options", {{"type", "object"}, {"properties", std::move(options)}}}}));
+  }
+  return ByType(names, std::move(variants));
+}
+
+Json ControlSchema() {
+  constexpr std::string_view kRequired[] = {"controller", "reference"};
+  return Mapping(kControlKeys,
+                 {{"controller", AnyOf({String(), Ref("controller")})},
+                  {"reference", ReferenceSchema()},
+                  {"sensor", Mapping(kSensorKeys, {{"noise_std", Numbers(12)}})},
+                  {"model_mismatch", Mapping(kMismatchKeys)},
+                  {"metrics", Mapping(kMetricKeys)},
+                  {"evaluate_with", ListOf(String(), 1)}},
+                 kRequired);
+}
+
+}  // namespace schema
 
 void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment) {
   (void)BuildController(config, model, environment);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "reference_config.hpp"
+#include "schema_builder.hpp"
 #include "tiltrotor/control/mission.hpp"
 
 namespace tiltrotor {
@@ -119,6 +120,23 @@ MissionLeg ReadLeg(const YamlValue& value, const std::string& field, FieldLocati
 }  // namespace
 
 std::span<const std::string_view> MissionKeys() { return kKeys; }
+
+schema::Json schema::MissionSchema() {
+  constexpr std::string_view kRequired[] = {"type", "legs"}, kLoiterRequired[] = {"turns"};
+  std::vector<Json> legs;
+  for (std::span<const std::string_view> keys : kLegKeys) {
+    // The structured keys, for the leg types that have them.
+    std::vector<Child> children;
+    const auto add = [&](std::string_view key, Json value) {
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) children.emplace_back(key, std::move(value));
+    };
+    add("waypoints_m", ListOf(Numbers(2), 1));
+    add("to_m", Numbers(2));
+    add("loiter", Mapping(kLoiterKeys, {{"direction", Enum(kDirections)}}, kLoiterRequired));
+    legs.push_back(Mapping(keys, std::move(children)));
+  }
+  return Mapping(kKeys, {{"start_m", Numbers(3)}, {"legs", ListOf(ByType(kLegTypes, std::move(legs)))}}, kRequired);
+}
 
 std::shared_ptr<const Reference> ReadMission(const YamlMap& m, FieldLocations* locations) {
   MissionStart start;

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "schema_builder.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
@@ -217,21 +218,55 @@ YawProfile ReadYaw(const YamlValue& value, FieldLocations* locations) {
   }
 }
 
-/// The reference types: the `type:` name, the keys of its mapping and its reader. A new type is one
-/// reader (here, or in its own file like the mission's) and one row.
+// The JSON Schema of each type's mapping (tiltrotor/io/schema.hpp), from the key tables above.
+using schema::Json;
+Json YawSchema() {
+  std::vector<Json> variants;
+  for (std::span<const std::string_view> keys : kYawTypeKeys) variants.push_back(schema::Mapping(keys));
+  return schema::ByType(kYawTypes, std::move(variants));
+}
+Json SetpointSchema() {
+  constexpr std::string_view kRequired[] = {"type", "position_m"};
+  return schema::Mapping(kSetpointKeys, {{"yaw", YawSchema()}, {"position_m", schema::Numbers(3)}}, kRequired);
+}
+Json StepsSchema() {
+  constexpr std::string_view kRequired[] = {"type", "points"}, kPointRequired[] = {"t_s"};
+  const Json point = schema::Mapping(kStepPointKeys, {{"position_m", schema::Numbers(3)}}, kPointRequired);
+  return schema::Mapping(kStepsKeys, {{"yaw", YawSchema()}, {"points", schema::ListOf(point, 1)}}, kRequired);
+}
+Json WaypointsSchema() {
+  constexpr std::string_view kRequired[] = {"type", "points"};
+  const Json point = schema::Mapping(kWaypointKeys, {{"position_m", schema::Numbers(3)}});
+  return schema::Mapping(kWaypointsKeys,
+                         {{"yaw", YawSchema()}, {"smoothing", schema::Enum(kSmoothingNames)},
+                          {"points", schema::ListOf(point, 2)}},
+                         kRequired);
+}
+Json Figure8Schema() {
+  constexpr std::string_view kRequired[] = {"type", "center_m", "length_m"};
+  return schema::Mapping(kFigure8Keys, {{"yaw", YawSchema()}, {"center_m", schema::Numbers(3)}}, kRequired);
+}
+Json SpeedProfileSchema() {
+  constexpr std::string_view kRequired[] = {"type", "start_m", "speed_m_s", "accel_m_s2", "cruise_s"};
+  return schema::Mapping(kSpeedProfileKeys, {{"yaw", YawSchema()}, {"start_m", schema::Numbers(3)}}, kRequired);
+}
+
+/// The reference types: the `type:` name, the keys of its mapping, its reader and its schema. A new
+/// type is one reader and one schema (here, or in its own file like the mission's) and one row.
 struct ReferenceType {
   std::string_view name;
   std::span<const std::string_view> keys;
   std::shared_ptr<const Reference> (*read)(const YamlMap&, FieldLocations*);
+  Json (*schema)();
 };
 const std::vector<ReferenceType>& ReferenceTypes() {
   static const std::vector<ReferenceType> types{
-      {"setpoint", kSetpointKeys, ReadSetpoint},
-      {"steps", kStepsKeys, ReadSteps},
-      {"waypoints", kWaypointsKeys, ReadWaypoints},
-      {"figure8", kFigure8Keys, ReadFigure8},
-      {"speed-profile", kSpeedProfileKeys, ReadSpeedProfile},
-      {"mission", MissionKeys(), ReadMission},
+      {"setpoint", kSetpointKeys, ReadSetpoint, SetpointSchema},
+      {"steps", kStepsKeys, ReadSteps, StepsSchema},
+      {"waypoints", kWaypointsKeys, ReadWaypoints, WaypointsSchema},
+      {"figure8", kFigure8Keys, ReadFigure8, Figure8Schema},
+      {"speed-profile", kSpeedProfileKeys, ReadSpeedProfile, SpeedProfileSchema},
+      {"mission", MissionKeys(), ReadMission, schema::MissionSchema},
   };
   return types;
 }
@@ -245,6 +280,12 @@ const std::vector<std::string_view>& ReferenceTypeNames() {
 }
 
 }  // namespace
+
+schema::Json schema::ReferenceSchema() {
+  std::vector<Json> variants;
+  for (const ReferenceType& t : ReferenceTypes()) variants.push_back(t.schema());
+  return ByType(ReferenceTypeNames(), std::move(variants));
+}
 
 std::shared_ptr<const Reference> ReadReference(const YamlValue& value) {
   const ReferenceType& type = ReferenceTypes()[ReadType(value, ReferenceTypeNames(), "reference")];
