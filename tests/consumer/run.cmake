@@ -60,3 +60,14 @@ endif()
 if(NOT EXISTS ${WORK}/prefix/share/tiltrotor/tiltrotor_plot.py)
   message(FATAL_ERROR "the plot script was not installed to share/tiltrotor")
 endif()
+# The installed schemas (docs/editors.md) are what the installed CLI writes outside the source tree,
+# from the installed vehicles.
+execute_process(COMMAND ${WORK}/prefix/bin/tiltrotor schema scenario WORKING_DIRECTORY ${WORK}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT EXISTS ${WORK}/prefix/share/tiltrotor/schema/scenario.schema.json)
+  message(FATAL_ERROR "the installed CLI's schema failed (${rc}: ${err}) or no schema was installed")
+endif()
+file(READ ${WORK}/prefix/share/tiltrotor/schema/scenario.schema.json _installed)
+if(NOT _installed STREQUAL out)
+  message(FATAL_ERROR "share/tiltrotor/schema/scenario.schema.json differs from `tiltrotor schema scenario`")
+endif()
