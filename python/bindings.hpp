@@ -2,16 +2,19 @@
 #pragma once
 // What the binding files of the tiltrotor Python module share (tiltrotor_module.cpp: the module,
 // model, simulation and analysis; control_binding.cpp: controllers, references and LQR;
-// vec_env_binding.cpp: the vectorised environment).
+// vec_env_binding.cpp: the vectorised environment; action_map.cpp: the environments' actions;
+// gym_registration.cpp: the Gymnasium registration).
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <fmt/format.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "tiltrotor/control/allocation.hpp"
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/math/types.hpp"
 #include "tiltrotor/model/actuator_layout.hpp"
@@ -55,6 +58,29 @@ inline pybind11::object Box(const Eigen::VectorXd& low, const Eigen::VectorXd& h
 pybind11::object ActionBox(const ActuatorLayout& layout);
 pybind11::object ObservationBox();
 
+/// What an Env's or a VecEnv's action is (action_map.cpp): "actuators", one command per actuator
+/// channel (rad/s, rad), or "wrench", a body wrench [Fx, Fz, Mx, My, Mz] (N, N m; FRD, about the
+/// CoM) that the control allocation of the nominal vehicle (control/allocation.hpp, as a flight
+/// controller's mixer) turns into rotor speeds and tilts (surfaces 0), reducing it in its priority
+/// order when the actuators cannot give it.
+class ActionMap {
+ public:
+  ActionMap(const VehicleParams& nominal, const EnvironmentParams& environment, const std::string& kind);
+  bool wrench() const { return allocator_.has_value(); }
+  Eigen::Index size() const { return wrench() ? 5 : layout_.size(); }
+  std::vector<std::string> names() const;
+  /// The action space: the actuator ranges, or an unbounded wrench (the allocation saturates).
+  pybind11::object Space() const;
+  /// The actuator command of an action (size() values: ValueError naming them otherwise, with `what`);
+  /// a wrench's allocation also into `*allocation` if given.
+  InputVector<double> Command(const Eigen::VectorXd& action, const char* what, Allocation* allocation = nullptr) const;
+  const ActuatorLayout& layout() const { return layout_; }
+
+ private:
+  ActuatorLayout layout_;
+  std::optional<Allocator> allocator_;
+};
+
 /// A reference sample as Python sees it: {position, velocity, acceleration, jerk, yaw, yaw_rate, phase}.
 pybind11::dict ReferenceDict(const ReferenceSample& r);
 
@@ -62,5 +88,7 @@ pybind11::dict ReferenceDict(const ReferenceSample& r);
 void BindControl(pybind11::module_& m);
 /// VecEnv (vec_env_binding.cpp).
 void BindVecEnv(pybind11::module_& m);
+/// "tiltrotor/Scenario-v0" and tiltrotor.ScenarioEnv when gymnasium is importable (gym_registration.cpp).
+void RegisterWithGymnasium(pybind11::module_& m);
 
 }  // namespace tiltrotor::python

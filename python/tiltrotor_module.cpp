@@ -223,9 +223,12 @@ std::pair<Vector12<double>, InputVector<double>> Point(const VehicleParams& v, c
 /// scenario's own commands is `simulate(scenario)` to the last bit.
 class Env {
  public:
-  explicit Env(Scenario sc) : sc_(std::move(sc)) {
+  /// `action`: "actuators" or "wrench" (ActionMap), allocated for the nominal vehicle (the scenario's
+  /// before its faults).
+  Env(Scenario sc, const std::string& action)
+      : sc_(std::move(sc)),
+        actions_(sc_.control && sc_.control->model ? *sc_.control->model : sc_.vehicle, sc_.environment, action) {
     sc_.options.Validate();
-    layout_.emplace(sc_.vehicle);
     Reset(std::nullopt);
   }
 
@@ -241,24 +244,29 @@ class Env {
     return py::make_tuple(Observation(), Info());
   }
 
-  /// Hold `action` (one command per actuator channel, SI; saturated by the actuators) for one
-  /// period 1/input_rate: (obs, reward, terminated, truncated, info).
+  /// Hold the command of `action` (ActionMap; saturated by the actuators) for one period
+  /// 1/input_rate: (obs, reward, terminated, truncated, info).
   py::tuple Step(const Eigen::VectorXd& action) {
     if (done_) throw py::value_error("Env.step: the episode has ended (terminated or truncated): call reset()");
-    if (action.size() != layout_->size())
-      throw py::value_error(fmt::format("Env.step: the action must have {} values [{}] (rad/s, rad), got {}",
-                                        layout_->size(), fmt::join(layout_->names(), ", "), action.size()));
+    Allocation allocation;
+    const InputVector<double> u = actions_.Command(action, "Env.step", &allocation);
     const double t_end = std::min(static_cast<double>(steps_ + 1) / sc_.options.input_rate, sc_.options.duration);
     bool alive = false;
     {
       py::gil_scoped_release release;
-      alive = sim_->Hold(action, t_end);
+      alive = sim_->Hold(u, t_end);
     }
     ++steps_;
     const bool terminated = !alive;
     const bool truncated = alive && sim_->time() >= sc_.options.duration - 1e-12;
     done_ = terminated || truncated;
-    return py::make_tuple(Observation(), Reward(), terminated, truncated, Info());
+    py::dict info = Info();
+    info["u_command"] = Eigen::VectorXd(u);
+    if (actions_.wrench()) {
+      info["wrench_achieved"] = Eigen::VectorXd(allocation.wrench);
+      info["saturated"] = allocation.saturated;
+    }
+    return py::make_tuple(Observation(), Reward(), terminated, truncated, info);
   }
 
   /// The episode so far as a Result (columns as trajectory.csv); ends the episode.
@@ -272,7 +280,7 @@ class Env {
 
   double time() const { return sim_ ? sim_->time() : sc_.options.duration; }
   double dt() const { return 1.0 / sc_.options.input_rate; }
-  const ActuatorLayout& layout() const { return *layout_; }
+  const ActionMap& actions() const { return actions_; }
   const Scenario& scenario() const { return sc_; }
 
  private:
@@ -295,7 +303,7 @@ class Env {
   }
 
   Scenario sc_;
-  std::optional<ActuatorLayout> layout_;
+  ActionMap actions_;
   std::unique_ptr<Model<double>> model_;
   std::unique_ptr<WindField> wind_;
   std::unique_ptr<Simulation> sim_;
@@ -676,23 +684,27 @@ rad/s, rad); u_dot: their rates (default 0; feeds the gyroscopic terms); wind: c
 
 env = Env(scenario); obs, info = env.reset(seed=None); obs, reward, terminated, truncated, info = env.step(action)
 
-obs: the 12-state [x y z u v w phi theta psi p q r] (SI, rad). action: one command per actuator channel
-(action_names; rad/s, rad), held for dt = 1/input_rate and saturated by the actuators. reward: −‖p − p_ref(t)‖
+obs: the 12-state [x y z u v w phi theta psi p q r] (SI, rad). action (action_names), held for dt =
+1/input_rate and saturated by the actuators: with action='actuators' one command per actuator channel
+(rad/s, rad); with action='wrench' a body wrench [Fx, Fz, Mx, My, Mz] (N, N m, FRD, about the CoM)
+that the nominal vehicle's control allocation turns into rotor speeds and tilts (info: u_command,
+wrench_achieved, saturated). reward: −‖p − p_ref(t)‖
 [m] for a scenario with a reference (its control: section; its controller is not used), else 0.
 terminated: the run stopped early (ground impact, NaN, a state limit: info['status'], info['reason']);
 truncated: the scenario's duration was reached. result(): the episode as a Result (trajectory.csv's
 columns). Driven by the scenario's own commands an episode is simulate(scenario) to the last bit.)doc")
-      .def(py::init<Scenario>(), "scenario"_a)
+      .def(py::init<Scenario, const std::string&>(), "scenario"_a, "action"_a = "actuators")
       .def("reset", &Env::Reset, "seed"_a = py::none(), "A new episode; seed replaces the turbulence seed. Returns (obs, info).")
       .def("step", &Env::Step, "action"_a, "Returns (obs, reward, terminated, truncated, info).")
       .def("result", &Env::Finish, "The episode so far as a Result; ends the episode.")
       .def_property_readonly("t", &Env::time, "time [s]")
       .def_property_readonly("dt", &Env::dt, "the command period 1/input_rate [s]")
-      .def_property_readonly("action_names", [](const Env& e) { return e.layout().names(); })
+      .def_property_readonly("action_names", [](const Env& e) { return e.actions().names(); })
+      .def_property_readonly("action_type", [](const Env& e) { return e.actions().wrench() ? "wrench" : "actuators"; })
       .def_property_readonly("observation_names", [](const Env&) { return std::vector<std::string>(StateNames().begin(), StateNames().end()); })
       .def_property_readonly(
-          "action_space", [](const Env& e) { return ActionBox(e.layout()); },
-          "the actuator ranges (a gymnasium Box if gymnasium is installed, else a dict)")
+          "action_space", [](const Env& e) { return e.actions().Space(); },
+          "the actuator ranges, or an unbounded wrench (a gymnasium Box if gymnasium is installed, else a dict)")
       .def_property_readonly(
           "observation_space", [](const Env&) { return ObservationBox(); }, "unbounded 12-state");
 
@@ -939,4 +951,5 @@ participation, Gramian condition. Returns a dict with the keys of `tiltrotor ana
 
   BindControl(m);
   BindVecEnv(m);
+  RegisterWithGymnasium(m);  // last: its ScenarioEnv uses Env, Scenario and load_scenario
 }

@@ -33,11 +33,18 @@ constexpr std::size_t kMaxVecEnvs = 1'000'000;
 class VecEnv {
  public:
   /// `campaign`: the scenario (a campaign without parameters) or a loaded campaign file.
-  VecEnv(Campaign campaign, std::size_t n, int threads)
-      : c_(std::move(campaign)), batch_(n, threads), episodes_(n, 0), pending_(n, 1) {
+  /// `action`: "actuators" or "wrench" (ActionMap), allocated for the base scenario's nominal vehicle
+  /// for every vehicle (a mixer designed for the vehicle as specified, flying the sampled ones).
+  VecEnv(Campaign campaign, std::size_t n, int threads, const std::string& action)
+      : c_(std::move(campaign)),
+        actions_(c_.base.control && c_.base.control->model ? *c_.base.control->model : c_.base.vehicle,
+                 c_.base.environment, action),
+        batch_(n, threads),
+        episodes_(n, 0),
+        pending_(n, 1) {
     if (n == 0 || n > kMaxVecEnvs)
       throw py::value_error(fmt::format("VecEnv: num_envs must be in [1, {}], got {}", kMaxVecEnvs, n));
-    layout_.emplace(c_.base.vehicle);
+    if (actions_.wrench()) commands_.resize(static_cast<Eigen::Index>(n), actions_.layout().size());
     parameters_.resize(n);
     references_.resize(n);
   }
@@ -57,9 +64,9 @@ class VecEnv {
   /// the previous step starts its next one instead (its action is ignored; obs is the new initial
   /// state, reward 0, neither flag set: next-step autoreset).
   py::tuple Step(const Eigen::Ref<const Rows>& actions) {
-    if (static_cast<std::size_t>(actions.rows()) != size() || actions.cols() != layout_->size())
+    if (static_cast<std::size_t>(actions.rows()) != size() || actions.cols() != actions_.size())
       throw py::value_error(fmt::format("VecEnv.step: actions must be ({}, {}) [{}], got ({}, {})", size(),
-                                        layout_->size(), fmt::join(layout_->names(), ", "), actions.rows(),
+                                        actions_.size(), fmt::join(actions_.names(), ", "), actions.rows(),
                                         actions.cols()));
     const std::vector<std::uint8_t> restart = pending_;
     for (std::size_t i = 0; i < size(); ++i)
@@ -70,7 +77,13 @@ class VecEnv {
     Eigen::Map<Rows> states(obs.mutable_data(), static_cast<Eigen::Index>(size()), 12);
     {
       py::gil_scoped_release release;
-      batch_.Step(actions, active, states);
+      if (actions_.wrench()) {
+        for (Eigen::Index i = 0; i < actions.rows(); ++i)
+          commands_.row(i) = actions_.Command(actions.row(i).transpose(), "VecEnv.step").transpose();
+        batch_.Step(commands_, active, states);
+      } else {
+        batch_.Step(actions, active, states);
+      }
     }
     py::array_t<double> reward(static_cast<py::ssize_t>(size()));
     py::array_t<bool> terminated(static_cast<py::ssize_t>(size())), truncated(static_cast<py::ssize_t>(size()));
@@ -93,7 +106,7 @@ class VecEnv {
   }
 
   std::size_t size() const { return batch_.size(); }
-  const ActuatorLayout& layout() const { return *layout_; }
+  const ActionMap& actions() const { return actions_; }
   double dt() const { return 1.0 / c_.base.options.input_rate; }
   const Campaign& campaign() const { return c_; }
   /// The sampled parameters of vehicle i's episode, {path: value} (empty without a campaign).
@@ -160,8 +173,9 @@ class VecEnv {
   }
 
   Campaign c_;
+  ActionMap actions_;
   SimulationBatch batch_;
-  std::optional<ActuatorLayout> layout_;
+  Rows commands_;  ///< a wrench action's allocated commands (n × channels)
   std::vector<long> episodes_;             ///< episodes started per vehicle
   std::vector<std::uint8_t> pending_;      ///< the episode ended: the next step restarts it
   std::vector<std::vector<double>> parameters_;
@@ -169,7 +183,7 @@ class VecEnv {
 };
 
 std::unique_ptr<VecEnv> MakeVecEnv(const py::object& source, std::size_t n, std::optional<std::uint64_t> seed,
-                                   int threads) {
+                                   int threads, const std::string& action) {
   Campaign c;
   if (py::isinstance<Scenario>(source)) {
     c.base = source.cast<Scenario>();
@@ -180,7 +194,7 @@ std::unique_ptr<VecEnv> MakeVecEnv(const py::object& source, std::size_t n, std:
   if (seed) c.seed = *seed;
   c.base.options.Validate();
   if (threads < 0) throw py::value_error(fmt::format("VecEnv: threads must be >= 0 (0: every core), got {}", threads));
-  return std::make_unique<VecEnv>(std::move(c), n, threads);
+  return std::make_unique<VecEnv>(std::move(c), n, threads, action);
 }
 
 }  // namespace
@@ -198,9 +212,11 @@ distributions: domain randomisation). Episode k of vehicle i is the campaign's r
 seed gives the same episodes whatever the thread count. Gymnasium's vector conventions with
 next-step autoreset: a vehicle whose episode ended (terminated: stopped early, truncated: reached
 the duration) starts its next episode at the following step(), which ignores its action and
-returns its initial state, reward 0 and info['reset'] True. reward is -|p - p_ref(t)| [m] for a
+returns its initial state, reward 0 and info['reset'] True. action='wrench' takes rows [Fx, Fz, Mx,
+My, Mz] (N, N m) through the base vehicle's control allocation, as Env. reward is -|p - p_ref(t)| [m] for a
 closed-loop scenario's reference, else 0 (as Env). info: t, episode, reset (arrays).)doc")
-      .def(py::init(&MakeVecEnv), "source"_a, "num_envs"_a, "seed"_a = py::none(), "threads"_a = 0)
+      .def(py::init(&MakeVecEnv), "source"_a, "num_envs"_a, "seed"_a = py::none(), "threads"_a = 0,
+           "action"_a = "actuators")
       .def("reset", &VecEnv::Reset, "seed"_a = py::none(),
            "Every vehicle starts a new episode; seed replaces the master seed and restarts the episode count.")
       .def("step", &VecEnv::Step, "actions"_a, "One command period for every vehicle (float64, C order: no copy).")
@@ -209,8 +225,8 @@ closed-loop scenario's reference, else 0 (as Env). info: t, episode, reset (arra
       .def("reason", &VecEnv::Reason, "i"_a, "Why vehicle i's episode stopped ('' if it did not).")
       .def_property_readonly("num_envs", &VecEnv::size)
       .def_property_readonly("dt", &VecEnv::dt, "the command period 1/input_rate [s]")
-      .def_property_readonly("action_names", [](const VecEnv& e) { return e.layout().names(); })
-      .def_property_readonly("single_action_space", [](const VecEnv& e) { return ActionBox(e.layout()); })
+      .def_property_readonly("action_names", [](const VecEnv& e) { return e.actions().names(); })
+      .def_property_readonly("single_action_space", [](const VecEnv& e) { return e.actions().Space(); })
       .def_property_readonly("single_observation_space", [](const VecEnv&) { return ObservationBox(); })
       .def("__len__", &VecEnv::size)
       .def("__repr__", [](const VecEnv& e) {

@@ -97,3 +97,61 @@ def test_a_numpy_lqr_policy_closes_the_loop_through_step():
         done = terminated or truncated
     assert truncated, "the loop must not crash"
     assert np.linalg.norm(obs[:3] - x_star[:3]) < 0.05
+
+
+def model_wrench(vehicle, u):
+    """[Fx, Fz, Mx, My, Mz] the full model produces with actuators at u, at rest and level (tiltrotor.rhs:
+    there v_dot = F/m + g e_z and, with no rates, omega_dot = J^-1 M)."""
+    x = np.zeros(12)
+    x[2] = -10
+    xd = tiltrotor.rhs(vehicle, x, u)
+    F = vehicle.mass * (xd[3:6] - [0, 0, 9.80665])
+    M = np.asarray(vehicle.inertia) @ xd[9:12]
+    return np.array([F[0], F[2], *M]), F[1]
+
+
+def test_a_wrench_action_is_allocated_and_the_model_produces_it():
+    # action='wrench': [Fx, Fz, Mx, My, Mz] through the allocation. Checked against the full model
+    # (tiltrotor.rhs), not the allocation's own matrix: at rest, the commands it gives produce the
+    # wrench asked for, with no lateral force (the one the tilts cannot make).
+    sc, _ = hover_scenario(duration=0.2)
+    vehicle = tiltrotor.load_vehicle(TT1)
+    env = tiltrotor.Env(sc, action="wrench")
+    assert env.action_type == "wrench" and env.action_names == ["Fx_N", "Fz_N", "Mx_N_m", "My_N_m", "Mz_N_m"]
+    space = env.action_space
+    low = space.low if hasattr(space, "low") else space["low"]
+    assert np.all(np.isinf(low)) and len(low) == 5
+    env.reset()
+    weight = vehicle.mass * 9.80665
+    for W in ([0, -weight, 0, 0, 0], [1.5, -1.1 * weight, 0.2, -0.3, 0.1], [-0.3, -0.9 * weight, -0.05, 0.1, -0.05]):
+        _, _, _, _, info = env.step(np.array(W, dtype=float))
+        assert not info["saturated"]
+        np.testing.assert_allclose(info["wrench_achieved"], W, rtol=1e-9, atol=1e-9)
+        produced, Fy = model_wrench(vehicle, info["u_command"])
+        # The allocation's thrust law is the model's static one: agreement to rounding (1e-9 of the weight).
+        np.testing.assert_allclose(produced, W, rtol=0, atol=1e-9 * weight)
+        assert abs(Fy) < 1e-9 * weight
+    # Holding the weight from rest, the vehicle stays (the first command period starts from the
+    # scenario's trim actuators, so it barely moves): within 1 mm after 0.2 s.
+    env.reset()
+    done = False
+    while not done:
+        obs, _, terminated, truncated, info = env.step(np.array([0, -weight, 0, 0, 0.0]))
+        done = terminated or truncated
+    assert truncated and np.linalg.norm(obs[:3] - [0, 0, -10]) < 1e-3
+
+
+def test_a_wrench_beyond_the_actuators_is_reduced_in_priority_order():
+    sc, _ = hover_scenario(duration=0.1)
+    env = tiltrotor.Env(sc, action="wrench")
+    env.reset()
+    weight = tiltrotor.load_vehicle(TT1).mass * 9.80665
+    W = np.array([50 * weight, -weight, 0, 0, 0])  # far more forward force than the tilts give
+    _, _, _, _, info = env.step(W)
+    achieved = info["wrench_achieved"]
+    assert info["saturated"] and 0 < achieved[0] < W[0]
+    np.testing.assert_allclose(achieved[1:], W[1:], atol=1e-6 * weight)  # thrust and attitude kept
+    with pytest.raises(ValueError, match=r"the action must have 5 values \[Fx_N, Fz_N, Mx_N_m, My_N_m, Mz_N_m\]"):
+        env.step(np.zeros(4))
+    with pytest.raises(ValueError, match="action must be 'actuators'.*or 'wrench'.*got 'force'"):
+        tiltrotor.Env(sc, action="force")

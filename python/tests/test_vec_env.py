@@ -153,3 +153,24 @@ def test_bad_input_is_refused():
         venv.parameters(2)
     with pytest.raises(tiltrotor.ConfigError):
         tiltrotor.VecEnv(SOURCE_DIR / "configs" / "campaigns" / "no-such.yaml", 2)
+
+
+def test_wrench_actions_are_allocated_as_envs_are():
+    # action='wrench' in a VecEnv: each row through the same allocation as Env's, so each vehicle flies
+    # exactly the Env episode of its wrench.
+    sc = tiltrotor.load_scenario(SOURCE_DIR / "configs" / "scenarios" / "tt1-open-loop.yaml")
+    weight = tiltrotor.load_vehicle(TT1).mass * 9.80665
+    W = np.array([[0, -weight, 0, 0, 0], [1, -1.05 * weight, 0.1, 0, 0], [0, -0.95 * weight, 0, 0.2, -0.1]])
+    venv = tiltrotor.VecEnv(sc, 3, action="wrench")
+    assert venv.action_names == ["Fx_N", "Fz_N", "Mx_N_m", "My_N_m", "Mz_N_m"]
+    venv.reset()
+    envs = [tiltrotor.Env(sc, action="wrench") for _ in range(3)]
+    for e in envs:
+        e.reset()
+    for _ in range(20):
+        obs, *_ = venv.step(W)
+        for i, e in enumerate(envs):
+            o, *_ = e.step(W[i])
+            np.testing.assert_array_equal(obs[i], o)
+    with pytest.raises(ValueError, match=r"actions must be \(3, 5\)"):
+        venv.step(np.zeros((3, 7)))
