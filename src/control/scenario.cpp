@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "tiltrotor/util/errors.hpp"
+
 namespace tiltrotor {
 
 VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& mismatch) {
@@ -21,6 +23,27 @@ VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& m
   for (RotorParams& r : v.rotors) r.ScaleThrust(mismatch.thrust_coefficient_scale);
   v.Validate();
   return v;
+}
+
+void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment) {
+  (void)BuildController(config, model, environment);
+}
+
+std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
+                                            const EnvironmentParams& environment) {
+  ControllerSetup setup{model, ControllerEnvironment(environment), config.rate};
+  try {
+    return MakeController(config.type, setup, config.options);
+  } catch (const ParameterError& e) {
+    std::string key = e.field();
+    if (const auto b = key.find('['); b != std::string::npos) key.resize(b);
+    std::string message = e.what();
+    if (message.rfind(e.field() + ": ", 0) == 0) message = message.substr(e.field().size() + 2);
+    const auto it = config.option_locations.find(key);
+    const SourceLocation& at = it != config.option_locations.end() ? it->second : config.location;
+    throw ConfigError(at.file, at.line, at.column, it != config.option_locations.end() ? "options." + e.field() : "",
+                      fmt::format("controller '{}' (type {}): {}", config.name, config.type, message));
+  }
 }
 
 EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant) {

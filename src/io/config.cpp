@@ -25,14 +25,6 @@
 namespace tiltrotor {
 namespace {
 
-std::string FormatWhat(const std::string& file, int line, int column, const std::string& key,
-                       const std::string& message) {
-  std::string out = file;
-  if (line > 0) out += fmt::format(":{}:{}", line, column);
-  out += ": ";
-  if (!key.empty()) out += fmt::format("key '{}': ", key);
-  return out + message;
-}
 
 // ---- vehicle schema ----------------------------------------------------------------------------------
 
@@ -948,12 +940,6 @@ Json ScenarioSchema() {
 
 }  // namespace schema
 
-ConfigError::ConfigError(std::string file, int line, int column, std::string key, std::string message)
-    : std::runtime_error(FormatWhat(file, line, column, key, message)),
-      file_(std::move(file)),
-      key_(std::move(key)),
-      line_(line),
-      column_(column) {}
 
 VehicleParams LoadVehicle(const std::filesystem::path& file) { return LoadVehicleFile(file, {}); }
 

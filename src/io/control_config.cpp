@@ -184,27 +184,6 @@ Json ControlSchema() {
 
 }  // namespace schema
 
-void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment) {
-  (void)BuildController(config, model, environment);
-}
-
-std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
-                                            const EnvironmentParams& environment) {
-  ControllerSetup setup{model, ControllerEnvironment(environment), config.rate};
-  try {
-    return MakeController(config.type, setup, config.options);
-  } catch (const ParameterError& e) {
-    std::string key = e.field();
-    if (const auto b = key.find('['); b != std::string::npos) key.resize(b);
-    std::string message = e.what();
-    if (message.rfind(e.field() + ": ", 0) == 0) message = message.substr(e.field().size() + 2);
-    const auto it = config.option_locations.find(key);
-    const SourceLocation& at = it != config.option_locations.end() ? it->second : config.location;
-    throw ConfigError(at.file, at.line, at.column, it != config.option_locations.end() ? "options." + e.field() : "",
-                      fmt::format("controller '{}' (type {}): {}", config.name, config.type, message));
-  }
-}
-
 ControllerConfig LoadController(const std::filesystem::path& file) { return LoadControllerFile(file, {}); }
 
 }  // namespace tiltrotor

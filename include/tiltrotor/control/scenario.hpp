@@ -53,6 +53,14 @@ struct ControllerConfig {
 /// models fly; ground contact is the plant's).
 EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant);
 
+/// Build (design) the controller for the vehicle model `model` in the plant's `environment` (the
+/// controller's own model has it without the ground: ControllerEnvironment) at config.rate; a bad
+/// option becomes a ConfigError (util/errors.hpp) at its key in the controller file.
+std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
+                                            const EnvironmentParams& environment);
+/// BuildController, for its checks only.
+void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment);
+
 /// How the controller's model of the vehicle differs from the plant: the controller is designed
 /// for mass × mass_scale, inertia × inertia_scale and every rotor's k_T × thrust_coefficient_scale.
 struct ModelMismatch {

@@ -10,22 +10,9 @@
 
 #include "tiltrotor/model/params.hpp"
 #include "tiltrotor/control/scenario.hpp"
+#include "tiltrotor/util/errors.hpp"
 
 namespace tiltrotor {
-
-/// A user/config error with its location. what() is "FILE:LINE:COL: key 'K': MESSAGE".
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(std::string file, int line, int column, std::string key, std::string message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }      ///< 1-based; 0 if unknown
-  int column() const { return column_; }  ///< 1-based; 0 if unknown
-  const std::string& key() const { return key_; }
-
- private:
-  std::string file_, key_;
-  int line_, column_;
-};
 
 /// Load a vehicle file (e.g. configs/vehicles/tt1.yaml). Validated; throws ConfigError.
 VehicleParams LoadVehicle(const std::filesystem::path& file);
@@ -36,13 +23,6 @@ Scenario LoadScenario(const std::filesystem::path& file);
 /// Load a controller file (e.g. configs/controllers/lqr.yaml); its name defaults to the file stem.
 /// The options are checked only when the controller is built (CheckController, RunScenario).
 ControllerConfig LoadController(const std::filesystem::path& file);
-/// Build (design) the controller for the vehicle model `model` in the plant's `environment` (the
-/// controller's own model has it without the ground: ControllerEnvironment) at config.rate; a bad
-/// option becomes a ConfigError at its key in the controller file.
-std::unique_ptr<Controller> BuildController(const ControllerConfig& config, const VehicleParams& model,
-                                            const EnvironmentParams& environment);
-/// BuildController, for its checks only.
-void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment);
 
 /// Load a vehicle from YAML text (same schema and checks as LoadVehicle); `source` stands for the
 /// file name in error messages (e.g. "<dict>"). Used by the Python bindings to build from dicts.
