@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Figures of a tiltrotor run directory or conversion corridor (what `tiltrotor plot DIR` runs; docs/simulate.md).
 
-DIR/trajectory.csv (the columns of `tiltrotor simulate`): position (and the reference ref_x_N, ref_y_N,
-ref_z_N, ref_psi of a closed-loop run), velocity, attitude, body rates, rotor speeds and tilt angles
-(commanded dashed vs actual solid), the elevons eta_l, eta_r of a seven-input vehicle (VTOL_SPEC §1), the
-air data V_a, alpha, beta of a run with a `wing` component (§2, from u v w, the quaternion and the wind),
-per-component forces and moments, and the 3D trajectory.
+DIR/trajectory.csv (the columns of `tiltrotor simulate`): position north, east and altitude on three axes
+(with the reference ref_x_N, ref_y_N, ref_z_N, ref_psi of a closed-loop run, and its position error),
+velocity, attitude, body rates, rotor speeds and tilt angles (commanded vs actual, with the vehicle's
+limits), the elevons eta_l, eta_r of a seven-input vehicle (VTOL_SPEC §1), the air data V_a, alpha, beta
+of a run with a `wing` component (§2, from u v w, the quaternion and the wind), per-component forces and
+moments, and the 3D trajectory with its ground track. Every sample is drawn (nothing is decimated).
+DIR/summary.json, if there is one: the titles (the scenario's name; else the directory's) and the actuator
+limits (the vehicle `simulate` recorded in its provenance).
 DIR/corridor.json (`tiltrotor corridor -o DIR`, VTOL_SPEC §6): the conversion corridor, airspeed V against
 collective tilt delta_c with the feasible grid cells shaded, the min-power schedule, the airplane trim's
 stall and top speeds, and the min-power shaft power against V.
@@ -34,11 +37,19 @@ def load_matplotlib():
     import matplotlib.pyplot
 
     plt = matplotlib.pyplot
+    plt.rcParams.update({"font.size": 10, "axes.titlesize": 11, "lines.linewidth": 1.5, "svg.fonttype": "none"})
 
 RAD2DEG = 180.0 / math.pi
 FORMATS = ("png", "svg")
 # One colour per axis / channel, the same in every figure.
 COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"]
+# What was asked for (a reference, a command) is a wide, light line of the channel's colour drawn under
+# what happened (the state, the actuator), a narrow line in the full colour on top: the two differ in
+# width and shade, and where they coincide the narrow line shows inside the wide one instead of hiding it.
+DEMANDED = {"lw": 5.0, "alpha": 0.3, "solid_capstyle": "butt", "zorder": 2}
+ACTUAL = {"lw": 1.5, "zorder": 3}
+# The vehicle's actuator limits: thin dashed lines behind the data.
+LIMIT = {"color": "#7f0000", "ls": (0, (5, 3)), "lw": 1.0, "alpha": 0.8, "zorder": 1}
 
 
 UMASK = os.umask(0)
@@ -47,6 +58,10 @@ os.umask(UMASK)
 
 class BadInput(Exception):
     pass
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
 def read_csv(path):
@@ -67,6 +82,58 @@ def need(cols, names, path):
     missing = [n for n in names if n not in cols]
     if missing:
         raise BadInput(f"{path}: missing column(s) {', '.join(missing)} (is this a `tiltrotor simulate` trajectory.csv?)")
+
+
+def read_summary(path):
+    """DIR/summary.json as a dict ({} if the run has none, e.g. one written by another tool)."""
+    if not os.path.isfile(path):
+        return {}
+    try:
+        with open(path, encoding="utf-8") as f:
+            summary = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise BadInput(f"{path}: not valid JSON ({e})") from None
+    if not isinstance(summary, dict):
+        raise BadInput(f"{path}: expected a JSON object")
+    return summary
+
+
+def run_title(summary, directory):
+    """The scenario's name from summary.json, else the run directory's name."""
+    name = summary.get("scenario")
+    return name if isinstance(name, str) and name else os.path.basename(os.path.normpath(directory))
+
+
+ROTORS = ("l", "r", "b")  # the order of the vehicle's rotors: left, right, back
+
+
+def actuator_limits(summary):
+    """{column: (min, max)} in SI (rad/s, rad) for the actuators of the vehicle the run flew, from
+    summary.json's provenance.configuration.vehicle (the C++ field names, docs/simulate.md): each rotor's
+    omega_min..omega_max, the tilt's delta_min..delta_max and the elevons' ±eta_max. Whatever the run does
+    not record (an older run, a vehicle without elevons) is left out."""
+    provenance = summary.get("provenance")
+    config = provenance.get("configuration") if isinstance(provenance, dict) else None
+    vehicle = config.get("vehicle") if isinstance(config, dict) else None
+    if not isinstance(vehicle, dict):
+        return {}
+
+    def pair(d, lo, hi):
+        if isinstance(d, dict) and _is_number(d.get(lo)) and _is_number(d.get(hi)):
+            return float(d[lo]), float(d[hi])
+        return None
+
+    limits = {}
+    rotors = vehicle.get("rotors")
+    if isinstance(rotors, list) and len(rotors) == len(ROTORS):
+        for suffix, rotor in zip(ROTORS, rotors):
+            limits[f"omega_{suffix}"] = pair(rotor, "omega_min", "omega_max")
+    tilt = pair(vehicle.get("tilt"), "delta_min", "delta_max")
+    elevons = vehicle.get("elevons")
+    eta = (-float(elevons["eta_max"]), float(elevons["eta_max"])) \
+        if isinstance(elevons, dict) and _is_number(elevons.get("eta_max")) else None
+    limits.update(delta_l=tilt, delta_r=tilt, eta_l=eta, eta_r=eta)
+    return {k: v for k, v in limits.items() if v is not None}
 
 
 def save(fig, outdir, stem, written):
@@ -98,85 +165,106 @@ def stacked(title, n, t, ylabels):
     return fig, axes
 
 
-def legend(ax, **kw):
+def legend(ax):
+    """The legend beside the panel, right of it, so that it covers no data."""
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="best", fontsize=8, framealpha=0.8, **kw)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8, framealpha=0.9)
 
 
-def plot_states(cols, t, outdir, title, written):
-    # Position: NED x (north), y (east) and the altitude -z; the reference dashed where the CSV has one.
-    fig, axes = stacked(f"{title}: position (NED)", 3, t, ["north x [m]", "east y [m]", "altitude −z [m]"])
+def demanded_and_actual(ax, t, actual, demanded, color, labels):
+    """`actual` over `demanded` (None: the run has no such column), styled ACTUAL over DEMANDED;
+    labels = (the actual's, the demand's) legend entries."""
+    if demanded is not None:
+        ax.plot(t, demanded, color=color, label=labels[1], **DEMANDED)
+    ax.plot(t, actual, color=color, label=labels[0], **ACTUAL)
+
+
+def draw_limits(ax, limits, scale, unit):
+    """The actuator's range (min, max), times `scale` to the axis' unit, as two lines behind the data;
+    the axis takes them in, so the margin to saturation is visible."""
+    lo, hi = (scale * v for v in limits)
+    ax.axhline(lo, label=f"limits {lo:.4g} / {hi:.4g} {unit}", **LIMIT)
+    ax.axhline(hi, **LIMIT)
+
+
+def plot_states(cols, t, title):
+    # Position: NED x (north), y (east) and the altitude −z, each on its own axis; the reference and,
+    # on a closed-loop run, the position error on a fourth.
+    closed_loop = all(f"ref_{n}_N" in cols for n in ("x", "y", "z"))
+    labels = ["north x [m]", "east y [m]", "altitude −z [m]"] + (["position error [m]"] if closed_loop else [])
+    fig, axes = stacked(f"{title}: position (NED)", len(labels), t, labels)
     for ax, name, sign, c in zip(axes, ("x", "y", "z"), (1, 1, -1), COLORS):
-        ax.plot(t, sign * cols[name], color=c, label=name if sign > 0 else "−z")
-        ref = f"ref_{name}_N"
-        if ref in cols:
-            ax.plot(t, sign * cols[ref], color="k", ls="--", lw=1.2, label="reference")
+        ref = cols.get(f"ref_{name}_N")
+        demanded_and_actual(ax, t, sign * cols[name], None if ref is None else sign * ref, c,
+                            ("flown", "reference"))
         legend(ax)
-    save(fig, outdir, "position", written)
+    if closed_loop:
+        # Per axis (north, east, altitude: + is beyond the reference) and the distance |p − p_ref|.
+        errors = [cols[n] - cols[f"ref_{n}_N"] for n in ("x", "y", "z")]
+        errors[2] = -errors[2]
+        ax = axes[3]
+        for e, name, c in zip(errors, ("x − x_ref", "y − y_ref", "altitude − ref"), COLORS):
+            ax.plot(t, e, color=c, lw=1.0, zorder=2, label=name)
+        ax.plot(t, np.sqrt(sum(e**2 for e in errors)), color="k", lw=1.8, zorder=3, label="|p − p_ref|")
+        legend(ax)
+    yield "position", fig
 
     fig, axes = stacked(f"{title}: body velocity v_NB_B (FRD)", 3, t, ["u [m/s]", "v [m/s]", "w [m/s]"])
     for ax, name, c in zip(axes, ("u", "v", "w"), COLORS):
-        ax.plot(t, cols[name], color=c)  # (the reference velocity ref_v*_N is in NED, not body axes)
-    save(fig, outdir, "velocity", written)
+        ax.plot(t, cols[name], color=c, **ACTUAL)  # (the reference velocity ref_v*_N is in NED, not body axes)
+    yield "velocity", fig
 
     # ψ is logged wrapped to (−180°, 180°]; unwrapped here so a turn is a line, not a saw-tooth.
     angle = {"phi": lambda a: a, "theta": lambda a: a, "psi": np.unwrap}
     fig, axes = stacked(f"{title}: attitude (Z-Y-X Euler)", 3, t,
                         ["roll φ [deg]", "pitch θ [deg]", "yaw ψ [deg] (unwrapped)"])
     for ax, name, c in zip(axes, ("phi", "theta", "psi"), COLORS):
-        ax.plot(t, RAD2DEG * angle[name](cols[name]), color=c)
-        if "ref_" + name in cols:  # the reference has a heading ref_psi only
-            ax.plot(t, RAD2DEG * angle[name](cols["ref_" + name]), color="k", ls="--", lw=1.2, label="reference")
+        ref = cols.get("ref_" + name)  # the reference has a heading ref_psi only
+        demanded_and_actual(ax, t, RAD2DEG * angle[name](cols[name]), None if ref is None else RAD2DEG * angle[name](ref),
+                            c, ("flown", "reference"))
+        if ref is not None:
             legend(ax)
-    save(fig, outdir, "attitude", written)
+    yield "attitude", fig
 
     fig, axes = stacked(f"{title}: body rates w_NB_B", 3, t, ["p [deg/s]", "q [deg/s]", "r [deg/s]"])
     for ax, name, c in zip(axes, ("p", "q", "r"), COLORS):
-        ax.plot(t, RAD2DEG * cols[name], color=c)
-    save(fig, outdir, "rates", written)
+        ax.plot(t, RAD2DEG * cols[name], color=c, **ACTUAL)
+    yield "rates", fig
 
 
-def plot_actuators(cols, t, outdir, title, written):
-    rotors = [("omega_l", "left"), ("omega_r", "right"), ("omega_b", "back")]
-    fig, axes = stacked(f"{title}: rotor speeds (solid actual, dashed commanded)", 3, t,
-                        [f"ω {lab} [rad/s]" for _, lab in rotors])
-    for ax, (name, lab), c in zip(axes, rotors, COLORS):
-        ax.plot(t, cols[name], color=c, label="actual")
-        if "cmd_" + name in cols:
-            ax.plot(t, cols["cmd_" + name], color="k", ls="--", lw=1.0, label="commanded")
-        legend(ax)
-    save(fig, outdir, "rotor_speeds", written)
+def actuator_panel(ax, cols, t, name, scale, unit, limits, color):
+    """One actuator: the actual over the commanded cmd_<name> (if logged), and its limits (if known)."""
+    cmd = cols.get("cmd_" + name)
+    demanded_and_actual(ax, t, scale * cols[name], None if cmd is None else scale * cmd, color, ("actual", "commanded"))
+    if name in limits:
+        draw_limits(ax, limits[name], scale, unit)
+    legend(ax)
 
-    tilts = [("delta_l", "left"), ("delta_r", "right")]
-    fig, axes = stacked(f"{title}: tilt angles (solid actual, dashed commanded)", 2, t,
-                        [f"δ {lab} [deg]" for _, lab in tilts])
-    for ax, (name, lab), c in zip(axes, tilts, COLORS):
-        ax.plot(t, RAD2DEG * cols[name], color=c, label="actual")
-        if "cmd_" + name in cols:
-            ax.plot(t, RAD2DEG * cols["cmd_" + name], color="k", ls="--", lw=1.0, label="commanded")
-        legend(ax)
-    save(fig, outdir, "tilts", written)
 
+def plot_actuators(cols, t, title, limits):
+    for stem, what, channels, scale, unit in (
+            ("rotor_speeds", "rotor speeds", [("omega_l", "ω left"), ("omega_r", "ω right"), ("omega_b", "ω back")],
+             1.0, "rad/s"),
+            ("tilts", "tilt angles", [("delta_l", "δ left"), ("delta_r", "δ right")], RAD2DEG, "deg")):
+        fig, axes = stacked(f"{title}: {what}", len(channels), t, [f"{side} [{unit}]" for _, side in channels])
+        for ax, (name, _), c in zip(axes, channels, COLORS):
+            actuator_panel(ax, cols, t, name, scale, unit, limits, c)
+        yield stem, fig
     if "eta_l" in cols and "eta_r" in cols:
-        plot_elevons(cols, t, outdir, title, written)
+        yield "elevons", plot_elevons(cols, t, title, limits)
 
 
-def plot_elevons(cols, t, outdir, title, written):
+def plot_elevons(cols, t, title, limits):
     # Elevons (VTOL_SPEC §1): deflection, trailing edge down positive; and the mixed surfaces
     # η_e = (η_l + η_r)/2 (elevator, + nose down) and η_a = (η_l − η_r)/2 (aileron, + roll right).
-    elevons = [("eta_l", "left"), ("eta_r", "right")]
-    fig, axes = stacked(f"{title}: elevons, trailing edge down + (solid actual, dashed commanded)", 3, t,
-                        [f"η {lab} [deg]" for _, lab in elevons] + ["mixed [deg]"])
-    for ax, (name, lab), c in zip(axes, elevons, COLORS):
-        ax.plot(t, RAD2DEG * cols[name], color=c, label="actual")
-        if "cmd_" + name in cols:
-            ax.plot(t, RAD2DEG * cols["cmd_" + name], color="k", ls="--", lw=1.0, label="commanded")
-        legend(ax)
+    fig, axes = stacked(f"{title}: elevons, trailing edge down +", 3, t, ["η left [deg]", "η right [deg]", "mixed [deg]"])
+    for ax, name, c in zip(axes, ("eta_l", "eta_r"), COLORS):
+        actuator_panel(ax, cols, t, name, RAD2DEG, "deg", limits, c)
     eta_l, eta_r = RAD2DEG * cols["eta_l"], RAD2DEG * cols["eta_r"]
-    axes[2].plot(t, (eta_l + eta_r) / 2, color=COLORS[2], label="elevator η_e = (η_l + η_r)/2")
-    axes[2].plot(t, (eta_l - eta_r) / 2, color=COLORS[3], label="aileron η_a = (η_l − η_r)/2")
+    axes[2].plot(t, (eta_l + eta_r) / 2, color=COLORS[2], label="elevator η_e = (η_l + η_r)/2", **ACTUAL)
+    axes[2].plot(t, (eta_l - eta_r) / 2, color=COLORS[3], label="aileron η_a = (η_l − η_r)/2", **ACTUAL)
     legend(axes[2])
-    save(fig, outdir, "elevons", written)
+    return fig
 
 
 def air_data(cols):
@@ -209,21 +297,21 @@ def has_wing(cols):
     return "wing_Mx_B" in cols
 
 
-def plot_air_data(cols, t, outdir, title, written):
+def plot_air_data(cols, t, title):
     v_a, alpha, beta = air_data(cols)
     fig, axes = stacked(f"{title}: air data, air-relative velocity of the CoM (VTOL_SPEC §2)", 3, t,
                         ["airspeed V_a [m/s]", "angle of attack α [deg]", "sideslip β [deg]"])
-    axes[0].plot(t, v_a, color=COLORS[0])
-    axes[1].plot(t, RAD2DEG * alpha, color=COLORS[1])
-    axes[2].plot(t, RAD2DEG * beta, color=COLORS[2])
-    save(fig, outdir, "air_data", written)
+    axes[0].plot(t, v_a, color=COLORS[0], **ACTUAL)
+    axes[1].plot(t, RAD2DEG * alpha, color=COLORS[1], **ACTUAL)
+    axes[2].plot(t, RAD2DEG * beta, color=COLORS[2], **ACTUAL)
+    return fig
 
 
 def components(cols):
     return [n[: -len("_Mx_B")] for n in cols if n.endswith("_Mx_B")]
 
 
-def plot_wrenches(cols, t, outdir, title, written):
+def plot_wrenches(cols, t, title):
     comps = components(cols)
     if not comps:
         return
@@ -233,35 +321,56 @@ def plot_wrenches(cols, t, outdir, title, written):
                             [f"{kind}{a} [{unit}]" for a in axes_names])
         for ax, a in zip(axes, axes_names):
             for i, comp in enumerate(comps):
-                ax.plot(t, cols[f"{comp}_{kind}{a}_B"], color=COLORS[i % len(COLORS)], label=comp.replace("_", " "))
-        axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-        save(fig, outdir, stem, written)
+                ax.plot(t, cols[f"{comp}_{kind}{a}_B"], color=COLORS[i % len(COLORS)], label=comp.replace("_", " "),
+                        **ACTUAL)
+        legend(axes[0])
+        yield stem, fig
 
 
-def plot_3d(cols, outdir, title, written):
+def plot_3d(cols, title):
     x, y, h = cols["x"], cols["y"], -cols["z"]
-    fig = plt.figure(figsize=(8, 7), constrained_layout=True)
-    ax = fig.add_subplot(projection="3d")
+    # The legend gets the figure's right-hand strip, so it never covers the box (constrained layout does not
+    # place the legend of a 3D axes).
+    fig = plt.figure(figsize=(9.5, 7))
+    ax = fig.add_axes((0.0, 0.0, 0.8, 0.95), projection="3d")
+    # Drawn in the order given (not sorted by depth): the ground track, then the reference, then the flight
+    # on top of both, then the start and end markers.
+    ax.computed_zorder = False
     # Plot east on the horizontal axis and north into the page, altitude up (a map seen from the south-west).
-    ax.plot(y, x, h, color=COLORS[0], lw=1.8, label="trajectory")
+    # The ground track: the path's projection on the ground, altitude 0 (z = 0), muted.
+    ax.plot(y, x, np.zeros_like(h), color="0.65", lw=1.0, zorder=1, label="ground track (z = 0)")
     if all(f"ref_{n}_N" in cols for n in ("x", "y", "z")):
-        ax.plot(cols["ref_y_N"], cols["ref_x_N"], -cols["ref_z_N"], color="k", ls="--", lw=1.2, label="reference")
-    ax.scatter([y[0]], [x[0]], [h[0]], color="#2ca02c", s=40, label="start", depthshade=False)
-    ax.scatter([y[-1]], [x[-1]], [h[-1]], color="#d62728", s=40, label="end", depthshade=False)
-    # Equal scale on the three axes (a span of at least 1 m), so the path is not distorted.
-    mid = np.array([(y.max() + y.min()) / 2, (x.max() + x.min()) / 2, (h.max() + h.min()) / 2])
-    half = max(np.ptp(y), np.ptp(x), np.ptp(h), 1.0) / 2 * 1.05
-    ax.set_xlim(mid[0] - half, mid[0] + half)
-    ax.set_ylim(mid[1] - half, mid[1] + half)
-    ax.set_zlim(mid[2] - half, mid[2] + half)
-    # The ground track (shadow on the floor of the box) makes the depth readable.
-    ax.plot(y, x, np.full_like(h, mid[2] - half), color="0.6", lw=1.0, label="ground track")
+        ax.plot(cols["ref_y_N"], cols["ref_x_N"], -cols["ref_z_N"], color=COLORS[0], label="reference", **DEMANDED)
+    ax.plot(y, x, h, color=COLORS[0], label="flown", **ACTUAL)
+    ax.scatter([y[0]], [x[0]], [h[0]], color="#2ca02c", s=14, zorder=4, label="start", depthshade=False)
+    ax.scatter([y[-1]], [x[-1]], [h[-1]], color="#d62728", s=14, zorder=4, label="end", depthshade=False)
+    # Equal scale on the three axes (a span of at least 1 m), so the path is not distorted; the floor of
+    # the box is the ground (or the lowest point, if the run went below it), so the track lies on it.
+    floor = min(0.0, h.min())
+    half = max(np.ptp(y), np.ptp(x), h.max() - floor, 1.0) / 2 * 1.05
+    mid_y, mid_x = (y.max() + y.min()) / 2, (x.max() + x.min()) / 2
+    ax.set_xlim(mid_y - half, mid_y + half)
+    ax.set_ylim(mid_x - half, mid_x + half)
+    ax.set_zlim(floor, floor + 2 * half)
     ax.set_xlabel("east y [m]")
     ax.set_ylabel("north x [m]")
     ax.set_zlabel("altitude −z [m]")
     ax.set_title(f"{title}: 3D trajectory")
-    ax.legend(loc="upper left", fontsize=8)
-    save(fig, outdir, "trajectory_3d", written)
+    ax.legend(loc="upper left", bbox_to_anchor=(0.8, 0.95), bbox_transform=fig.transFigure, borderaxespad=0,
+              fontsize=8, framealpha=0.9)
+    return fig
+
+
+def run_figures(cols, title, limits):
+    """Every figure of a trajectory, as (file stem, matplotlib figure), one at a time: the caller saves
+    (or inspects) and closes each."""
+    t = cols["t"]
+    yield from plot_states(cols, t, title)
+    yield from plot_actuators(cols, t, title, limits)
+    if has_wing(cols):
+        yield "air_data", plot_air_data(cols, t, title)
+    yield from plot_wrenches(cols, t, title)
+    yield "trajectory_3d", plot_3d(cols, title)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -270,10 +379,6 @@ def plot_3d(cols, outdir, title, written):
 # Okabe-Ito colours (distinguishable with every common colour-vision deficiency, and in grey).
 OI = {"blue": "#0072B2", "sky": "#56B4E9", "vermillion": "#D55E00", "green": "#009E73", "orange": "#E69F00",
       "purple": "#CC79A7", "yellow": "#F0E442", "black": "#000000"}
-
-
-def _is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
 def load_corridor(path):
@@ -386,7 +491,7 @@ def outline_segments(F, ve, te):
     return segs
 
 
-def plot_corridor(c, outdir, written):
+def plot_corridor(c):
     from matplotlib.collections import LineCollection
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -469,7 +574,7 @@ def plot_corridor(c, outdir, written):
         fig.get_layout_engine().set(rect=(0, 0.03, 1, 0.97))
         fig.text(0.01, 0.004, _rules_text(r, c["scan_all"]), fontsize=8, color="0.3", ha="left", va="bottom",
                  wrap=True)
-    save(fig, outdir, "corridor", written)
+    return fig
 
 
 def _cells(V, T):
@@ -521,24 +626,18 @@ def main(argv):
                     "omega_l", "omega_r", "omega_b", "delta_l", "delta_r"], csv)
         if has_wing(cols):
             need(cols, AIR_DATA_COLUMNS, csv)
+    summary = read_summary(os.path.join(a.dir, "summary.json")) if have_csv else {}
     if have_corridor:
         corridor = load_corridor(corridor_json)
     outdir = a.output or os.path.join(a.dir, "plots")
     os.makedirs(outdir, exist_ok=True)
-    title = os.path.basename(os.path.normpath(a.dir))
     load_matplotlib()
-    plt.rcParams.update({"font.size": 10, "axes.titlesize": 11, "lines.linewidth": 1.5, "svg.fonttype": "none"})
     written = []
     if cols is not None:
-        t = cols["t"]
-        plot_states(cols, t, outdir, title, written)
-        plot_actuators(cols, t, outdir, title, written)
-        if has_wing(cols):
-            plot_air_data(cols, t, outdir, title, written)
-        plot_wrenches(cols, t, outdir, title, written)
-        plot_3d(cols, outdir, title, written)
+        for stem, fig in run_figures(cols, run_title(summary, a.dir), actuator_limits(summary)):
+            save(fig, outdir, stem, written)
     if corridor is not None:
-        plot_corridor(corridor, outdir, written)
+        save(plot_corridor(corridor), outdir, "corridor", written)
     if not a.quiet:
         print(f"wrote {len(written)} figures to {outdir}: "
               + ", ".join(sorted({os.path.splitext(os.path.basename(w))[0] for w in written})) + " (.png, .svg)")

@@ -294,3 +294,186 @@ def test_winged_run_without_wind_columns(seven, tmp_path):
     p = run_cli("plot", tmp_path, check=False)
     assert p.returncode == 2 and "missing column(s) wind_x_N, wind_y_N, wind_z_N" in p.stderr, p.stderr
     assert not (tmp_path / "plots").exists()
+
+
+# --- What the figures show (issue 16 item 6): the matplotlib figures themselves, as `tiltrotor plot` draws them
+from pathlib import Path
+
+import yaml
+
+CLOSED = SOURCE_DIR / "configs" / "scenarios" / "position-step-10m.yaml"  # closed loop (LQR)
+
+
+def figures(m, d):
+    """{stem: figure} of run directory d, built by the script's own run_figures() with d's summary.json."""
+    m.load_matplotlib()
+    summary = m.read_summary(str(d / "summary.json"))
+    cols = m.read_csv(str(d / "trajectory.csv"))
+    return dict(m.run_figures(cols, m.run_title(summary, str(d)), m.actuator_limits(summary))), cols
+
+
+def lines(ax, label):
+    return [ln for ln in ax.get_lines() if ln.get_label() == label]
+
+
+def limit_lines(ax):
+    """The horizontal lines of an axis: the constant ones, as {value: line}."""
+    return {ln.get_ydata()[0]: ln for ln in ax.get_lines()
+            if len(ln.get_ydata()) == 2 and ln.get_ydata()[0] == ln.get_ydata()[1] and list(ln.get_xdata()) == [0, 1]}
+
+
+@pytest.fixture(scope="module")
+def limited(tmp_path_factory):
+    """An open-loop run of TT-1 with its limits changed (rotors 1100 / 1150 / 1171 rad/s at most, 50 rad/s at
+    least on the back rotor, tilt −7°..95°), so that the limits drawn can only come from the run's vehicle."""
+    root = tmp_path_factory.mktemp("limited")
+    text = Path(TT1).read_text()
+    for new in ("1100", "1150"):
+        text = text.replace("omega_max_rad_s: 1171", f"omega_max_rad_s: {new}", 1)
+    text = text.replace("omega_min_rad_s: 0\n    omega_max_rad_s: 1171", "omega_min_rad_s: 50\n    omega_max_rad_s: 1171")
+    text = text.replace("min_deg: -10", "min_deg: -7").replace("max_deg: 100", "max_deg: 95")
+    vehicle = root / "tt1-limited.yaml"
+    vehicle.write_text(text)
+    d = root / "run"
+    run_cli("simulate", "--vehicle", vehicle, "--state=0,0,-10,0,0,0,0,0,0,0,0,0", "--input=700,700,680,0.05,-0.05",
+            "--duration", 0.5, "-o", d, "-q")
+    return d, yaml.safe_load(text)
+
+
+@pytest.fixture(scope="module")
+def closed(tmp_path_factory):
+    d = tmp_path_factory.mktemp("closed") / "step"
+    run_cli("simulate", CLOSED, "--duration", 1.5, "-o", d, "-q")
+    return d
+
+
+def test_commanded_vs_actual_and_the_vehicles_limits(limited):
+    d, vehicle = limited
+    m = plot_module()
+    figs, cols = figures(m, d)
+    rotors = vehicle["rotors"]
+    expected = {"rotor_speeds": [(rotors[n]["omega_min_rad_s"], rotors[n]["omega_max_rad_s"]) for n in ("left", "right", "back")],
+                "tilts": [(vehicle["tilt"]["min_deg"], vehicle["tilt"]["max_deg"])] * 2}
+    assert expected["rotor_speeds"] == [(0, 1100), (0, 1150), (50, 1171)]  # the fixture's edit took
+    for stem, ranges in expected.items():
+        axes = figs[stem].axes
+        assert len(axes) == len(ranges), stem
+        for ax, (lo, hi) in zip(axes, ranges):
+            actual, = lines(ax, "actual")
+            commanded, = lines(ax, "commanded")
+            # Distinguishable without the dash: wider, lighter (alpha), and drawn under the actual.
+            assert commanded.get_linestyle() == actual.get_linestyle() == "-"
+            assert commanded.get_linewidth() >= 2.5 * actual.get_linewidth(), stem
+            assert commanded.get_alpha() < 0.5 and actual.get_alpha() in (None, 1)
+            assert commanded.get_zorder() < actual.get_zorder()
+            # Every sample is drawn (the script does not decimate).
+            assert len(actual.get_xdata()) == len(cols["t"])
+            # The limits: two horizontal lines at the vehicle's values, behind the data, inside the axis.
+            limit = limit_lines(ax)
+            assert sorted(limit) == pytest.approx([lo, hi], rel=1e-12), (stem, sorted(limit))
+            assert all(ln.get_zorder() < commanded.get_zorder() for ln in limit.values())
+            ylo, yhi = ax.get_ylim()
+            assert ylo <= lo and hi <= yhi
+            legend = [t.get_text() for t in ax.get_legend().get_texts()]
+            assert legend == ["commanded", "actual", f"limits {lo:.4g} / {hi:.4g} {'rad/s' if stem == 'rotor_speeds' else 'deg'}"]
+    # Without the vehicle (no summary.json, e.g. another tool's CSV) there are no limit lines, and the
+    # title is the directory's name.
+    bare = d.parent / "bare-run"
+    bare.mkdir()
+    shutil.copy(d / "trajectory.csv", bare / "trajectory.csv")
+    figs, _ = figures(m, bare)
+    assert not limit_lines(figs["rotor_speeds"].axes[0])
+    assert figs["rotor_speeds"]._suptitle.get_text() == "bare-run: rotor speeds"
+    for f in figs.values():
+        m.plt.close(f)
+
+
+def test_elevon_limits(seven):
+    d, _ = seven
+    m = plot_module()
+    figs, _ = figures(m, d)
+    eta_max = yaml.safe_load(Path(VTOL).read_text())["elevons"]["max_deg"]
+    left, right, mixed = figs["elevons"].axes
+    for ax in (left, right):
+        assert sorted(limit_lines(ax)) == pytest.approx([-eta_max, eta_max], rel=1e-12)
+    assert not limit_lines(mixed)  # (no single limit applies to the mixed surfaces)
+    for f in figs.values():
+        m.plt.close(f)
+
+
+def test_position_panels_and_error_on_closed_loop(closed, run):
+    m = plot_module()
+    figs, cols = figures(m, closed)
+    summary = json.loads((closed / "summary.json").read_text())
+    # The title is the scenario's name (not the directory's, "step").
+    assert summary["scenario"] == "position-step-10m"
+    for stem, f in figs.items():
+        title = f._suptitle.get_text() if f._suptitle else f.axes[0].get_title()
+        assert title.startswith("position-step-10m: "), (stem, title)
+    # North, east and altitude on three axes of their own, the position error on a fourth.
+    axes = figs["position"].axes
+    assert [a.get_ylabel() for a in axes] == ["north x [m]", "east y [m]", "altitude −z [m]", "position error [m]"]
+    for ax, name, sign in zip(axes, "xyz", (1, 1, -1)):
+        flown, = lines(ax, "flown")
+        ref, = lines(ax, "reference")
+        assert np.array_equal(flown.get_ydata(), sign * cols[name])
+        assert np.array_equal(ref.get_ydata(), sign * cols[f"ref_{name}_N"])
+        assert ref.get_zorder() < flown.get_zorder() and ref.get_linewidth() > 2 * flown.get_linewidth()
+    err, = lines(axes[3], "|p − p_ref|")
+    distance = np.sqrt(sum((cols[n] - cols[f"ref_{n}_N"]) ** 2 for n in "xyz"))
+    assert np.allclose(err.get_ydata(), distance, rtol=0, atol=1e-12)
+    assert err.get_ydata()[0] == pytest.approx(10, abs=1e-6)  # the 10 m step, at t = 0
+    alt, = lines(axes[3], "altitude − ref")
+    assert np.allclose(alt.get_ydata(), cols["ref_z_N"] - cols["z"], rtol=0, atol=1e-12)  # + above the reference
+    # The attitude's heading reference: under the flown heading.
+    flown, = lines(figs["attitude"].axes[2], "flown")
+    ref, = lines(figs["attitude"].axes[2], "reference")
+    assert ref.get_zorder() < flown.get_zorder()
+    for f in figs.values():
+        m.plt.close(f)
+    # An open-loop run: three position axes, no error panel, no reference.
+    figs, _ = figures(m, run)
+    axes = figs["position"].axes
+    assert [a.get_ylabel() for a in axes] == ["north x [m]", "east y [m]", "altitude −z [m]"]
+    assert not any(lines(a, "reference") for a in axes)
+    for f in figs.values():
+        m.plt.close(f)
+
+
+def test_ground_track_and_3d_order(closed):
+    m = plot_module()
+    figs, cols = figures(m, closed)
+    ax = figs["trajectory_3d"].axes[0]
+    track, = lines(ax, "ground track (z = 0)")
+    flown, = lines(ax, "flown")
+    ref, = lines(ax, "reference")
+    ty, tx, tz = track.get_data_3d()
+    assert np.array_equal(ty, cols["y"]) and np.array_equal(tx, cols["x"]) and not tz.any()  # at altitude 0
+    assert np.array_equal(flown.get_data_3d()[2], -cols["z"])
+    assert min(-cols["z"]) > 20  # (the flight is 30 m up: the box reaches down to the ground anyway)
+    assert ax.get_zlim()[0] == 0
+    # Drawn in the order given, the track under the reference under the flight; the markers small.
+    assert not ax.computed_zorder
+    assert track.get_zorder() < ref.get_zorder() < flown.get_zorder()
+    assert all(c.get_sizes()[0] <= 20 for c in ax.collections)
+    assert track.get_color() == "0.65" and flown.get_color() == m.COLORS[0]  # the track muted
+    for f in figs.values():
+        m.plt.close(f)
+
+
+def test_legends_cover_no_data(closed, seven):
+    # Every legend lies outside its axes (beside it, or in the 3D figure's own strip).
+    m = plot_module()
+    for d in (closed, seven[0]):
+        figs, _ = figures(m, d)
+        for stem, f in figs.items():
+            f.canvas.draw()
+            renderer = f.canvas.get_renderer()
+            for ax in f.axes:
+                leg = ax.get_legend()
+                if leg is None:
+                    continue
+                box, panel = leg.get_window_extent(renderer), ax.get_window_extent(renderer)
+                assert box.x0 >= panel.x1 - 1, (d.name, stem, ax.get_ylabel())
+                assert box.x1 <= f.bbox.x1 + 1, (d.name, stem)  # and inside the figure
+            m.plt.close(f)
