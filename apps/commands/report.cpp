@@ -8,11 +8,13 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -25,7 +27,9 @@
 #include "common.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 #include "tiltrotor/math/units.hpp"
+#include "tiltrotor/model/actuator_layout.hpp"
 #include "report_bundle.hpp"
 
 namespace tiltrotor::cli {
@@ -110,26 +114,113 @@ bool Shown(const std::string& name, bool keep_wind) {
          !ends("_Fz_B");
 }
 
-/// At most `max_points` sample indices, evenly spread, always with the first and the last sample.
-std::vector<std::size_t> KeptSamples(std::size_t rows, std::size_t max_points) {
-  std::vector<std::size_t> idx;
-  if (rows <= max_points) {
-    for (std::size_t i = 0; i < rows; ++i) idx.push_back(i);
-    return idx;
+/// The indices of the columns the page shows (Shown).
+std::vector<std::size_t> ShownColumns(const Table& t) {
+  const bool winged = std::find(t.names.begin(), t.names.end(), "wing_Mx_B") != t.names.end();
+  std::vector<std::size_t> shown;
+  for (std::size_t c = 0; c < t.names.size(); ++c)
+    if (Shown(t.names[c], winged)) shown.push_back(c);
+  return shown;
+}
+
+/// The actuators' ranges the plots draw, {"omega_l": [min, max], ...} in SI (rad/s, rad): the vehicle's
+/// channels (ActuatorLayout: each rotor's speed, the tilts, the elevons if it has them).
+nlohmann::json ActuatorLimitsJson(const VehicleParams& vehicle) {
+  nlohmann::json limits = nlohmann::json::object();
+  const ActuatorLayout layout(vehicle);  // (a named object: the loop must not outlive the layout it walks)
+  for (const ActuatorChannel& c : layout.channels()) limits[c.name] = {c.min, c.max};
+  return limits;
+}
+
+/// A closed-loop run's position error, as four more columns (NED, m): pos_err_{x,y,z}_N = p − p_ref and
+/// pos_err_m = |p − p_ref|. Computed here from every sample, before the decimation, so that the error's
+/// own peaks are kept (they need not fall on a sample kept for the position or the reference).
+void AddPositionError(Table& t) {
+  const auto column = [&](std::string_view name) -> const std::vector<double>* {
+    const auto it = std::find(t.names.begin(), t.names.end(), name);
+    return it == t.names.end() ? nullptr : &t.cols[static_cast<std::size_t>(it - t.names.begin())];
+  };
+  std::array<std::vector<double>, 3> error;
+  std::vector<double> distance(t.rows, 0.0);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string axis(1, "xyz"[k]);
+    const std::vector<double>* p = column(axis);
+    const std::vector<double>* ref = column(fmt::format("ref_{}_N", axis));
+    if (!ref) return;  // open loop: no reference, no error
+    error[k].resize(t.rows);
+    for (std::size_t i = 0; i < t.rows; ++i) {
+      error[k][i] = (*p)[i] - (*ref)[i];
+      distance[i] += error[k][i] * error[k][i];
+    }
   }
-  for (std::size_t k = 0; k < max_points; ++k)
-    idx.push_back(static_cast<std::size_t>(std::llround(static_cast<double>(k) * static_cast<double>(rows - 1) /
-                                                         static_cast<double>(max_points - 1))));
+  for (double& d : distance) d = std::sqrt(d);
+  for (std::size_t k = 0; k < 3; ++k) {
+    t.names.push_back(fmt::format("pos_err_{}_N", "xyz"[k]));
+    t.cols.push_back(std::move(error[k]));
+  }
+  t.names.emplace_back("pos_err_m");
+  t.cols.push_back(std::move(distance));
+}
+
+/// The rows kept with `buckets` buckets: the rows cut into that many runs of equal length, each keeping
+/// its first and last row and, for every column in `columns`, the rows of its minimum and its maximum
+/// (non-finite values aside), in time order.
+std::vector<std::size_t> BucketExtremes(const Table& t, const std::vector<std::size_t>& columns, std::size_t buckets) {
+  std::vector<bool> keep(t.rows, false);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t begin = b * t.rows / buckets, end = (b + 1) * t.rows / buckets;
+    keep[begin] = keep[end - 1] = true;
+    for (std::size_t c : columns) {
+      const std::vector<double>& col = t.cols[c];
+      std::size_t lo = begin, hi = begin;
+      for (std::size_t i = begin + 1; i < end; ++i) {
+        if (!std::isfinite(col[lo]) || col[i] < col[lo]) lo = i;
+        if (!std::isfinite(col[hi]) || col[i] > col[hi]) hi = i;
+      }
+      keep[lo] = keep[hi] = true;
+    }
+  }
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < t.rows; ++i)
+    if (keep[i]) idx.push_back(i);
   return idx;
 }
 
+/// The rows the page gets, at most `max_points`: every row if they fit; else a min-max decimation
+/// (BucketExtremes) with the most buckets that fit (by bisection), so that a spike of any shown column survives however
+/// long the run (an evenly spread subset would step over it). `buckets` is 0 if nothing was decimated.
+struct KeptRows {
+  std::vector<std::size_t> idx;
+  std::size_t buckets = 0;
+};
+
+KeptRows KeptSamples(const Table& t, const std::vector<std::size_t>& columns, std::size_t max_points) {
+  if (t.rows <= max_points) {
+    KeptRows all;
+    for (std::size_t i = 0; i < t.rows; ++i) all.idx.push_back(i);
+    return all;
+  }
+  const auto fits = [&](std::size_t buckets) { return BucketExtremes(t, columns, buckets).size() <= max_points; };
+  if (!fits(1))
+    throw UsageError(fmt::format(
+        "report: --max-points {} is too few for this run: its first and last sample and the minimum and maximum of "
+        "each of its {} plotted columns are {} samples",
+        max_points, columns.size(), BucketExtremes(t, columns, 1).size()));
+  // Bisection between a count that fits (lo) and one that cannot (hi: more buckets than max_points, each
+  // keeping at least one row).
+  std::size_t lo = 1, hi = max_points + 1;
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return {BucketExtremes(t, columns, lo), lo};
+}
+
 /// {"name": [v, ...] or v (constant), ...}: 6 significant digits (7 for t), null for a non-finite value.
-std::string ColumnsJson(const Table& t, const std::vector<std::size_t>& idx) {
+std::string ColumnsJson(const Table& t, const std::vector<std::size_t>& shown, const std::vector<std::size_t>& idx) {
   std::string s = "{";
   bool first = true;
-  const bool winged = std::find(t.names.begin(), t.names.end(), "wing_Mx_B") != t.names.end();
-  for (std::size_t c = 0; c < t.names.size(); ++c) {
-    if (!Shown(t.names[c], winged)) continue;
+  for (std::size_t c : shown) {
     const std::vector<double>& col = t.cols[c];
     const bool time = t.names[c] == "t";
     auto num = [&](double v) { return !std::isfinite(v) ? std::string("null") : time ? fmt::format("{:.7g}", v) : fmt::format("{:.6g}", v); };
@@ -186,7 +277,8 @@ int RunReport(const ReportArgs& a) {
     throw std::runtime_error(
       "report: this tiltrotor was built without the report front-end (TILTROTOR_BUILD_REPORT=OFF, or no Node.js/npm "
       "at build time): rebuild with -DTILTROTOR_BUILD_REPORT=ON (docs/report.md)");
-  const Table table = ReadTrajectoryCsv(dir / "trajectory.csv");
+  Table table = ReadTrajectoryCsv(dir / "trajectory.csv");
+  AddPositionError(table);
 
   nlohmann::json summary = nlohmann::json::object();
   const fs::path summary_path = dir / "summary.json";
@@ -202,8 +294,9 @@ int RunReport(const ReportArgs& a) {
   }
   const auto get = [&](const char* key) { return summary.contains(key) ? summary[key] : nlohmann::json(); };
 
-  // Vehicle geometry for the 3D model: --vehicle, else what `simulate` recorded, else the page's default.
-  nlohmann::json geometry;
+  // The vehicle: --vehicle, else what `simulate` recorded (summary.json's geometry for the 3D model, its
+  // provenance configuration for the actuator limits), else the page's default layout and no limits.
+  nlohmann::json geometry, limits;
   if (!a.vehicle.empty()) {
     const VehicleParams vehicle = LoadVehicle(a.vehicle);
     geometry = VehicleGeometryJson(vehicle);
@@ -215,9 +308,22 @@ int RunReport(const ReportArgs& a) {
     if (vehicle.elevons && !geometry.contains("elevons"))
       geometry["elevons"] = {{"max_deg", vehicle.elevons->eta_max * kRadToDeg}};
     geometry["source"] = fmt::format("--vehicle {}", a.vehicle);
-  } else if (summary.contains("geometry") && summary["geometry"].is_object()) {
-    geometry = summary["geometry"];
-    geometry["source"] = "summary.json";
+    limits = {{"source", geometry["source"]}, {"channels", ActuatorLimitsJson(vehicle)}};
+  } else {
+    if (summary.contains("geometry") && summary["geometry"].is_object()) {
+      geometry = summary["geometry"];
+      geometry["source"] = "summary.json";
+    }
+    const nlohmann::json::json_pointer recorded("/provenance/configuration/vehicle");
+    if (summary.contains(recorded)) {
+      // A run of an older or other schema may not read back: the page then draws no limits, and says so here.
+      try {
+        limits = {{"source", "summary.json"}, {"channels", ActuatorLimitsJson(VehicleFromJson(summary.at(recorded)))}};
+      } catch (const std::exception& e) {
+        std::cerr << fmt::format("tiltrotor: warning: report: {}: provenance.configuration.vehicle cannot be read ({}): "
+                                 "no actuator limits drawn (give --vehicle V.yaml)\n", summary_path.string(), e.what());
+      }
+    }
   }
 
   fs::path normal = fs::absolute(dir).lexically_normal();
@@ -230,19 +336,25 @@ int RunReport(const ReportArgs& a) {
                           "campaign", "run", "seed"})
     if (summary.contains(key)) meta[key] = summary[key];
 
-  const std::vector<std::size_t> idx = KeptSamples(table.rows, static_cast<std::size_t>(a.max_points));
+  const std::vector<std::size_t> shown = ShownColumns(table);
+  std::vector<std::size_t> decimated;  // the shown columns but the time, whose extremes the buckets keep
+  std::copy_if(shown.begin(), shown.end(), std::back_inserter(decimated), [&](std::size_t c) { return table.names[c] != "t"; });
+  const KeptRows kept = KeptSamples(table, decimated, static_cast<std::size_t>(a.max_points));
+  const std::vector<std::size_t>& idx = kept.idx;
+  if (kept.buckets) meta["decimation"] = {{"max_points", a.max_points}, {"buckets", kept.buckets}};
   nlohmann::json head = {{"meta", meta},
                          {"metrics", get("metrics")},
                          {"controller_stats", get("controller_stats")},
                          {"mission", get("mission")},
                          {"mode_timeline", get("mode_timeline")},
                          {"final_state", get("final_state")},
-                         {"geometry", geometry}};
+                         {"geometry", geometry},
+                         {"limits", limits}};
   // The run data, inlined as JSON in a <script> element: '<' only occurs inside JSON strings, where
   // "\u003c" is the same character and cannot end the element ("</script>") early.
   std::string data = head.dump(-1, ' ', true, nlohmann::json::error_handler_t::replace);
   data.pop_back();  // the closing brace: the columns follow
-  data += ",\"columns\":" + ColumnsJson(table, idx) + "}";
+  data += ",\"columns\":" + ColumnsJson(table, shown, idx) + "}";
   std::string safe;
   safe.reserve(data.size());
   for (char ch : data) {
@@ -276,7 +388,10 @@ int RunReport(const ReportArgs& a) {
   if (!a.quiet) {
     const std::uintmax_t bytes = fs::file_size(out, ec);
     std::cout << fmt::format("wrote {} ({}; {} of {} samples{})\n", out.string(), ec ? std::string("?") : SizeText(bytes),
-                             idx.size(), table.rows, idx.size() < table.rows ? ", --max-points" : "");
+                             idx.size(), table.rows,
+                             kept.buckets ? fmt::format(", --max-points {}: each column's min and max in {} time bucket{}",
+                                                        a.max_points, kept.buckets, kept.buckets == 1 ? "" : "s")
+                                          : "");
   }
   return 0;
 }
@@ -289,7 +404,9 @@ Command RegisterReport(CLI::App& parent) {
       "report", "One self-contained HTML file of a run directory: summary, metrics, interactive plots, 3D replay");
   report->add_option("dir", a->dir, "Run directory with trajectory.csv (from `tiltrotor simulate -o DIR`)")->required();
   report->add_option("-o,--output", a->output, "The HTML file to write (default DIR/report.html)");
-  report->add_option("--max-points", a->max_points, "Most samples shown (evenly spread; default 5000)")
+  report->add_option("--max-points", a->max_points,
+                     "Most samples shown (default 5000); a longer run keeps each time bucket's first, last, "
+                     "minimum and maximum of every column")
       ->check(CLI::Range(2L, 10000000L));
   report->add_option("--vehicle", a->vehicle,
                      "Vehicle YAML for the 3D model's layout (default: the geometry summary.json records)");

@@ -13,14 +13,19 @@ from pathlib import Path
 
 import pytest
 
-from conftest import CLI, SOURCE_DIR, SPEC, run_cli
+from conftest import CLI, SOURCE_DIR, SPEC, TT1, run_cli
 
 SCENARIO = SOURCE_DIR / "configs" / "scenarios" / "position-step-10m.yaml"  # closed loop (LQR), 100 Hz log
 DURATION_S = 4
 SAMPLES = 401  # 4 s at 100 Hz, both ends
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 WEB_BUILD = Path(CLI).resolve().parents[1] / "web"  # build/web: the bundle and npm ci's node_modules
-PLOTS = 9  # position, velocity, attitude, rates, rotor speeds, tilts, Mx, My, Mz
+# North, east, altitude, velocity, attitude, rates, rotor speeds, tilts, Mx, My, Mz; a closed-loop run
+# also the position error.
+PLOT_IDS_OPEN = ["north", "east", "altitude", "velocity", "attitude", "rates", "rotor_speeds", "tilts",
+                 "moment_x", "moment_y", "moment_z"]
+PLOT_IDS = PLOT_IDS_OPEN[:3] + ["position_error"] + PLOT_IDS_OPEN[3:]
+PLOTS = len(PLOT_IDS)
 
 
 def run_data(html):
@@ -120,18 +125,95 @@ def test_report_embeds_the_run(run):
             assert abs(a - b) <= 5e-6 * abs(b) + 1e-12, name
     # A constant column is stored once (the setpoint reference: 10 m north).
     assert cols["ref_x_N"] == 10
+    # The position error, computed by the report from the CSV: p − p_ref per axis and its distance.
+    for axis in "xyz":
+        for a, p, r in zip(cols[f"pos_err_{axis}_N"], csv[axis], csv[f"ref_{axis}_N"]):
+            assert abs(a - (p - r)) <= 5e-6 * abs(p - r) + 1e-12, axis
+    distance = [math.dist((x, y, z), (rx, ry, rz)) for x, y, z, rx, ry, rz in
+                zip(csv["x"], csv["y"], csv["z"], csv["ref_x_N"], csv["ref_y_N"], csv["ref_z_N"])]
+    assert cols["pos_err_m"] == pytest.approx(distance, rel=5e-6)
+    # The largest is the one the flight metrics report (computed by the simulator, not the page).
+    assert max(cols["pos_err_m"]) == pytest.approx(summary["metrics"]["max_position_error_m"], rel=5e-6)
+    # The actuator limits the plots draw: the vehicle the run flew, as summary.json's provenance records it
+    # (TT-1, configs/vehicles/tt1.yaml: 0..1171 rad/s, tilt −10°..100°), in SI.
+    import yaml
+
+    tt1 = yaml.safe_load(Path(TT1).read_text())
+    limits = data["limits"]
+    assert limits["source"] == "summary.json"
+    assert limits["channels"] == pytest.approx({
+        **{f"omega_{n[0]}": [tt1["rotors"][n]["omega_min_rad_s"], tt1["rotors"][n]["omega_max_rad_s"]]
+           for n in ("left", "right", "back")},
+        **{f"delta_{s}": [math.radians(tt1["tilt"]["min_deg"]), math.radians(tt1["tilt"]["max_deg"])] for s in "lr"}},
+        rel=1e-12)
 
 
-def test_max_points_keeps_both_ends(run, tmp_path):
+def shown_columns(cols):
+    """The non-constant columns of the page but the time."""
+    return [n for n, v in cols.items() if isinstance(v, list) and n != "t"]
+
+
+def test_max_points_keeps_every_buckets_extremes(run, tmp_path):
     out = tmp_path / "small.html"
     p = run_cli("report", run, "-o", out, "--max-points", 50)
-    assert f"50 of {SAMPLES} samples, --max-points" in p.stdout
-    t = run_data(out.read_text(encoding="utf-8"))["columns"]["t"]
-    csv_t = csv_columns(run / "trajectory.csv")["t"]
-    # Evenly spread: sample k is row round(k (n−1)/(m−1)), so the first and the last sample are kept.
-    assert len(t) == 50 and t[0] == 0 and t[-1] == DURATION_S
-    assert t == [round(csv_t[round(k * (SAMPLES - 1) / 49)], 9) for k in range(50)]
+    data = run_data(out.read_text(encoding="utf-8"))
+    cols, decimation = data["columns"], data["meta"]["decimation"]
+    t = cols["t"]
+    assert f"{len(t)} of {SAMPLES} samples, --max-points 50: each column's min and max in {decimation['buckets']} time " \
+           "bucket" in p.stdout, p.stdout
+    csv = csv_columns(run / "trajectory.csv")
+    # A subset of the rows, in time order, with the first and the last sample, at most 50.
+    assert 2 < len(t) <= 50 and decimation == {"max_points": 50, "buckets": decimation["buckets"]}
+    assert t[0] == 0 and t[-1] == DURATION_S and all(a < b for a, b in zip(t, t[1:]))
+    rows = [csv["t"].index(x) for x in t]
+    for axis in "xyz":  # (the position error the report derives, from every row)
+        csv[f"pos_err_{axis}_N"] = [p - r for p, r in zip(csv[axis], csv[f"ref_{axis}_N"])]
+    csv["pos_err_m"] = [math.hypot(*e) for e in zip(*(csv[f"pos_err_{axis}_N"] for axis in "xyz"))]
+    # Each bucket (equal runs of rows) keeps its first and last row and every column's least and greatest
+    # value in it.
+    n, buckets = SAMPLES, decimation["buckets"]
+    for b in range(buckets):
+        lo, hi = b * n // buckets, (b + 1) * n // buckets
+        kept = [k for k, r in enumerate(rows) if lo <= r < hi]
+        assert rows[kept[0]] == lo and rows[kept[-1]] == hi - 1
+        for name in shown_columns(cols):
+            values = [cols[name][k] for k in kept]
+            assert min(values) == pytest.approx(min(csv[name][lo:hi]), rel=5e-6, abs=1e-12), (b, name)
+            assert max(values) == pytest.approx(max(csv[name][lo:hi]), rel=5e-6, abs=1e-12), (b, name)
     assert run_cli("report", run, "--max-points", 1, check=False).returncode == 2
+    # Fewer than one bucket's first, last, minima and maxima: refused, with the number it would need.
+    p = run_cli("report", run, "-o", tmp_path / "tiny.html", "--max-points", 5, check=False)
+    assert p.returncode == 2 and "--max-points 5 is too few for this run" in p.stderr, p.stderr
+    assert not (tmp_path / "tiny.html").exists()
+
+
+def test_a_one_sample_spike_survives_decimation(run, tmp_path):
+    """A long run's single-sample spike (a rotor speed glitch, a position jump) is in the page however few
+    samples it keeps: an evenly spread subset would step over it."""
+    lines = (run / "trajectory.csv").read_text().splitlines()
+    names = lines[0].split(",")
+    rows = [line.split(",") for line in lines[1:]]
+    # The run repeated 25 times end to end (10025 rows, t continuing), with one spike in omega_b at row 7321.
+    long_rows = []
+    for k in range(25):
+        for r in rows:
+            long_rows.append([repr(float(r[0]) + k * (DURATION_S + 0.01))] + r[1:])
+    spike_row, spike = 7321, 1150.0
+    col = names.index("omega_b")
+    assert float(long_rows[spike_row][col]) < 1100  # a spike above everything else in the column
+    long_rows[spike_row][col] = repr(spike)
+    d = tmp_path / "long"
+    d.mkdir()
+    (d / "trajectory.csv").write_text("\n".join([lines[0]] + [",".join(r) for r in long_rows]) + "\n")
+    (d / "summary.json").write_text((run / "summary.json").read_text())
+    run_cli("report", d, "--max-points", 500, "-q")
+    cols = run_data((d / "report.html").read_text(encoding="utf-8"))["columns"]
+    t = cols["t"]
+    n = len(long_rows)
+    assert len(t) <= 500
+    spike_t = float(long_rows[spike_row][0])
+    assert max(cols["omega_b"]) == spike and t[cols["omega_b"].index(spike)] == pytest.approx(spike_t, abs=1e-6)
+    assert spike_row not in {round(k * (n - 1) / (len(t) - 1)) for k in range(len(t))}  # (even spread: lost)
 
 
 def test_vehicle_option_and_missing_geometry(run, tmp_path):
@@ -210,14 +292,47 @@ def test_failed_report_leaves_the_old_file(run, tmp_path):
     assert sorted(f.name for f in d.iterdir()) == ["report.html", "summary.json", "trajectory.csv"]
 
 
+def assert_demand_under_actual(demand, actual):
+    """A reference or command series as the page draws it, against its actual value's: under it (the
+    caller gives them in drawing order), at least three times as wide, and the actual's colour at 30 %."""
+    assert demand["width"] >= 3 * actual["width"] and not demand["dash"] and not actual["dash"], (demand, actual)
+    hexcolor = actual["stroke"].lstrip("#")
+    rgb = ", ".join(str(int(hexcolor[i:i + 2], 16)) for i in (0, 2, 4))
+    assert demand["stroke"] == f"rgba({rgb}, 0.3)", (demand, actual)
+
+
 def test_page_in_headless_chromium(run, tmp_path):
-    r = open_in_chromium(run / "report.html", tmp_path)
+    r = open_in_chromium(run / "report.html", tmp_path, HOVER="altitude@0.25")
     assert r["externalRequests"] == []  # opened from file:// and asked for nothing else
     first, second = r["first"], r["second"]
     assert first["status"] == "ok", first
     assert first["errors"] == "0" and first["errorList"] == []
     assert int(first["plots"]) == PLOTS and first["plotsInDom"] == PLOTS
+    assert [p["id"] for p in r["plotList"]] == PLOT_IDS
     assert r["title"] == "position-step-10m – tiltrotor report"
+    plots = {p["id"]: p for p in r["plotList"]}
+    # North, east and altitude on charts of their own, each the reference under the flown value: drawn
+    # first (uPlot draws in order), wider, and lighter (the same hue at 30 %).
+    for pid, label in (("north", "north x"), ("east", "east y"), ("altitude", "altitude −z")):
+        ref, flown = plots[pid]["series"]
+        assert (ref["label"], flown["label"]) == (f"reference {label}", label)
+        assert_demand_under_actual(ref, flown)
+    assert plots["altitude"]["series"][0]["min"] == 30  # altitude up: 30 m (z = −30)
+    # The position error: its distance reaches the flight metrics' max position error (the 10 m step).
+    summary = json.loads((run / "summary.json").read_text())
+    err = {s["label"]: s for s in plots["position_error"]["series"]}
+    assert err["|p − p_ref|"]["max"] == pytest.approx(summary["metrics"]["max_position_error_m"], rel=1e-5)
+    assert err["x − x_ref"]["min"] == pytest.approx(-10, abs=1e-6)
+    # Rotor speeds: TT-1's limits (configs/vehicles/tt1.yaml) first, then the commands, then the actual speeds.
+    series = plots["rotor_speeds"]["series"]
+    assert [s["label"] for s in series] == ["limit min 0", "limit max 1171", "ω left commanded", "ω right commanded",
+                                            "ω back commanded", "ω left", "ω right", "ω back"]
+    assert (series[0]["min"], series[1]["max"]) == (0, 1171)
+    assert all(s["dash"] and s["width"] <= 1 for s in series[:2])  # thin, dashed
+    for cmd, actual in zip(series[2:5], series[5:]):
+        assert_demand_under_actual(cmd, actual)
+    tilts = plots["tilts"]["series"]
+    assert [s["label"] for s in tilts[:2]] == ["limit min -10", "limit max 100"]
     # The first WebGL frame read back with gl.readPixels: sky, grid, path and vehicle give many colours.
     assert first["webgl"] == "rendered"
     assert int(first["webglColors"]) >= 20 and float(first["webglStddev"]) > 2, first
@@ -228,11 +343,13 @@ def test_page_in_headless_chromium(run, tmp_path):
     # Pause stops the replay; the slider at 500/1000 is the middle of the run exactly.
     assert r["afterPause"]["replayPlaying"] == "false"
     assert float(r["afterScrub"]["replayTime"]) == pytest.approx(DURATION_S / 2, abs=1e-3)
-    # Hovering the position plot at 1/4 of its width shows the values there in its legend: t ≈ 1 s
-    # (± a few pixels), north x between 0 and the 10 m setpoint, altitude 30 m.
+    # Hovering the north position plot at 1/4 of its width shows the values there in its legend: t ≈ 1 s
+    # (± a few pixels), the 10 m setpoint and north x between 0 and it; the altitude plot: 30 m.
     legend = r["hoverLegend"]
     assert abs(float(legend[0]) - DURATION_S / 4) < 0.05, legend
-    assert 0 < float(legend[1]) < 10 and float(legend[2]) == 10 and abs(float(legend[5]) - 30) < 0.5, legend
+    assert float(legend[1]) == 10 and 0 < float(legend[2]) < 10, legend
+    t, ref, altitude = (float(v) for v in r["hover"]["altitude"])
+    assert abs(t - DURATION_S / 4) < 0.05 and ref == 30 and abs(altitude - 30) < 0.5, r["hover"]
     # Screenshot of the canvas alone: not blank (a blank canvas has one colour, stddev 0).
     from PIL import Image, ImageStat
 
@@ -248,7 +365,7 @@ def test_page_in_headless_chromium(run, tmp_path):
 VTOL = SOURCE_DIR / "configs" / "vehicles" / "tt1-vtol.yaml"
 VTOL_DURATION_S = 4  # (longer than the replay plays in check_report.mjs before it pauses and scrubs)
 DOUBLET_DEG = 6  # aileron doublet on top of the trim: η_l = trim ± 6°, η_r = trim ∓ 6°
-PLOTS_VTOL = PLOTS + 2  # and the elevons and the air data
+PLOTS_VTOL = len(PLOT_IDS_OPEN) + 2  # an open-loop run (no position error), with the elevons and the air data
 VTOL_WIND = (-3.0, 2.0, 0.5)  # NED [m/s]: the air data are not the body velocity
 
 
@@ -331,7 +448,14 @@ def test_seven_input_page_in_chromium(vtol, tmp_path):
     assert first["status"] == "ok" and first["errors"] == "0", first
     assert int(first["plots"]) == PLOTS_VTOL and first["plotsInDom"] == PLOTS_VTOL
     plots = {x["id"]: x["labels"] for x in r["plotList"]}
-    assert plots["elevons"] == ["t [s]", "η left", "cmd left", "η right", "cmd right"]
+    assert "position_error" not in plots  # open loop: no reference, no error
+    # The elevons: ±30° (configs/vehicles/tt1-vtol.yaml), then the commands, then the deflections.
+    assert plots["elevons"] == ["t [s]", "limit min -30", "limit max 30", "η left commanded", "η right commanded",
+                                "η left", "η right"]
+    elevons = next(p["series"] for p in r["plotList"] if p["id"] == "elevons")
+    assert (elevons[0]["min"], elevons[1]["max"]) == pytest.approx((-30, 30), rel=1e-12)
+    for cmd, actual in zip(elevons[2:4], elevons[4:]):
+        assert_demand_under_actual(cmd, actual)
     assert plots["air_data"] == ["t [s]", "V_a [m/s]", "α [deg]", "β [deg]"]
     assert "wing" in plots["moment_x"]
     # The wing is drawn, and its elevons show the run's deflection: after the scrub to the middle of the

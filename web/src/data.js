@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The run data embedded in the page by `tiltrotor report` (apps/commands/report.cpp):
 //   { meta: {...}, metrics: {...} | null, controller_stats: {...} | null, geometry: {...} | null,
+//     limits: { source, channels: { omega_l: [min, max], ... } } | null   (SI: rad/s, rad),
 //     columns: { name: [numbers...] | number } }   (a number = a column that is constant)
 // Column names are those of trajectory.csv: t, the 12 states x y z u v w phi theta psi p q r (SI, rad),
 // the actual actuators omega_l omega_r omega_b delta_l delta_r, the commands cmd_*, the reference
 // ref_* (closed loop) and per-component wrenches <component>_{M,F}{x,y,z}_B. A vehicle with elevons adds
 // eta_l eta_r (and cmd_eta_*); a run with a `wing` component also carries the wind wind_{x,y,z}_N, from
-// which the page derives the air data air_V_a, air_alpha, air_beta.
+// which the page derives the air data air_V_a, air_alpha, air_beta. A closed-loop run has its position
+// error too, pos_err_{x,y,z}_N = p − p_ref and pos_err_m = |p − p_ref| (computed by report.cpp from every
+// sample). A long run's rows are min-max decimated (meta.decimation: each bucket's first, last, minimum
+// and maximum of every column), so the time steps are uneven.
 
 export function loadRunData() {
   const el = document.getElementById('run-data');

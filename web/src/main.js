@@ -60,6 +60,9 @@ const num = (v, digits = 3, unit = '') =>
   v === null || v === undefined ? '–' : typeof v !== 'number' ? String(v) :
   !Number.isFinite(v) ? '–' : `${Math.abs(v) >= 1e4 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(2) : +v.toPrecision(digits)}${unit ? ' ' + unit : ''}`;
 
+/// How the samples were chosen when not all are shown (report.cpp).
+const decimation = (m) => `each column's min and max in ${m.decimation.buckets} time buckets`;
+
 function buildHeader(run) {
   const m = run.meta || {};
   const head = document.querySelector('header.report-head');
@@ -76,7 +79,7 @@ function buildHeader(run) {
   if (m.status) chip('run', m.status, m.status === 'completed' ? 'ok' : 'bad');
   if (run.metrics) chip('closed loop', run.metrics.stable ? 'stable' : 'NOT stable', run.metrics.stable ? 'ok' : 'bad');
   if (m.integrator) chip('integrator', m.integrator);
-  chip('samples', m.samples && m.samples !== run.n ? `${run.n} shown of ${m.samples}` : run.n);
+  chip('samples', m.samples && m.samples !== run.n ? `${run.n} shown of ${m.samples} (${decimation(m)})` : run.n);
   head.append(chips);
 }
 
@@ -123,7 +126,7 @@ function buildSummary(container, run) {
   row('final time', num(m.t_final, 4, 's'));
   if (m.steps !== undefined) row('integrator steps', String(m.steps));
   if (m.wall_time_s !== undefined) row('wall time', num(m.wall_time_s, 3, 's'));
-  row('samples in the page', m.samples && m.samples !== run.n ? `${run.n} of ${m.samples}` : String(run.n));
+  row('samples in the page', m.samples && m.samples !== run.n ? `${run.n} of ${m.samples} (${decimation(m)})` : String(run.n));
   if (run.final_state) {
     const f = run.final_state;
     row('final position (NED)', `${num(f[0])}, ${num(f[1])}, ${num(f[2])} m`);
@@ -152,6 +155,7 @@ function buildReplay(panel, run, plots) {
   const legend = el('div', { class: 'legend3d' });
   legend.innerHTML = '<span style="background:#1f6feb"></span>flown ' +
     (run.cols.ref_x_N ? '<span style="background:#111"></span>reference ' : '') +
+    '<span style="background:#7d8696"></span>ground track ' +
     '<span style="background:#d62728"></span>left <span style="background:#2ca02c"></span>right ' +
     '<span style="background:#1f77b4"></span>tail <span style="background:#ff8c1a"></span>nose';
   const play = el('button', { id: 'play', type: 'button', text: 'Play' });

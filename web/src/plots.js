@@ -9,65 +9,95 @@ import 'uplot/dist/uPlot.min.css';
 export const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b', '#17becf', '#e377c2'];
 const DEG = 180 / Math.PI;
 
-/// The figures of `tiltrotor plot` (scripts/tiltrotor_plot.py), as interactive plots.
-function plotSpecs(cols) {
+/// `hex` (#rrggbb) at opacity `alpha`.
+function tint(hex, alpha) {
+  const v = parseInt(hex.slice(1), 16);
+  return `rgba(${v >> 16}, ${(v >> 8) & 255}, ${v & 255}, ${alpha})`;
+}
+
+// As in `tiltrotor plot`: what was asked for (a reference, a command) is a wide, light line of the
+// channel's colour under what happened (the state, the actuator), a narrow line in the full colour, so the
+// two differ in width and shade and the narrow one shows inside the wide one where they coincide. The
+// vehicle's actuator limits are thin dashed dark-red lines. uPlot draws its series in order, so each chart
+// lists its limits first, then its demands, then the actual values: nothing covers what it should reveal.
+const ACTUAL_WIDTH = 1.5;
+const demanded = (color) => ({ color: tint(color, 0.3), width: 5, role: 'demanded' });
+const LIMIT = { color: '#7f0000', width: 1, dash: [5, 3], role: 'limit' };
+
+/// A chart's series in drawing order: the limits of its channels (from run.limits), the demands, the
+/// actual values. `channels`: { col, label, color, demand (its reference or command column), demandLabel,
+/// k (scale to the chart's unit) }.
+function layered(channels, limits) {
+  const ranges = [];  // distinct [min, max] of the channels that have limits, with the channels' labels
+  for (const c of channels) {
+    const r = limits[c.col];
+    if (!r) continue;
+    const same = ranges.find((x) => x.range[0] === r[0] && x.range[1] === r[1]);
+    if (same) same.labels.push(c.label); else ranges.push({ range: r, labels: [c.label], k: c.k || 1 });
+  }
+  const limitSeries = ranges.flatMap(({ range, labels, k }) => {
+    const which = ranges.length > 1 ? ` (${labels.join(', ')})` : '';
+    return [{ value: range[0] * k, label: `limit min ${fmt(range[0] * k)}${which}`, ...LIMIT },
+      { value: range[1] * k, label: `limit max ${fmt(range[1] * k)}${which}`, ...LIMIT }];
+  });
+  return [...limitSeries,
+    ...channels.filter((c) => c.demand).map((c) => ({ col: c.demand, label: c.demandLabel, k: c.k, ...demanded(c.color) })),
+    ...channels.map((c) => ({ col: c.col, label: c.label, k: c.k, color: c.color, width: ACTUAL_WIDTH, role: 'actual' }))];
+}
+
+/// The figures of `tiltrotor plot` (scripts/tiltrotor_plot.py), as interactive plots. Limits: run.limits.channels.
+function plotSpecs(cols, limits) {
   const specs = [];
   const comps = Object.keys(cols).filter((n) => n.endsWith('_Mx_B')).map((n) => n.slice(0, -5));
-  const ref = { dash: [6, 4], width: 1.3 };
-  specs.push({ id: 'position', title: 'Position (NED) vs reference', unit: 'm', series: [
-    { col: 'x', label: 'north x', color: COLORS[0] },
-    { col: 'ref_x_N', label: 'ref north', color: COLORS[0], ...ref },
-    { col: 'y', label: 'east y', color: COLORS[1] },
-    { col: 'ref_y_N', label: 'ref east', color: COLORS[1], ...ref },
-    { col: 'z', label: 'altitude −z', color: COLORS[2], k: -1 },
-    { col: 'ref_z_N', label: 'ref altitude', color: COLORS[2], k: -1, ...ref },
-  ] });
-  specs.push({ id: 'velocity', title: 'Body velocity v_NB_B (FRD)', unit: 'm/s', series: [
+  const plain = (series) => series.map((s) => ({ width: ACTUAL_WIDTH, role: 'actual', ...s }));
+  // North, east and altitude on charts of their own (their magnitudes differ by orders).
+  for (const [id, col, label, color, k] of [['north', 'x', 'north x', COLORS[0], 1], ['east', 'y', 'east y', COLORS[1], 1],
+    ['altitude', 'z', 'altitude −z', COLORS[2], -1]]) {
+    specs.push({ id, title: `Position: ${label} (NED) vs reference`, unit: 'm', series: layered([
+      { col, label, color, k, demand: `ref_${col}_N`, demandLabel: `reference ${label}` }], {}) });
+  }
+  // A closed-loop run's position error (report.cpp adds the columns from every sample): per axis, and
+  // the distance; altitude error + above the reference.
+  specs.push({ id: 'position_error', title: 'Position error p − p_ref (closed loop)', unit: 'm', series: plain([
+    { col: 'pos_err_x_N', label: 'x − x_ref', color: COLORS[0], width: 1 },
+    { col: 'pos_err_y_N', label: 'y − y_ref', color: COLORS[1], width: 1 },
+    { col: 'pos_err_z_N', label: 'altitude − ref', color: COLORS[2], width: 1, k: -1 },
+    { col: 'pos_err_m', label: '|p − p_ref|', color: '#000000', width: 2 },
+  ]) });
+  specs.push({ id: 'velocity', title: 'Body velocity v_NB_B (FRD)', unit: 'm/s', series: plain([
     { col: 'u', label: 'u forward', color: COLORS[0] },
     { col: 'v', label: 'v right', color: COLORS[1] },
     { col: 'w', label: 'w down', color: COLORS[2] },
-  ] });
-  specs.push({ id: 'attitude', title: 'Attitude (Euler Z-Y-X, ψ unwrapped)', unit: 'deg', series: [
+  ]) });
+  specs.push({ id: 'attitude', title: 'Attitude (Euler Z-Y-X, ψ unwrapped)', unit: 'deg', series: layered([
     { col: 'phi', label: 'roll φ', color: COLORS[0], k: DEG },
     { col: 'theta', label: 'pitch θ', color: COLORS[1], k: DEG },
-    { col: 'psi', label: 'yaw ψ', color: COLORS[2], k: DEG },
-    { col: 'ref_psi', label: 'ref yaw', color: COLORS[2], k: DEG, ...ref },
-  ] });
-  specs.push({ id: 'rates', title: 'Body rates w_NB_B', unit: 'deg/s', series: [
+    { col: 'psi', label: 'yaw ψ', color: COLORS[2], k: DEG, demand: 'ref_psi', demandLabel: 'reference yaw' },
+  ], {}) });
+  specs.push({ id: 'rates', title: 'Body rates w_NB_B', unit: 'deg/s', series: plain([
     { col: 'p', label: 'p', color: COLORS[0], k: DEG },
     { col: 'q', label: 'q', color: COLORS[1], k: DEG },
     { col: 'r', label: 'r', color: COLORS[2], k: DEG },
-  ] });
-  specs.push({ id: 'rotor_speeds', title: 'Rotor speeds (solid actual, dashed commanded)', unit: 'rad/s', series: [
-    { col: 'omega_l', label: 'ω left', color: COLORS[0] },
-    { col: 'cmd_omega_l', label: 'cmd left', color: COLORS[0], ...ref },
-    { col: 'omega_r', label: 'ω right', color: COLORS[1] },
-    { col: 'cmd_omega_r', label: 'cmd right', color: COLORS[1], ...ref },
-    { col: 'omega_b', label: 'ω back', color: COLORS[2] },
-    { col: 'cmd_omega_b', label: 'cmd back', color: COLORS[2], ...ref },
-  ] });
-  specs.push({ id: 'tilts', title: 'Tilt angles (solid actual, dashed commanded)', unit: 'deg', series: [
-    { col: 'delta_l', label: 'δ left', color: COLORS[0], k: DEG },
-    { col: 'cmd_delta_l', label: 'cmd left', color: COLORS[0], k: DEG, ...ref },
-    { col: 'delta_r', label: 'δ right', color: COLORS[1], k: DEG },
-    { col: 'cmd_delta_r', label: 'cmd right', color: COLORS[1], k: DEG, ...ref },
-  ] });
+  ]) });
+  const actuators = (names, symbol, k) => names.map(([col, side], i) => ({
+    col, label: `${symbol} ${side}`, color: COLORS[i], k, demand: `cmd_${col}`, demandLabel: `${symbol} ${side} commanded` }));
+  const legendNote = '(wide light: commanded, narrow: actual, dashed: limits)';
+  specs.push({ id: 'rotor_speeds', title: `Rotor speeds ${legendNote}`, unit: 'rad/s',
+    series: layered(actuators([['omega_l', 'left'], ['omega_r', 'right'], ['omega_b', 'back']], 'ω'), limits) });
+  specs.push({ id: 'tilts', title: `Tilt angles ${legendNote}`, unit: 'deg',
+    series: layered(actuators([['delta_l', 'left'], ['delta_r', 'right']], 'δ', DEG), limits) });
   // Seven-input vehicles (VTOL_SPEC §1): the elevons, and the air data of a winged run (§2).
-  specs.push({ id: 'elevons', title: 'Elevons, trailing edge down + (solid actual, dashed commanded)', unit: 'deg', series: [
-    { col: 'eta_l', label: 'η left', color: COLORS[0], k: DEG },
-    { col: 'cmd_eta_l', label: 'cmd left', color: COLORS[0], k: DEG, ...ref },
-    { col: 'eta_r', label: 'η right', color: COLORS[1], k: DEG },
-    { col: 'cmd_eta_r', label: 'cmd right', color: COLORS[1], k: DEG, ...ref },
-  ] });
+  specs.push({ id: 'elevons', title: `Elevons, trailing edge down + ${legendNote}`, unit: 'deg',
+    series: layered(actuators([['eta_l', 'left'], ['eta_r', 'right']], 'η', DEG), limits) });
   specs.push({ id: 'air_data', title: 'Air data: airspeed V_a (left axis), angle of attack α and sideslip β (right axis)',
-    unit: 'V_a [m/s]', unit2: 'α, β [deg]', series: [
+    unit: 'V_a [m/s]', unit2: 'α, β [deg]', series: plain([
       { col: 'air_V_a', label: 'V_a [m/s]', color: COLORS[0] },
       { col: 'air_alpha', label: 'α [deg]', color: COLORS[1], k: DEG, scale: 'y2' },
       { col: 'air_beta', label: 'β [deg]', color: COLORS[2], k: DEG, scale: 'y2' },
-    ] });
+    ]) });
   for (const [a, name] of [['x', 'Roll'], ['y', 'Pitch'], ['z', 'Yaw']]) {
     specs.push({ id: `moment_${a}`, title: `${name} moment M${a} per component (body FRD)`, unit: 'N m',
-      series: comps.map((c, i) => ({ col: `${c}_M${a}_B`, label: c.replace(/_/g, ' '), color: COLORS[i % COLORS.length] })) });
+      series: plain(comps.map((c, i) => ({ col: `${c}_M${a}_B`, label: c.replace(/_/g, ' '), color: COLORS[i % COLORS.length] }))) });
   }
   return specs;
 }
@@ -127,22 +157,25 @@ export function buildPlots(container, run, onSeek) {
       if (visible) p.marker.style.left = `${x - 1}px`;
     }
   };
-  for (const spec of plotSpecs(cols)) {
-    const series = spec.series.filter((s) => cols[s.col]);
-    if (!series.length) continue;
+  const limits = (run.limits && run.limits.channels) || {};
+  for (const spec of plotSpecs(cols, limits)) {
+    // A chart is drawn if the run has one of its data columns (its limits alone are no reason).
+    if (!spec.series.some((s) => s.role !== 'limit' && cols[s.col])) continue;
+    const series = spec.series.filter((s) => s.role === 'limit' || cols[s.col]);
     const box = document.createElement('div');
     box.className = 'plot';
     box.dataset.plot = spec.id;
     container.appendChild(box);
     // (A non-finite value, e.g. α where it is undefined, is a gap: null for uPlot.)
-    const data = [t, ...series.map((s) => cols[s.col].map((v) => (Number.isFinite(v) ? (s.k ? v * s.k : v) : null)))];
+    const data = [t, ...series.map((s) => (s.role === 'limit' ? t.map(() => s.value)
+      : cols[s.col].map((v) => (Number.isFinite(v) ? (s.k ? v * s.k : v) : null))))];
     const opts = {
       title: spec.title,
       width: Math.max(300, box.clientWidth - 12),
       height: 250,
       scales: { x: { time: false, min: tMin, max: tMax } },
       series: [{ label: 't [s]', value: (u, v) => fmt(v) },
-        ...series.map((s) => ({ label: s.label, stroke: s.color, width: s.width || 1.6, dash: s.dash,
+        ...series.map((s) => ({ label: s.label, stroke: s.color, width: s.width, dash: s.dash,
           value: (u, v) => fmt(v), points: { show: false }, ...(s.scale ? { scale: s.scale } : {}) }))],
       axes: [{ label: 'time t [s]', labelSize: 18, size: 36, grid: { stroke: '#e9ecf0' } },
         { label: spec.unit, labelSize: 18, size: 58, grid: { stroke: '#e9ecf0' } },
@@ -155,6 +188,7 @@ export function buildPlots(container, run, onSeek) {
       hooks: { setScale: [() => place()] },
     };
     const u = new uPlot(opts, data, box);
+    box.uplot = u;  // the chart as drawn, for the browser console and web/test/check_report.mjs
     const marker = document.createElement('div');
     marker.className = 'time-marker';
     u.over.appendChild(marker);

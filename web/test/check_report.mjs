@@ -2,7 +2,7 @@
 // Open a `tiltrotor report` HTML file in real headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core; no browser is downloaded) from file:// with #autoplay, and print what the page did as
 // JSON: its own status block, the page errors and console errors, every request that was not file://,
-// the replay time read twice 1.5 s apart, the plots drawn (id and series labels), the replay's note and the mission's leg timeline. Screenshots: OUT_DIR/page.png (full page) and
+// the replay time read twice 1.5 s apart, the plots drawn (id, series labels, each series' stroke, width, dash and range), the replay's note and the mission's leg timeline. Screenshots: OUT_DIR/page.png (full page) and
 // OUT_DIR/scene.png (the WebGL canvas). Used by python/tests/test_report.py.
 //   NODE_PATH=build/web/node_modules [HOVER=plot@0.6,...] node check_report.mjs REPORT.html OUT_DIR
 import { createRequire } from 'node:module';
@@ -37,9 +37,16 @@ try {
       plotsInDom: document.querySelectorAll('.plot .uplot canvas').length };
   });
   out.first = await status();
-  // Every plot drawn, by id, with the labels of its series (its legend).
+  // Every plot drawn, by id, with the labels of its series (its legend) and, from the uPlot chart itself
+  // (plots.js keeps it as the box's `uplot`), each series as drawn, in drawing order: label, stroke colour,
+  // line width and dash, and the least and greatest value plotted.
   out.plotList = await page.evaluate(() => [...document.querySelectorAll('.plot[data-plot]')].map((p) => ({
-    id: p.dataset.plot, labels: [...p.querySelectorAll('.u-legend .u-series .u-label')].map((l) => l.textContent) })));
+    id: p.dataset.plot, labels: [...p.querySelectorAll('.u-legend .u-series .u-label')].map((l) => l.textContent),
+    series: p.uplot.series.slice(1).map((s, k) => {
+      const values = p.uplot.data[k + 1].filter((v) => v !== null && Number.isFinite(v));
+      return { label: s.label, stroke: typeof s.stroke === 'function' ? s.stroke(p.uplot, k + 1) : s.stroke, width: s.width,
+        dash: s.dash || null, min: Math.min(...values), max: Math.max(...values) };
+    }) })));
   out.replayNote = await page.evaluate(() => [...document.querySelectorAll('#replay .note')].map((n) => n.textContent).join(' '));
   // The mission's leg timeline, if any: each leg's name, its left edge and width (CSS), its tooltip.
   out.timeline = await page.evaluate(() => [...document.querySelectorAll('.timeline .leg')].map((l) => ({
@@ -49,7 +56,7 @@ try {
   await page.waitForTimeout(1500);
   out.second = await status();
   out.title = await page.title();
-  // The controls: pause, then scrub to the middle; hover a plot and read its legend. A short run may have
+  // The controls: pause, then scrub to the middle; hover the north position plot and read its legend. A short run may have
   // played to its end already on a loaded machine (the replay stops there, and Play would restart it), so
   // the button is pressed only while it plays; the status is read after two animation frames, when the
   // page has drawn the scrubbed time.
@@ -60,10 +67,10 @@ try {
   await page.locator('#scrub').fill('500');
   await frames();
   out.afterScrub = await status();
-  const plot = page.locator('.plot[data-plot="position"] .u-over');
+  const plot = page.locator('.plot[data-plot="north"] .u-over');
   const box = await plot.boundingBox();
   await page.mouse.move(box.x + box.width * 0.25, box.y + box.height / 2);
-  out.hoverLegend = await page.locator('.plot[data-plot="position"] .u-legend .u-value').allTextContents();
+  out.hoverLegend = await page.locator('.plot[data-plot="north"] .u-legend .u-value').allTextContents();
   // HOVER="plot@fraction,...": the legend values of more plots, hovered at that fraction of their width.
   out.hover = {};
   for (const spec of (process.env.HOVER || '').split(',').filter(Boolean)) {
