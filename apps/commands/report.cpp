@@ -187,8 +187,9 @@ std::vector<std::size_t> BucketExtremes(const Table& t, const std::vector<std::s
 }
 
 /// The rows the page gets, at most `max_points`: every row if they fit; else a min-max decimation
-/// (BucketExtremes) with the most buckets that fit (by bisection), so that a spike of any shown column survives however
-/// long the run (an evenly spread subset would step over it). `buckets` is 0 if nothing was decimated.
+/// (BucketExtremes) with the most buckets that fit (by bisection), so that a spike of any shown column
+/// survives however long the run (an evenly spread subset would step over it). `buckets` is 0 if nothing
+/// was decimated.
 struct KeptRows {
   std::vector<std::size_t> idx;
   std::size_t buckets = 0;
