@@ -332,21 +332,30 @@ def plot_3d(cols, title):
     # The legend gets the figure's right-hand strip, so it never covers the box (constrained layout does not
     # place the legend of a 3D axes).
     fig = plt.figure(figsize=(9.5, 7))
-    ax = fig.add_axes((0.0, 0.0, 0.8, 0.95), projection="3d")
+    ax = fig.add_axes((0.0, 0.0, 0.77, 0.95), projection="3d")
     # Drawn in the order given (not sorted by depth): the ground track, then the reference, then the flight
     # on top of both, then the start and end markers.
     ax.computed_zorder = False
+    # The floor of the box is the ground (z = 0) when the flight is low compared with its horizontal extent
+    # (at least 4 m), the rule of the report's 3D scene; a flight high above a small area (a hover at 30 m)
+    # would be a dot in a box reaching down to the ground, so its floor is just below the path instead, and
+    # the track's label says where it is drawn.
+    horizontal = max(np.ptp(x), np.ptp(y), 4.0)
+    ground = min(0.0, h.min())  # (below 0 only if the run went below the ground)
+    if h.min() - ground <= horizontal:
+        floor, track_h, track_label = ground, 0.0, "ground track (z = 0)"
+    else:
+        floor = track_h = h.min() - 0.25 * horizontal
+        track_label = f"ground track, drawn\nat altitude {floor:.1f} m\n(z = 0 out of frame)"
     # Plot east on the horizontal axis and north into the page, altitude up (a map seen from the south-west).
-    # The ground track: the path's projection on the ground, altitude 0 (z = 0), muted.
-    ax.plot(y, x, np.zeros_like(h), color="0.65", lw=1.0, zorder=1, label="ground track (z = 0)")
+    # The ground track: the path's projection on the ground, muted.
+    ax.plot(y, x, np.full_like(h, track_h), color="0.65", lw=1.0, zorder=1, label=track_label)
     if all(f"ref_{n}_N" in cols for n in ("x", "y", "z")):
         ax.plot(cols["ref_y_N"], cols["ref_x_N"], -cols["ref_z_N"], color=COLORS[0], label="reference", **DEMANDED)
     ax.plot(y, x, h, color=COLORS[0], label="flown", **ACTUAL)
     ax.scatter([y[0]], [x[0]], [h[0]], color="#2ca02c", s=14, zorder=4, label="start", depthshade=False)
     ax.scatter([y[-1]], [x[-1]], [h[-1]], color="#d62728", s=14, zorder=4, label="end", depthshade=False)
-    # Equal scale on the three axes (a span of at least 1 m), so the path is not distorted; the floor of
-    # the box is the ground (or the lowest point, if the run went below it), so the track lies on it.
-    floor = min(0.0, h.min())
+    # Equal scale on the three axes (a span of at least 1 m), so the path is not distorted.
     half = max(np.ptp(y), np.ptp(x), h.max() - floor, 1.0) / 2 * 1.05
     mid_y, mid_x = (y.max() + y.min()) / 2, (x.max() + x.min()) / 2
     ax.set_xlim(mid_y - half, mid_y + half)
@@ -356,7 +365,7 @@ def plot_3d(cols, title):
     ax.set_ylabel("north x [m]")
     ax.set_zlabel("altitude −z [m]")
     ax.set_title(f"{title}: 3D trajectory")
-    ax.legend(loc="upper left", bbox_to_anchor=(0.8, 0.95), bbox_transform=fig.transFigure, borderaxespad=0,
+    ax.legend(loc="upper left", bbox_to_anchor=(0.78, 0.95), bbox_transform=fig.transFigure, borderaxespad=0,
               fontsize=8, framealpha=0.9)
     return fig
 

@@ -190,6 +190,11 @@ def check_simulate(run):
     assert command == "simulate configs/scenarios/hover-recovery-roll30.yaml -o results/roll30"
     assert run.script_out("python", '["provenance"]').splitlines()[1] == str(
         ["configs/scenarios/hover-recovery-roll30.yaml", "configs/vehicles/tt1.yaml", "configs/controllers/lqr.yaml"])
+    # Its figures: the printed line the page shows, the title it names, the error axis, TT-1's limits.
+    assert run.out("tiltrotor plot results/roll30") in run.text
+    svg = (roll / "plots" / "position.svg").read_text()
+    assert "hover-recovery-roll30: position (NED)" in svg and "position error [m]" in svg
+    assert "limits 0 / 1171 rad/s" in (roll / "plots" / "rotor_speeds.svg").read_text()
     # From a state and an input, 2 s at 100 Hz, rotors stopped: it drops, less than in vacuum.
     z = np.genfromtxt(run.dir / "results" / "drop" / "trajectory.csv", delimiter=",", names=True)["z"]
     assert len(z) == 201

@@ -444,20 +444,31 @@ def test_ground_track_and_3d_order(closed):
     m = plot_module()
     figs, cols = figures(m, closed)
     ax = figs["trajectory_3d"].axes[0]
-    track, = lines(ax, "ground track (z = 0)")
+    # 1.5 s of the step at 30 m: high above a small area, so the box's floor is 1 m (a quarter of the
+    # 4 m least horizontal extent) below the lowest point, and the track is drawn there, its label says so.
+    h = -cols["z"]
+    assert h.min() > 20 and max(np.ptp(cols["x"]), np.ptp(cols["y"])) < 4
+    floor = h.min() - 1
+    track, = lines(ax, f"ground track, drawn\nat altitude {floor:.1f} m\n(z = 0 out of frame)")
     flown, = lines(ax, "flown")
     ref, = lines(ax, "reference")
     ty, tx, tz = track.get_data_3d()
-    assert np.array_equal(ty, cols["y"]) and np.array_equal(tx, cols["x"]) and not tz.any()  # at altitude 0
-    assert np.array_equal(flown.get_data_3d()[2], -cols["z"])
-    assert min(-cols["z"]) > 20  # (the flight is 30 m up: the box reaches down to the ground anyway)
-    assert ax.get_zlim()[0] == 0
+    assert np.array_equal(ty, cols["y"]) and np.array_equal(tx, cols["x"]) and np.allclose(tz, floor, rtol=0, atol=1e-12)
+    assert np.array_equal(flown.get_data_3d()[2], h)
+    assert ax.get_zlim()[0] == pytest.approx(floor, abs=1e-12)
     # Drawn in the order given, the track under the reference under the flight; the markers small.
     assert not ax.computed_zorder
     assert track.get_zorder() < ref.get_zorder() < flown.get_zorder()
     assert all(c.get_sizes()[0] <= 20 for c in ax.collections)
     assert track.get_color() == "0.65" and flown.get_color() == m.COLORS[0]  # the track muted
-    for f in figs.values():
+    # The same flight 2 m above the ground (less than its 4 m least extent): the floor is the ground, and
+    # the track lies on it, at altitude 0.
+    low = dict(cols, z=cols["z"] - cols["z"].max() - 2)
+    fig = m.plot_3d(low, "low")
+    ax = fig.axes[0]
+    track, = lines(ax, "ground track (z = 0)")
+    assert not track.get_data_3d()[2].any() and ax.get_zlim()[0] == 0
+    for f in [fig, *figs.values()]:
         m.plt.close(f)
 
 
