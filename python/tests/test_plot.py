@@ -52,7 +52,7 @@ def test_plot_bad_dir(tmp_path):
 
 
 def test_plot_with_reference_columns(run, tmp_path):
-    # A closed-loop run's CSV ends with the reference ref_x_N ... ref_psi: plotted dashed, no error.
+    # A closed-loop run's CSV ends with the reference ref_x_N ... ref_psi: plotted under the flown values, no error.
     import numpy as np
 
     header = (run / "trajectory.csv").read_text().splitlines()[0]
