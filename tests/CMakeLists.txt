@@ -22,4 +22,4 @@ add_test(NAME Layers.NoIncludePointsUp COMMAND python3 ${PROJECT_SOURCE_DIR}/scr
 add_test(NAME Layers.FixtureWithAnUpwardIncludeFails
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${CMAKE_CURRENT_SOURCE_DIR}/layers-fixture)
 set_tests_properties(Layers.FixtureWithAnUpwardIncludeFails PROPERTIES
-                     PASS_REGULAR_EXPRESSION "src/model/upward.cpp:5: model \\(level 1\\) includes io \\(level 5\\)")
+                     PASS_REGULAR_EXPRESSION "src/model/upward.cpp:5: model \\(level 1\\) includes io \\(level 6\\)")

@@ -24,6 +24,7 @@
 #include "progress.hpp"
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor::cli {
 namespace {

@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Campaigns: running runs (TBB), the result files, the journal and the merge of shards.
+// Campaign results (io/campaign.hpp): the header, runs.csv rows, the result files, the merge of
+// shards, the directory lock and the journal.
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,7 +13,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -23,46 +20,12 @@
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/mat.hpp"
 #include "tiltrotor/io/output.hpp"
+#include "tiltrotor/io/provenance.hpp"
 
 namespace tiltrotor {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double MetricValue(const std::string& name, const Scenario& s, const ScenarioResult& r) {
-  const SimulationResult& sim = r.simulation;
-  if (name == "t_final_s") return sim.t_final;
-  if (name == "final_distance_m") return (sim.final_state.head<3>() - s.initial.x0.head<3>()).norm();
-  if (!r.closed_loop) return kNaN;
-  const FlightMetrics& m = r.closed_loop->metrics;
-  if (name == "stable") return m.stable ? 1.0 : 0.0;
-  if (name == "settle_time_s") return m.settle_time_s;
-  if (name == "overshoot_m") return m.overshoot_m;
-  if (name == "rms_position_error_m") return m.rms_position_error_m;
-  if (name == "max_position_error_m") return m.max_position_error_m;
-  if (name == "final_position_error_m") return m.final_position_error_m;
-  if (name == "rms_yaw_error_deg") return m.rms_yaw_error_deg;
-  if (name == "max_attitude_deg") return m.max_attitude_deg;
-  if (name == "saturation_fraction") return m.saturation_fraction;
-  if (name == "max_saturation") return m.max_saturation;
-  if (name == "control_effort") return m.control_effort;
-  if (name == "command_variation_per_s") return m.command_variation_per_s;
-  if (name == "energy_J") return m.energy_J;
-  throw std::logic_error("unknown metric " + name);
-}
-
-bool Passes(const Campaign& c, const RunRecord& r) {
-  if (r.status != ToString(SimStatus::kCompleted)) return false;
-  for (const PassCriterion& p : c.pass) {
-    const auto it = std::find(c.metrics.begin(), c.metrics.end(), p.metric);
-    const double v = r.metrics[static_cast<std::size_t>(it - c.metrics.begin())];
-    if (p.equals && (v != 0) != *p.equals) return false;
-    if (p.min && !(v >= *p.min)) return false;  // NaN fails
-    if (p.max && !(v <= *p.max)) return false;
-  }
-  return true;
-}
 
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> out;
@@ -82,64 +45,11 @@ double ParseDouble(const std::string& s) {
   return v;
 }
 
-/// Linear-interpolation percentile (type 7) of sorted values.
-double Percentile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return kNaN;
-  const double h = (static_cast<double>(sorted.size()) - 1) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
-nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 std::string Fmt(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : std::string("-"); }
 
 std::string HexFingerprint(std::uint64_t f) { return fmt::format("{:016x}", f); }
 
 }  // namespace
-
-RunRecord RunCampaignIndex(const Campaign& c, long index, ScenarioResult* result) {
-  RunRecord r;
-  r.run = index;
-  r.seed = RunSeed(c.seed, index);
-  r.parameters = SampleParameters(c, index);
-  r.metrics.assign(c.metrics.size(), kNaN);
-  try {
-    const Scenario s = MakeRunScenario(c, r.parameters, r.seed);
-    ScenarioResult res = RunScenario(s);
-    r.status = ToString(res.simulation.status);
-    r.reason = res.simulation.reason;
-    for (std::size_t k = 0; k < c.metrics.size(); ++k) r.metrics[k] = MetricValue(c.metrics[k], s, res);
-    if (result) *result = std::move(res);
-  } catch (const std::exception& e) {
-    r.status = "error";
-    r.reason = e.what();
-  }
-  r.pass = Passes(c, r);
-  return r;
-}
-
-std::vector<RunRecord> RunCampaignIndices(const Campaign& c, const std::vector<long>& indices, int threads,
-                                          const std::function<void(const RunRecord&)>& on_done) {
-  std::vector<RunRecord> out(indices.size());
-  std::mutex mutex;
-  const auto body = [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      out[i] = RunCampaignIndex(c, indices[i]);
-      if (on_done) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        on_done(out[i]);
-      }
-    }
-  };
-  // One task per run (grain 1, simple partitioner): runs differ in length, TBB's work stealing balances.
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, indices.size(), 1), body, tbb::simple_partitioner());
-  });
-  return out;
-}
 
 CampaignHeader MakeHeader(const Campaign& c) {
   CampaignHeader h;
@@ -160,19 +70,22 @@ CampaignHeader MakeHeader(const Campaign& c) {
   return h;
 }
 
-nlohmann::json CampaignHeader::ToJson() const {
-  return {{"name", name},
-          {"runs", runs},
-          {"seed", seed},
-          {"fingerprint", HexFingerprint(fingerprint)},
-          {"parameters", parameters},
-          {"metrics", metrics},
-          {"boolean_metrics", boolean_metrics},
-          {"worst_by", worst_by},
-          {"build", build}};
+namespace {
+
+/// campaign.json's header fields (and back).
+nlohmann::json HeaderJson(const CampaignHeader& h) {
+  return {{"name", h.name},
+          {"runs", h.runs},
+          {"seed", h.seed},
+          {"fingerprint", HexFingerprint(h.fingerprint)},
+          {"parameters", h.parameters},
+          {"metrics", h.metrics},
+          {"boolean_metrics", h.boolean_metrics},
+          {"worst_by", h.worst_by},
+          {"build", h.build}};
 }
 
-CampaignHeader CampaignHeader::FromJson(const nlohmann::json& j) {
+CampaignHeader HeaderFromJson(const nlohmann::json& j) {
   CampaignHeader h;
   h.name = j.at("name").get<std::string>();
   h.runs = j.at("runs").get<long>();
@@ -185,6 +98,8 @@ CampaignHeader CampaignHeader::FromJson(const nlohmann::json& j) {
   h.build = j.value("build", std::string("(not recorded)"));
   return h;
 }
+
+}  // namespace
 
 std::string CsvHeaderLine(const CampaignHeader& h) {
   std::string s = "run";
@@ -221,78 +136,6 @@ RunRecord ParseCsvRowLine(const CampaignHeader& h, const std::string& line) {
   r.pass = f[i++] == "true";
   r.seed = std::stoull(f[i++]);
   return r;
-}
-
-nlohmann::json AggregateRuns(const CampaignHeader& h, const std::vector<RunRecord>& runs) {
-  const long n = static_cast<long>(runs.size());
-  const long k = std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.pass; });
-  nlohmann::json a;
-  a["campaign"] = h.name;
-  a["runs"] = n;
-  a["runs_planned"] = h.runs;
-  a["complete"] = n == h.runs;
-  a["passed"] = k;
-  // Wilson score interval, 95 % (z = Φ⁻¹(0.975)).
-  constexpr double z = 1.959963984540054;
-  if (n > 0) {
-    const double nd = static_cast<double>(n), p = static_cast<double>(k) / nd;
-    const double denom = 1 + z * z / nd, centre = (p + z * z / (2 * nd)) / denom;
-    const double half = z * std::sqrt(p * (1 - p) / nd + z * z / (4 * nd * nd)) / denom;
-    a["success_rate"] = p;
-    a["success_rate_wilson95"] = {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-  } else {
-    a["success_rate"] = nullptr;
-    a["success_rate_wilson95"] = nullptr;
-  }
-  std::map<std::string, long> statuses;
-  for (const RunRecord& r : runs) ++statuses[r.status];
-  a["status_counts"] = statuses;
-  nlohmann::json metrics = nlohmann::json::object();
-  for (std::size_t m = 0; m < h.metrics.size(); ++m) {
-    std::vector<double> v;
-    for (const RunRecord& r : runs)
-      if (std::isfinite(r.metrics[m])) v.push_back(r.metrics[m]);
-    std::sort(v.begin(), v.end());
-    double sum = 0;
-    for (const double x : v) sum += x;
-    nlohmann::json s = {{"count", v.size()},
-                        {"mean", Num(v.empty() ? kNaN : sum / static_cast<double>(v.size()))},
-                        {"min", Num(v.empty() ? kNaN : v.front())},
-                        {"p5", Num(Percentile(v, 0.05))},
-                        {"p50", Num(Percentile(v, 0.50))},
-                        {"p95", Num(Percentile(v, 0.95))},
-                        {"max", Num(v.empty() ? kNaN : v.back())}};
-    metrics[h.metrics[m]] = s;
-  }
-  a["metrics"] = metrics;
-  // Worst runs: failed runs first, then by worst_by, largest first (NaN counts as worst); ties by index.
-  const auto wi = std::find(h.metrics.begin(), h.metrics.end(), h.worst_by);
-  const std::size_t w = static_cast<std::size_t>(wi - h.metrics.begin());
-  std::vector<const RunRecord*> order;
-  for (const RunRecord& r : runs) order.push_back(&r);
-  const auto key = [&](const RunRecord* r) {
-    const double v = wi == h.metrics.end() ? 0.0 : r->metrics[w];
-    return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
-  };
-  std::sort(order.begin(), order.end(), [&](const RunRecord* x, const RunRecord* y) {
-    if (x->pass != y->pass) return !x->pass;
-    const double kx = key(x), ky = key(y);
-    if (kx != ky) return kx > ky;
-    return x->run < y->run;
-  });
-  nlohmann::json worst = nlohmann::json::array();
-  for (std::size_t i = 0; i < std::min<std::size_t>(10, order.size()); ++i) {
-    const RunRecord& r = *order[i];
-    nlohmann::json e = {{"run", r.run}, {"status", r.status}, {"pass", r.pass}};
-    nlohmann::json params = nlohmann::json::object();
-    for (std::size_t p = 0; p < h.parameters.size(); ++p) params[h.parameters[p]] = Num(r.parameters[p]);
-    e["parameters"] = params;
-    if (wi != h.metrics.end()) e[h.worst_by] = Num(r.metrics[w]);
-    worst.push_back(e);
-  }
-  a["worst_by"] = h.worst_by;
-  a["worst_runs"] = worst;
-  return a;
 }
 
 namespace {
@@ -344,7 +187,7 @@ void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vec
                           const nlohmann::json& extra) {
   CreateOutputDirectory(dir);
   std::sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
-  nlohmann::json info = h.ToJson();
+  nlohmann::json info = HeaderJson(h);
   info.update(extra);
   const nlohmann::json provenance = ProvenanceJson();
   if (!info.contains("provenance")) info["provenance"] = provenance;
@@ -379,7 +222,7 @@ void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vec
 std::pair<CampaignHeader, std::vector<RunRecord>> ReadCampaignResults(const fs::path& dir) {
   std::ifstream jin(dir / "campaign.json");
   if (!jin) throw std::runtime_error(fmt::format("'{}' has no campaign.json", dir.string()));
-  const CampaignHeader h = CampaignHeader::FromJson(nlohmann::json::parse(jin));
+  const CampaignHeader h = HeaderFromJson(nlohmann::json::parse(jin));
   std::ifstream in(dir / "runs.csv");
   if (!in) throw std::runtime_error(fmt::format("'{}' has no runs.csv", dir.string()));
   std::string line;

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Campaign files: loading and validation, the parameter-path table, seeds and sampling.
+// Campaign files: loading and validation against the study layer's parameter-path and metric tables.
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -17,139 +16,14 @@
 namespace tiltrotor {
 namespace {
 
-/// How a parameter path changes a scenario: `apply(run, base, value)`.
-struct ParameterPath {
-  ParameterPathInfo info;
-  bool positive;      ///< the value must be > 0 (scales, mass)
-  bool closed_loop;   ///< needs a `control:` section in the base scenario
-  std::function<void(Scenario&, const Scenario&, double)> apply;
-};
-
-void ShiftCom(Scenario& s, const Scenario& base, int axis, double d) {
-  // The CoM moves by d along body axis `axis`: every point's position relative to the CoM moves by −d.
-  // (Applied relative to the base, so x, y and z offsets compose.)
-  for (int i = 0; i < 3; ++i) {
-    s.vehicle.rotors[i].position_B[axis] = base.vehicle.rotors[i].position_B[axis] - d;
-  }
-  s.vehicle.aero.center_of_pressure_B[axis] = base.vehicle.aero.center_of_pressure_B[axis] - d;
-  if (s.vehicle.wing && base.vehicle.wing)
-    s.vehicle.wing->r_ac_B[axis] = base.vehicle.wing->r_ac_B[axis] - d;
-}
-
-/// Rotor i's thrust (resp. torque) law = the base's × v: k_T, or every C_T of a propeller.
-void ScaleRotorLaw(Scenario& s, const Scenario& base, double v, bool thrust) {
-  for (int i = 0; i < 3; ++i) {
-    RotorParams& r = s.vehicle.rotors[i];
-    const RotorParams& b = base.vehicle.rotors[i];
-    (thrust ? r.k_T : r.k_Q) = thrust ? b.k_T : b.k_Q;
-    if (r.propeller && b.propeller) (thrust ? r.propeller->C_T : r.propeller->C_Q) = thrust ? b.propeller->C_T : b.propeller->C_Q;
-    thrust ? r.ScaleThrust(v) : r.ScaleTorque(v);
-  }
-}
-
-const std::vector<ParameterPath>& Paths() {
-  static const std::vector<ParameterPath> paths = [] {
-    std::vector<ParameterPath> p;
-    const auto add = [&](std::string_view path, std::string_view desc, bool positive, bool closed,
-                         std::function<void(Scenario&, const Scenario&, double)> f) {
-      p.push_back({{path, desc}, positive, closed, std::move(f)});
-    };
-    add("vehicle.mass_kg", "plant mass [kg] (replaces the base value)", true,
-        false, [](Scenario& s, const Scenario&, double v) { s.vehicle.mass = v; });
-    add("vehicle.mass_scale", "plant mass = base mass x value", true, false,
-        [](Scenario& s, const Scenario& b, double v) { s.vehicle.mass = b.vehicle.mass * v; });
-    add("vehicle.inertia_scale", "plant inertia matrix = base inertia x value", true, false,
-        [](Scenario& s, const Scenario& b, double v) { s.vehicle.inertia = b.vehicle.inertia * v; });
-    add("vehicle.kT_scale", "every rotor's thrust law = base x value (k_T, or a propeller's C_T(J))", true, false,
-        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, true); });
-    add("vehicle.kQ_scale", "every rotor's drag-torque law = base x value (k_Q, or a propeller's C_Q(J))", true, false,
-        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, false); });
-    static const std::string rotor_paths[3] = {"vehicle.rotors.left.kT_scale", "vehicle.rotors.right.kT_scale",
-                                               "vehicle.rotors.back.kT_scale"};
-    for (int i = 0; i < 3; ++i)
-      add(rotor_paths[i], "this rotor's thrust law x value (after vehicle.kT_scale)", true, false,
-          [i](Scenario& s, const Scenario&, double v) { s.vehicle.rotors[i].ScaleThrust(v); });
-    static const std::string com_paths[3] = {"vehicle.com_offset_m.x", "vehicle.com_offset_m.y",
-                                             "vehicle.com_offset_m.z"};
-    for (int a = 0; a < 3; ++a)
-      add(com_paths[a], "CoM displacement along this body axis [m]: rotor positions, the centre of pressure and the wing's r_ac move by -value",
-          false, false, [a](Scenario& s, const Scenario& b, double v) { ShiftCom(s, b, a, v); });
-    static const std::string wind_paths[3] = {"wind.constant_m_s.x", "wind.constant_m_s.y", "wind.constant_m_s.z"};
-    for (int a = 0; a < 3; ++a)
-      add(wind_paths[a], "mean wind, this NED component [m/s] (replaces the base value)", false, false,
-          [a](Scenario& s, const Scenario&, double v) { s.wind.constant_N[a] = v; });
-    struct State {
-      const char* path;
-      int index;
-      double to_si;
-      const char* desc;
-    };
-    static const State states[] = {
-        {"initial_state.x", 0, 1, "initial north position [m]"},
-        {"initial_state.y", 1, 1, "initial east position [m]"},
-        {"initial_state.z", 2, 1, "initial down position [m]"},
-        {"initial_state.u", 3, 1, "initial body velocity u [m/s]"},
-        {"initial_state.v", 4, 1, "initial body velocity v [m/s]"},
-        {"initial_state.w", 5, 1, "initial body velocity w [m/s]"},
-        {"initial_state.phi_deg", 6, kDegToRad, "initial roll [deg]"},
-        {"initial_state.theta_deg", 7, kDegToRad, "initial pitch [deg]"},
-        {"initial_state.psi_deg", 8, kDegToRad, "initial yaw [deg]"},
-        {"initial_state.p_deg_s", 9, kDegToRad, "initial roll rate [deg/s]"},
-        {"initial_state.q_deg_s", 10, kDegToRad, "initial pitch rate [deg/s]"},
-        {"initial_state.r_deg_s", 11, kDegToRad, "initial yaw rate [deg/s]"},
-    };
-    for (const State& st : states)
-      add(st.path, st.desc, false, false,
-          [st](Scenario& s, const Scenario&, double v) { s.initial.x0[st.index] = v * st.to_si; });
-    add("control.model_mismatch.mass_scale", "controller's model mass = nominal x value", true, true,
-        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.mass_scale = v; });
-    add("control.model_mismatch.inertia_scale", "controller's model inertia = nominal x value", true, true,
-        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.inertia_scale = v; });
-    add("control.model_mismatch.thrust_coefficient_scale", "controller's model thrust law (k_T or C_T(J)) = nominal x value", true, true,
-        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.thrust_coefficient_scale = v; });
-    return p;
-  }();
-  return paths;
-}
-
 /// Settings that exist but are not numbers (a clear message instead of "unknown path").
 constexpr std::string_view kNonNumericPrefixes[] = {
     "name", "description", "vehicle.name", "vehicle.components", "integrator.type", "actuators.ideal",
     "control.controller", "control.reference", "inputs", "base", "environment.atmosphere"};
 
-const ParameterPath* FindPath(std::string_view path) {
-  for (const ParameterPath& p : Paths())
-    if (p.info.path == path) return &p;
-  return nullptr;
-}
-
-constexpr MetricInfo kMetrics[] = {
-    {"t_final_s", false, false, "time the run ended [s]"},
-    {"final_distance_m", false, false, "distance between the initial and the final position [m]"},
-    {"stable", true, true, "FlightMetrics::stable (1/0)"},
-    {"settle_time_s", true, false, "settling time [s] (NaN: never settles)"},
-    {"overshoot_m", true, false, "overshoot [m]"},
-    {"rms_position_error_m", true, false, "RMS position error [m]"},
-    {"max_position_error_m", true, false, "largest position error [m]"},
-    {"final_position_error_m", true, false, "final position error [m]"},
-    {"rms_yaw_error_deg", true, false, "RMS heading error [deg]"},
-    {"max_attitude_deg", true, false, "largest |roll| or |pitch| [deg]"},
-    {"saturation_fraction", true, false, "fraction of control updates that saturated"},
-    {"max_saturation", true, false, "largest fraction of a command that was cut"},
-    {"control_effort", true, false, "normalised RMS command deviation"},
-    {"command_variation_per_s", true, false, "normalised command total variation per second"},
-    {"energy_J", true, false, "rotor shaft energy [J]"},
-};
-
-const MetricInfo* FindMetric(std::string_view name) {
-  for (const MetricInfo& m : kMetrics)
-    if (m.name == name) return &m;
-  return nullptr;
-}
-
 std::vector<std::string_view> MetricNames() {
   std::vector<std::string_view> n;
-  for (const MetricInfo& m : kMetrics) n.push_back(m.name);
+  for (const MetricInfo& m : CampaignMetrics()) n.push_back(m.name);
   return n;
 }
 
@@ -159,9 +33,7 @@ constexpr std::string_view kDistKeys[] = {"dist", "low", "high", "mean", "sigma"
 constexpr std::string_view kDistNames[] = {"uniform", "normal", "log-uniform", "choice", "grid"};
 constexpr std::string_view kCriterionKeys[] = {"min", "max"};
 
-double Phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
-
-Distribution ReadDistribution(const YamlValue& v, const ParameterPath& path) {
+Distribution ReadDistribution(const YamlValue& v, const ParameterPathInfo& path) {
   Distribution d;
   const NumberSpec any{Sign::kAny, "a number"};
   if (v.IsScalar()) {
@@ -187,7 +59,7 @@ Distribution ReadDistribution(const YamlValue& v, const ParameterPath& path) {
   const auto positive_support = [&](double low, const YamlValue& at) {
     if (path.positive && !(low > 0))
       throw at.Error(fmt::format("the distribution can draw values <= 0 (low {}), but {} must be > 0", low,
-                                 path.info.path));
+                                 path.path));
   };
   switch (kind) {
     case 0:
@@ -212,14 +84,14 @@ Distribution ReadDistribution(const YamlValue& v, const ParameterPath& path) {
         if ((d.low && d.a < *d.low) || (d.high && d.a > *d.high))
           throw m.Find("mean")->Error("sigma is 0 and the mean lies outside [low, high]");
       } else {
-        const double pl = d.low ? Phi((*d.low - d.a) / d.b) : 0.0, ph = d.high ? Phi((*d.high - d.a) / d.b) : 1.0;
-        if (!(ph - pl > 1e-12))
-          throw m.self().Error(fmt::format("[low, high] holds probability {:.3g} of the normal distribution", ph - pl));
+        const double mass = NormalMass(d);
+        if (!(mass > 1e-12))
+          throw m.self().Error(fmt::format("[low, high] holds probability {:.3g} of the normal distribution", mass));
       }
       if (path.positive) {
         if (!d.low && d.b > 0)
           throw m.Require("sigma", "").Error(fmt::format(
-              "an untruncated normal can draw values <= 0, but {} must be > 0: give low: (> 0)", path.info.path));
+              "an untruncated normal can draw values <= 0, but {} must be > 0: give low: (> 0)", path.path));
         if (d.low) positive_support(*d.low, *m.Find("low"));
         if (!d.low && !(d.a > 0)) positive_support(d.a, *m.Find("mean"));
       }
@@ -234,7 +106,7 @@ Distribution ReadDistribution(const YamlValue& v, const ParameterPath& path) {
         d.values = vals->Numbers(any, 1);
         for (std::size_t i = 0; i < d.values.size(); ++i)
           if (path.positive && !(d.values[i] > 0))
-            throw vals->Error(fmt::format("value {} must be > 0 for {}", d.values[i], path.info.path));
+            throw vals->Error(fmt::format("value {} must be > 0 for {}", d.values[i], path.path));
       } else if (kind == 4) {
         const double low = RequireNumber(m, "low", any), high = RequireNumber(m, "high", any);
         const YamlValue cv = m.Require("count", "a number of grid points >= 1");
@@ -253,81 +125,7 @@ Distribution ReadDistribution(const YamlValue& v, const ParameterPath& path) {
   return d;
 }
 
-/// The uniform double in [0, 1) of a 64-bit word (53 bits).
-double Unit(std::uint64_t x) { return static_cast<double>(x >> 11) * 0x1.0p-53; }
-
-/// A SplitMix64 stream.
-struct Stream {
-  std::uint64_t state;
-  std::uint64_t Next() {
-    state += 0x9E3779B97F4A7C15ULL;
-    return SplitMix64(state);
-  }
-};
-
-double Draw(const Distribution& d, std::uint64_t seed) {
-  Stream s{seed};
-  switch (d.kind) {
-    case Distribution::Kind::kFixed:
-      return d.a;
-    case Distribution::Kind::kUniform:
-      return d.a + (d.b - d.a) * Unit(s.Next());
-    case Distribution::Kind::kLogUniform:
-      return std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * Unit(s.Next()));
-    case Distribution::Kind::kNormal: {
-      if (d.b == 0) return d.a;
-      // Inverse CDF on the (truncated) probability interval: one draw, no rejection loop.
-      const double pl = d.low ? Phi((*d.low - d.a) / d.b) : 0.0, ph = d.high ? Phi((*d.high - d.a) / d.b) : 1.0;
-      double u = pl + (ph - pl) * ((static_cast<double>(s.Next() >> 11) + 0.5) * 0x1.0p-53);
-      u = std::clamp(u, 1e-300, 1.0 - 1e-16);
-      double x = d.a - d.b * std::sqrt(2.0) * boost::math::erfc_inv(2.0 * u);
-      if (d.low) x = std::max(x, *d.low);
-      if (d.high) x = std::min(x, *d.high);
-      return x;
-    }
-    case Distribution::Kind::kChoice: {
-      const auto n = d.values.size();
-      return d.values[std::min<std::size_t>(n - 1, static_cast<std::size_t>(Unit(s.Next()) * static_cast<double>(n)))];
-    }
-    case Distribution::Kind::kGrid:
-      break;  // by run index (SampleParameters)
-  }
-  return d.a;
-}
-
 }  // namespace
-
-std::span<const ParameterPathInfo> CampaignParameterPaths() {
-  static const std::vector<ParameterPathInfo> infos = [] {
-    std::vector<ParameterPathInfo> v;
-    for (const ParameterPath& p : Paths()) v.push_back(p.info);
-    return v;
-  }();
-  return infos;
-}
-
-std::span<const MetricInfo> CampaignMetrics() { return kMetrics; }
-
-std::uint64_t Fnv1a(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t RunSeed(std::uint64_t master, long index) {
-  return SplitMix64(master + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(index) + 1));
-}
-
-std::uint64_t SubSeed(std::uint64_t run_seed, std::string_view name) { return SplitMix64(run_seed ^ Fnv1a(name)); }
 
 void SetCampaignRuns(Campaign& c, long runs) {
   if (runs < 1) throw std::invalid_argument(fmt::format("--runs {}: expected a number of runs >= 1", runs));
@@ -365,7 +163,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     for (const auto& kv : params->node()) {
       const std::string key = kv.first.as<std::string>();
       const YamlValue v(doc, kv.second, params->ChildPath(key), kv.first.Mark());
-      const ParameterPath* p = FindPath(key);
+      const ParameterPathInfo* p = FindCampaignParameterPath(key);
       if (!p) {
         for (const std::string_view prefix : kNonNumericPrefixes)
           if (key == prefix || key.rfind(std::string(prefix) + ".", 0) == 0)
@@ -383,7 +181,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
   }
 
   const auto check_metric = [&](const YamlValue& at, const std::string& name) {
-    const MetricInfo* mi = FindMetric(name);
+    const MetricInfo* mi = FindCampaignMetric(name);
     if (!mi) {
       const auto names = MetricNames();
       const auto hint = Suggest(name, names);
@@ -437,7 +235,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     if (std::find(c.metrics.begin(), c.metrics.end(), c.worst_by) == c.metrics.end()) c.metrics.push_back(c.worst_by);
   } else {
     for (const std::string& name : c.metrics)
-      if (!FindMetric(name)->boolean && (c.worst_by.empty() || name == "max_position_error_m")) c.worst_by = name;
+      if (!FindCampaignMetric(name)->boolean && (c.worst_by.empty() || name == "max_position_error_m")) c.worst_by = name;
   }
 
   std::ifstream in(file, std::ios::binary);
@@ -445,35 +243,6 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
   ss << in.rdbuf();
   c.fingerprint = Fnv1a(ss.str()) ^ Fnv1a(fmt::format("runs={} seed={}", c.runs, c.seed));
   return c;
-}
-
-std::vector<double> SampleParameters(const Campaign& c, long index) {
-  const std::uint64_t seed = RunSeed(c.seed, index);
-  std::vector<double> out(c.parameters.size());
-  // Grids: mixed-radix digits of the run index, the last grid parameter varying fastest.
-  std::uint64_t rest = static_cast<std::uint64_t>(index);
-  for (std::size_t k = c.parameters.size(); k-- > 0;) {
-    const Distribution& d = c.parameters[k].distribution;
-    if (d.kind != Distribution::Kind::kGrid) continue;
-    out[k] = d.values[rest % d.values.size()];
-    rest /= d.values.size();
-  }
-  for (std::size_t k = 0; k < c.parameters.size(); ++k)
-    if (c.parameters[k].distribution.kind != Distribution::Kind::kGrid)
-      out[k] = Draw(c.parameters[k].distribution, SubSeed(seed, c.parameters[k].path));
-  return out;
-}
-
-Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, std::uint64_t run_seed) {
-  Scenario s = c.base;
-  if (s.control && !s.control->model) s.control->model = c.base.vehicle;
-  // In the table's order, not the file's, so that e.g. a rotor's kT_scale applies after vehicle.kT_scale.
-  for (const ParameterPath& p : Paths())
-    for (std::size_t k = 0; k < c.parameters.size(); ++k)
-      if (c.parameters[k].path == p.info.path) p.apply(s, c.base, values[k]);
-  if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
-  if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
-  return s;
 }
 
 schema::Json schema::CampaignSchema() {

@@ -1,0 +1,420 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Campaigns (study/campaign.hpp): the parameter-path and metric tables, seeds and sampling, the
+// runner on a TBB pool, and the aggregate statistics.
+#include "tiltrotor/study/campaign.hpp"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <boost/math/special_functions/erf.hpp>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "tiltrotor/math/units.hpp"
+
+namespace tiltrotor {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// How a parameter path changes a scenario: `apply(run, base, value)`.
+struct ParameterPath {
+  ParameterPathInfo info;
+  std::function<void(Scenario&, const Scenario&, double)> apply;
+};
+
+void ShiftCom(Scenario& s, const Scenario& base, int axis, double d) {
+  // The CoM moves by d along body axis `axis`: every point's position relative to the CoM moves by −d.
+  // (Applied relative to the base, so x, y and z offsets compose.)
+  for (int i = 0; i < 3; ++i) {
+    s.vehicle.rotors[i].position_B[axis] = base.vehicle.rotors[i].position_B[axis] - d;
+  }
+  s.vehicle.aero.center_of_pressure_B[axis] = base.vehicle.aero.center_of_pressure_B[axis] - d;
+  if (s.vehicle.wing && base.vehicle.wing)
+    s.vehicle.wing->r_ac_B[axis] = base.vehicle.wing->r_ac_B[axis] - d;
+}
+
+/// Rotor i's thrust (resp. torque) law = the base's × v: k_T, or every C_T of a propeller.
+void ScaleRotorLaw(Scenario& s, const Scenario& base, double v, bool thrust) {
+  for (int i = 0; i < 3; ++i) {
+    RotorParams& r = s.vehicle.rotors[i];
+    const RotorParams& b = base.vehicle.rotors[i];
+    (thrust ? r.k_T : r.k_Q) = thrust ? b.k_T : b.k_Q;
+    if (r.propeller && b.propeller) (thrust ? r.propeller->C_T : r.propeller->C_Q) = thrust ? b.propeller->C_T : b.propeller->C_Q;
+    thrust ? r.ScaleThrust(v) : r.ScaleTorque(v);
+  }
+}
+
+const std::vector<ParameterPath>& Paths() {
+  static const std::vector<ParameterPath> paths = [] {
+    std::vector<ParameterPath> p;
+    const auto add = [&](std::string_view path, std::string_view desc, bool positive, bool closed,
+                         std::function<void(Scenario&, const Scenario&, double)> f) {
+      p.push_back({{path, desc, positive, closed}, std::move(f)});
+    };
+    add("vehicle.mass_kg", "plant mass [kg] (replaces the base value)", true,
+        false, [](Scenario& s, const Scenario&, double v) { s.vehicle.mass = v; });
+    add("vehicle.mass_scale", "plant mass = base mass x value", true, false,
+        [](Scenario& s, const Scenario& b, double v) { s.vehicle.mass = b.vehicle.mass * v; });
+    add("vehicle.inertia_scale", "plant inertia matrix = base inertia x value", true, false,
+        [](Scenario& s, const Scenario& b, double v) { s.vehicle.inertia = b.vehicle.inertia * v; });
+    add("vehicle.kT_scale", "every rotor's thrust law = base x value (k_T, or a propeller's C_T(J))", true, false,
+        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, true); });
+    add("vehicle.kQ_scale", "every rotor's drag-torque law = base x value (k_Q, or a propeller's C_Q(J))", true, false,
+        [](Scenario& s, const Scenario& b, double v) { ScaleRotorLaw(s, b, v, false); });
+    static const std::string rotor_paths[3] = {"vehicle.rotors.left.kT_scale", "vehicle.rotors.right.kT_scale",
+                                               "vehicle.rotors.back.kT_scale"};
+    for (int i = 0; i < 3; ++i)
+      add(rotor_paths[i], "this rotor's thrust law x value (after vehicle.kT_scale)", true, false,
+          [i](Scenario& s, const Scenario&, double v) { s.vehicle.rotors[i].ScaleThrust(v); });
+    static const std::string com_paths[3] = {"vehicle.com_offset_m.x", "vehicle.com_offset_m.y",
+                                             "vehicle.com_offset_m.z"};
+    for (int a = 0; a < 3; ++a)
+      add(com_paths[a], "CoM displacement along this body axis [m]: rotor positions, the centre of pressure and the wing's r_ac move by -value",
+          false, false, [a](Scenario& s, const Scenario& b, double v) { ShiftCom(s, b, a, v); });
+    static const std::string wind_paths[3] = {"wind.constant_m_s.x", "wind.constant_m_s.y", "wind.constant_m_s.z"};
+    for (int a = 0; a < 3; ++a)
+      add(wind_paths[a], "mean wind, this NED component [m/s] (replaces the base value)", false, false,
+          [a](Scenario& s, const Scenario&, double v) { s.wind.constant_N[a] = v; });
+    struct State {
+      const char* path;
+      int index;
+      double to_si;
+      const char* desc;
+    };
+    static const State states[] = {
+        {"initial_state.x", 0, 1, "initial north position [m]"},
+        {"initial_state.y", 1, 1, "initial east position [m]"},
+        {"initial_state.z", 2, 1, "initial down position [m]"},
+        {"initial_state.u", 3, 1, "initial body velocity u [m/s]"},
+        {"initial_state.v", 4, 1, "initial body velocity v [m/s]"},
+        {"initial_state.w", 5, 1, "initial body velocity w [m/s]"},
+        {"initial_state.phi_deg", 6, kDegToRad, "initial roll [deg]"},
+        {"initial_state.theta_deg", 7, kDegToRad, "initial pitch [deg]"},
+        {"initial_state.psi_deg", 8, kDegToRad, "initial yaw [deg]"},
+        {"initial_state.p_deg_s", 9, kDegToRad, "initial roll rate [deg/s]"},
+        {"initial_state.q_deg_s", 10, kDegToRad, "initial pitch rate [deg/s]"},
+        {"initial_state.r_deg_s", 11, kDegToRad, "initial yaw rate [deg/s]"},
+    };
+    for (const State& st : states)
+      add(st.path, st.desc, false, false,
+          [st](Scenario& s, const Scenario&, double v) { s.initial.x0[st.index] = v * st.to_si; });
+    add("control.model_mismatch.mass_scale", "controller's model mass = nominal x value", true, true,
+        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.mass_scale = v; });
+    add("control.model_mismatch.inertia_scale", "controller's model inertia = nominal x value", true, true,
+        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.inertia_scale = v; });
+    add("control.model_mismatch.thrust_coefficient_scale", "controller's model thrust law (k_T or C_T(J)) = nominal x value", true, true,
+        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.thrust_coefficient_scale = v; });
+    return p;
+  }();
+  return paths;
+}
+
+constexpr MetricInfo kMetrics[] = {
+    {"t_final_s", false, false, "time the run ended [s]"},
+    {"final_distance_m", false, false, "distance between the initial and the final position [m]"},
+    {"stable", true, true, "FlightMetrics::stable (1/0)"},
+    {"settle_time_s", true, false, "settling time [s] (NaN: never settles)"},
+    {"overshoot_m", true, false, "overshoot [m]"},
+    {"rms_position_error_m", true, false, "RMS position error [m]"},
+    {"max_position_error_m", true, false, "largest position error [m]"},
+    {"final_position_error_m", true, false, "final position error [m]"},
+    {"rms_yaw_error_deg", true, false, "RMS heading error [deg]"},
+    {"max_attitude_deg", true, false, "largest |roll| or |pitch| [deg]"},
+    {"saturation_fraction", true, false, "fraction of control updates that saturated"},
+    {"max_saturation", true, false, "largest fraction of a command that was cut"},
+    {"control_effort", true, false, "normalised RMS command deviation"},
+    {"command_variation_per_s", true, false, "normalised command total variation per second"},
+    {"energy_J", true, false, "rotor shaft energy [J]"},
+};
+
+double Phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+/// The uniform double in [0, 1) of a 64-bit word (53 bits).
+double Unit(std::uint64_t x) { return static_cast<double>(x >> 11) * 0x1.0p-53; }
+
+/// A SplitMix64 stream.
+struct Stream {
+  std::uint64_t state;
+  std::uint64_t Next() {
+    state += 0x9E3779B97F4A7C15ULL;
+    return SplitMix64(state);
+  }
+};
+
+double Draw(const Distribution& d, std::uint64_t seed) {
+  Stream s{seed};
+  switch (d.kind) {
+    case Distribution::Kind::kFixed:
+      return d.a;
+    case Distribution::Kind::kUniform:
+      return d.a + (d.b - d.a) * Unit(s.Next());
+    case Distribution::Kind::kLogUniform:
+      return std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * Unit(s.Next()));
+    case Distribution::Kind::kNormal: {
+      if (d.b == 0) return d.a;
+      // Inverse CDF on the (truncated) probability interval: one draw, no rejection loop.
+      const double pl = d.low ? Phi((*d.low - d.a) / d.b) : 0.0, ph = d.high ? Phi((*d.high - d.a) / d.b) : 1.0;
+      double u = pl + (ph - pl) * ((static_cast<double>(s.Next() >> 11) + 0.5) * 0x1.0p-53);
+      u = std::clamp(u, 1e-300, 1.0 - 1e-16);
+      double x = d.a - d.b * std::sqrt(2.0) * boost::math::erfc_inv(2.0 * u);
+      if (d.low) x = std::max(x, *d.low);
+      if (d.high) x = std::min(x, *d.high);
+      return x;
+    }
+    case Distribution::Kind::kChoice: {
+      const auto n = d.values.size();
+      return d.values[std::min<std::size_t>(n - 1, static_cast<std::size_t>(Unit(s.Next()) * static_cast<double>(n)))];
+    }
+    case Distribution::Kind::kGrid:
+      break;  // by run index (SampleParameters)
+  }
+  return d.a;
+}
+
+double MetricValue(const std::string& name, const Scenario& s, const ScenarioResult& r) {
+  const SimulationResult& sim = r.simulation;
+  if (name == "t_final_s") return sim.t_final;
+  if (name == "final_distance_m") return (sim.final_state.head<3>() - s.initial.x0.head<3>()).norm();
+  if (!r.closed_loop) return kNaN;
+  const FlightMetrics& m = r.closed_loop->metrics;
+  if (name == "stable") return m.stable ? 1.0 : 0.0;
+  if (name == "settle_time_s") return m.settle_time_s;
+  if (name == "overshoot_m") return m.overshoot_m;
+  if (name == "rms_position_error_m") return m.rms_position_error_m;
+  if (name == "max_position_error_m") return m.max_position_error_m;
+  if (name == "final_position_error_m") return m.final_position_error_m;
+  if (name == "rms_yaw_error_deg") return m.rms_yaw_error_deg;
+  if (name == "max_attitude_deg") return m.max_attitude_deg;
+  if (name == "saturation_fraction") return m.saturation_fraction;
+  if (name == "max_saturation") return m.max_saturation;
+  if (name == "control_effort") return m.control_effort;
+  if (name == "command_variation_per_s") return m.command_variation_per_s;
+  if (name == "energy_J") return m.energy_J;
+  throw std::logic_error("unknown metric " + name);
+}
+
+bool Passes(const Campaign& c, const RunRecord& r) {
+  if (r.status != ToString(SimStatus::kCompleted)) return false;
+  for (const PassCriterion& p : c.pass) {
+    const auto it = std::find(c.metrics.begin(), c.metrics.end(), p.metric);
+    const double v = r.metrics[static_cast<std::size_t>(it - c.metrics.begin())];
+    if (p.equals && (v != 0) != *p.equals) return false;
+    if (p.min && !(v >= *p.min)) return false;  // NaN fails
+    if (p.max && !(v <= *p.max)) return false;
+  }
+  return true;
+}
+
+/// Linear-interpolation percentile (type 7) of sorted values.
+double Percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return kNaN;
+  const double h = (static_cast<double>(sorted.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+std::span<const ParameterPathInfo> CampaignParameterPaths() {
+  static const std::vector<ParameterPathInfo> infos = [] {
+    std::vector<ParameterPathInfo> v;
+    for (const ParameterPath& p : Paths()) v.push_back(p.info);
+    return v;
+  }();
+  return infos;
+}
+
+std::span<const MetricInfo> CampaignMetrics() { return kMetrics; }
+
+std::uint64_t Fnv1a(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t RunSeed(std::uint64_t master, long index) {
+  return SplitMix64(master + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(index) + 1));
+}
+
+std::uint64_t SubSeed(std::uint64_t run_seed, std::string_view name) { return SplitMix64(run_seed ^ Fnv1a(name)); }
+
+const ParameterPathInfo* FindCampaignParameterPath(std::string_view path) {
+  for (const ParameterPath& p : Paths())
+    if (p.info.path == path) return &p.info;
+  return nullptr;
+}
+
+const MetricInfo* FindCampaignMetric(std::string_view name) {
+  for (const MetricInfo& m : kMetrics)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+double NormalMass(const Distribution& d) {
+  const double pl = d.low ? Phi((*d.low - d.a) / d.b) : 0.0, ph = d.high ? Phi((*d.high - d.a) / d.b) : 1.0;
+  return ph - pl;
+}
+
+std::vector<double> SampleParameters(const Campaign& c, long index) {
+  const std::uint64_t seed = RunSeed(c.seed, index);
+  std::vector<double> out(c.parameters.size());
+  // Grids: mixed-radix digits of the run index, the last grid parameter varying fastest.
+  std::uint64_t rest = static_cast<std::uint64_t>(index);
+  for (std::size_t k = c.parameters.size(); k-- > 0;) {
+    const Distribution& d = c.parameters[k].distribution;
+    if (d.kind != Distribution::Kind::kGrid) continue;
+    out[k] = d.values[rest % d.values.size()];
+    rest /= d.values.size();
+  }
+  for (std::size_t k = 0; k < c.parameters.size(); ++k)
+    if (c.parameters[k].distribution.kind != Distribution::Kind::kGrid)
+      out[k] = Draw(c.parameters[k].distribution, SubSeed(seed, c.parameters[k].path));
+  return out;
+}
+
+Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, std::uint64_t run_seed) {
+  Scenario s = c.base;
+  if (s.control && !s.control->model) s.control->model = c.base.vehicle;
+  // In the table's order, not the file's, so that e.g. a rotor's kT_scale applies after vehicle.kT_scale.
+  for (const ParameterPath& p : Paths())
+    for (std::size_t k = 0; k < c.parameters.size(); ++k)
+      if (c.parameters[k].path == p.info.path) p.apply(s, c.base, values[k]);
+  if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
+  if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
+  return s;
+}
+
+RunRecord RunCampaignIndex(const Campaign& c, long index, ScenarioResult* result) {
+  RunRecord r;
+  r.run = index;
+  r.seed = RunSeed(c.seed, index);
+  r.parameters = SampleParameters(c, index);
+  r.metrics.assign(c.metrics.size(), kNaN);
+  try {
+    const Scenario s = MakeRunScenario(c, r.parameters, r.seed);
+    ScenarioResult res = RunScenario(s);
+    r.status = ToString(res.simulation.status);
+    r.reason = res.simulation.reason;
+    for (std::size_t k = 0; k < c.metrics.size(); ++k) r.metrics[k] = MetricValue(c.metrics[k], s, res);
+    if (result) *result = std::move(res);
+  } catch (const std::exception& e) {
+    r.status = "error";
+    r.reason = e.what();
+  }
+  r.pass = Passes(c, r);
+  return r;
+}
+
+std::vector<RunRecord> RunCampaignIndices(const Campaign& c, const std::vector<long>& indices, int threads,
+                                          const std::function<void(const RunRecord&)>& on_done) {
+  std::vector<RunRecord> out(indices.size());
+  std::mutex mutex;
+  const auto body = [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      out[i] = RunCampaignIndex(c, indices[i]);
+      if (on_done) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        on_done(out[i]);
+      }
+    }
+  };
+  // One task per run (grain 1, simple partitioner): runs differ in length, TBB's work stealing balances.
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, indices.size(), 1), body, tbb::simple_partitioner());
+  });
+  return out;
+}
+
+nlohmann::json AggregateRuns(const CampaignHeader& h, const std::vector<RunRecord>& runs) {
+  const long n = static_cast<long>(runs.size());
+  const long k = std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.pass; });
+  nlohmann::json a;
+  a["campaign"] = h.name;
+  a["runs"] = n;
+  a["runs_planned"] = h.runs;
+  a["complete"] = n == h.runs;
+  a["passed"] = k;
+  // Wilson score interval, 95 % (z = Φ⁻¹(0.975)).
+  constexpr double z = 1.959963984540054;
+  if (n > 0) {
+    const double nd = static_cast<double>(n), p = static_cast<double>(k) / nd;
+    const double denom = 1 + z * z / nd, centre = (p + z * z / (2 * nd)) / denom;
+    const double half = z * std::sqrt(p * (1 - p) / nd + z * z / (4 * nd * nd)) / denom;
+    a["success_rate"] = p;
+    a["success_rate_wilson95"] = {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  } else {
+    a["success_rate"] = nullptr;
+    a["success_rate_wilson95"] = nullptr;
+  }
+  std::map<std::string, long> statuses;
+  for (const RunRecord& r : runs) ++statuses[r.status];
+  a["status_counts"] = statuses;
+  nlohmann::json metrics = nlohmann::json::object();
+  for (std::size_t m = 0; m < h.metrics.size(); ++m) {
+    std::vector<double> v;
+    for (const RunRecord& r : runs)
+      if (std::isfinite(r.metrics[m])) v.push_back(r.metrics[m]);
+    std::sort(v.begin(), v.end());
+    double sum = 0;
+    for (const double x : v) sum += x;
+    nlohmann::json s = {{"count", v.size()},
+                        {"mean", Num(v.empty() ? kNaN : sum / static_cast<double>(v.size()))},
+                        {"min", Num(v.empty() ? kNaN : v.front())},
+                        {"p5", Num(Percentile(v, 0.05))},
+                        {"p50", Num(Percentile(v, 0.50))},
+                        {"p95", Num(Percentile(v, 0.95))},
+                        {"max", Num(v.empty() ? kNaN : v.back())}};
+    metrics[h.metrics[m]] = s;
+  }
+  a["metrics"] = metrics;
+  // Worst runs: failed runs first, then by worst_by, largest first (NaN counts as worst); ties by index.
+  const auto wi = std::find(h.metrics.begin(), h.metrics.end(), h.worst_by);
+  const std::size_t w = static_cast<std::size_t>(wi - h.metrics.begin());
+  std::vector<const RunRecord*> order;
+  for (const RunRecord& r : runs) order.push_back(&r);
+  const auto key = [&](const RunRecord* r) {
+    const double v = wi == h.metrics.end() ? 0.0 : r->metrics[w];
+    return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+  };
+  std::sort(order.begin(), order.end(), [&](const RunRecord* x, const RunRecord* y) {
+    if (x->pass != y->pass) return !x->pass;
+    const double kx = key(x), ky = key(y);
+    if (kx != ky) return kx > ky;
+    return x->run < y->run;
+  });
+  nlohmann::json worst = nlohmann::json::array();
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, order.size()); ++i) {
+    const RunRecord& r = *order[i];
+    nlohmann::json e = {{"run", r.run}, {"status", r.status}, {"pass", r.pass}};
+    nlohmann::json params = nlohmann::json::object();
+    for (std::size_t p = 0; p < h.parameters.size(); ++p) params[h.parameters[p]] = Num(r.parameters[p]);
+    e["parameters"] = params;
+    if (wi != h.metrics.end()) e[h.worst_by] = Num(r.metrics[w]);
+    worst.push_back(e);
+  }
+  a["worst_by"] = h.worst_by;
+  a["worst_runs"] = worst;
+  return a;
+}
+
+}  // namespace tiltrotor

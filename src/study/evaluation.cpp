@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `tiltrotor evaluate`'s runs (study/evaluation.hpp): one closed-loop scenario with another controller.
+#include "tiltrotor/study/evaluation.hpp"
+
+#include <exception>
+#include <limits>
+#include <utility>
+
+namespace tiltrotor {
+
+EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig& controller, ScenarioResult* result) {
+  EvaluationRow row{controller.name, scenario.name, "error", {}, {}, {}};
+  if (!scenario.control) {
+    row.error = "the scenario is open loop (no 'control:' section)";
+    return row;
+  }
+  try {
+    Scenario s = scenario;
+    s.control->controller = controller;
+    CheckController(controller, ControllerModel(s.control->model ? *s.control->model : s.vehicle, s.control->mismatch),
+                    s.environment);
+    ScenarioResult r = RunScenario(s);
+    row.status = ToString(r.simulation.status);
+    row.metrics = r.closed_loop->metrics;
+    row.mission = r.closed_loop->mission;
+    if (result) *result = std::move(r);
+  } catch (const std::exception& e) {
+    row.status = "error";
+    row.error = e.what();
+  }
+  if (row.status == "error") {
+    // Nothing was measured: every number is NaN (not 0, which would rank as the best run).
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    FlightMetrics& m = row.metrics;
+    m.stable = false;
+    m.unstable_reason = row.error;
+    for (double* x : {&m.settle_time_s, &m.overshoot_m, &m.rms_position_error_m, &m.max_position_error_m,
+                      &m.final_position_error_m, &m.rms_yaw_error_deg, &m.max_attitude_deg, &m.saturation_fraction,
+                      &m.max_saturation, &m.control_effort, &m.command_variation_per_s, &m.energy_J})
+      *x = nan;
+  }
+  return row;
+}
+
+}  // namespace tiltrotor
