@@ -42,6 +42,31 @@ double ShaftPower(const Model<double>& plant, const Sample& s) {
   return power;
 }
 
+std::span<const FlightMetricField> FlightMetricFields() {
+  static constexpr FlightMetricField kFields[] = {
+      {"settle_time_s", &FlightMetrics::settle_time_s, "settling time [s] (NaN: never settles)"},
+      {"overshoot_m", &FlightMetrics::overshoot_m, "overshoot [m]"},
+      {"rms_position_error_m", &FlightMetrics::rms_position_error_m, "RMS position error [m]"},
+      {"max_position_error_m", &FlightMetrics::max_position_error_m, "largest position error [m]"},
+      {"final_position_error_m", &FlightMetrics::final_position_error_m, "final position error [m]"},
+      {"rms_yaw_error_deg", &FlightMetrics::rms_yaw_error_deg, "RMS heading error [deg]"},
+      {"max_attitude_deg", &FlightMetrics::max_attitude_deg, "largest |roll| or |pitch| [deg]"},
+      {"saturation_fraction", &FlightMetrics::saturation_fraction, "fraction of control updates that saturated"},
+      {"max_saturation", &FlightMetrics::max_saturation, "largest fraction of a command that was cut"},
+      {"control_effort", &FlightMetrics::control_effort, "normalised RMS command deviation"},
+      {"command_variation_per_s", &FlightMetrics::command_variation_per_s,
+       "normalised command total variation per second"},
+      {"energy_J", &FlightMetrics::energy_J, "rotor shaft energy [J]"},
+  };
+  return kFields;
+}
+
+const FlightMetricField* FindFlightMetric(std::string_view name) {
+  for (const FlightMetricField& f : FlightMetricFields())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 FlightMetrics ComputeMetrics(const SimulationResult& result, const std::vector<ReferenceSample>& reference,
                              const ControllerStats& stats, const Model<double>& plant, const MetricOptions& o) {
   if (reference.size() != result.samples.size())

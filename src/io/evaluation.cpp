@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "tiltrotor/io/config.hpp"
@@ -35,27 +36,16 @@ std::string Reason(const EvaluationRow& r) { return r.status == "error" ? r.erro
 /// The numeric columns of EvaluationColumns() (after controller and scenario, before status), one
 /// line each: stable as 1/0, then the metrics, then the mission's (NaN without one).
 struct NumberColumn {
-  const char* name;
-  double (*value)(const EvaluationRow&);
+  std::string_view name;
+  std::function<double(const EvaluationRow&)> value;
 };
 double Mission(const EvaluationRow& r, double (*f)(const MissionMetrics&)) {
   return r.mission ? f(*r.mission) : std::numeric_limits<double>::quiet_NaN();
 }
 using Leg = MissionLeg::Type;
-const std::vector<NumberColumn>& NumberColumns() {
+/// The mission's columns (NaN without a mission reference).
+const std::vector<NumberColumn>& MissionColumns() {
   static const std::vector<NumberColumn> columns{
-      {"stable", [](const EvaluationRow& r) { return r.metrics.stable ? 1.0 : 0.0; }},
-      {"settle_time_s", [](const EvaluationRow& r) { return r.metrics.settle_time_s; }},
-      {"rms_position_error_m", [](const EvaluationRow& r) { return r.metrics.rms_position_error_m; }},
-      {"max_position_error_m", [](const EvaluationRow& r) { return r.metrics.max_position_error_m; }},
-      {"max_attitude_deg", [](const EvaluationRow& r) { return r.metrics.max_attitude_deg; }},
-      {"saturation_fraction", [](const EvaluationRow& r) { return r.metrics.saturation_fraction; }},
-      {"overshoot_m", [](const EvaluationRow& r) { return r.metrics.overshoot_m; }},
-      {"final_position_error_m", [](const EvaluationRow& r) { return r.metrics.final_position_error_m; }},
-      {"rms_yaw_error_deg", [](const EvaluationRow& r) { return r.metrics.rms_yaw_error_deg; }},
-      {"control_effort", [](const EvaluationRow& r) { return r.metrics.control_effort; }},
-      {"command_variation_per_s", [](const EvaluationRow& r) { return r.metrics.command_variation_per_s; }},
-      {"energy_J", [](const EvaluationRow& r) { return r.metrics.energy_J; }},
       {"transition_loss_m",
        [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kTransition); }); }},
       {"back_transition_loss_m",
@@ -70,6 +60,23 @@ const std::vector<NumberColumn>& NumberColumns() {
       {"cruise_energy_per_km_J",
        [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.EnergyPerKm(Leg::kCruise); }); }},
   };
+  return columns;
+}
+
+const std::vector<NumberColumn>& NumberColumns() {
+  static const std::vector<NumberColumn> columns = [] {
+    std::vector<NumberColumn> c{{"stable", [](const EvaluationRow& r) { return r.metrics.stable ? 1.0 : 0.0; }}};
+    // The flight metrics (FlightMetricFields), in this table's order: the headline ones first.
+    for (const char* name : {"settle_time_s", "rms_position_error_m", "max_position_error_m", "max_attitude_deg",
+                             "saturation_fraction", "overshoot_m", "final_position_error_m", "rms_yaw_error_deg",
+                             "control_effort", "command_variation_per_s", "energy_J"}) {
+      const FlightMetricField* f = FindFlightMetric(name);
+      if (!f) throw std::logic_error(fmt::format("evaluation: no flight metric '{}'", name));
+      c.push_back({f->name, [member = f->member](const EvaluationRow& r) { return r.metrics.*member; }});
+    }
+    c.insert(c.end(), MissionColumns().begin(), MissionColumns().end());
+    return c;
+  }();
   return columns;
 }
 

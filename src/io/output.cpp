@@ -156,21 +156,10 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
   if (const auto& c = result.closed_loop) {
     const FlightMetrics& m = c->metrics;
     j["controller"] = c->controller;
-    j["metrics"] = {{"stable", m.stable},
-                    {"stable_criterion", m.stable_criterion},
-                    {"unstable_reason", m.unstable_reason},
-                    {"settle_time_s", Finite(m.settle_time_s)},
-                    {"overshoot_m", m.overshoot_m},
-                    {"rms_position_error_m", m.rms_position_error_m},
-                    {"max_position_error_m", m.max_position_error_m},
-                    {"final_position_error_m", m.final_position_error_m},
-                    {"rms_yaw_error_deg", m.rms_yaw_error_deg},
-                    {"max_attitude_deg", m.max_attitude_deg},
-                    {"saturation_fraction", m.saturation_fraction},
-                    {"max_saturation", m.max_saturation},
-                    {"control_effort", m.control_effort},
-                    {"command_variation_per_s", m.command_variation_per_s},
-                    {"energy_J", m.energy_J}};
+    nlohmann::json metrics = {
+        {"stable", m.stable}, {"stable_criterion", m.stable_criterion}, {"unstable_reason", m.unstable_reason}};
+    for (const FlightMetricField& f : FlightMetricFields()) metrics[std::string(f.name)] = Finite(m.*(f.member));
+    j["metrics"] = metrics;
     j["controller_stats"] = {{"updates", c->stats.updates}, {"saturated_updates", c->stats.saturated_updates}};
     if (!c->stats.modes.empty()) {
       nlohmann::json modes = nlohmann::json::array();

@@ -116,23 +116,17 @@ const std::vector<ParameterPath>& Paths() {
   return paths;
 }
 
-constexpr MetricInfo kMetrics[] = {
-    {"t_final_s", false, false, "time the run ended [s]"},
-    {"final_distance_m", false, false, "distance between the initial and the final position [m]"},
-    {"stable", true, true, "FlightMetrics::stable (1/0)"},
-    {"settle_time_s", true, false, "settling time [s] (NaN: never settles)"},
-    {"overshoot_m", true, false, "overshoot [m]"},
-    {"rms_position_error_m", true, false, "RMS position error [m]"},
-    {"max_position_error_m", true, false, "largest position error [m]"},
-    {"final_position_error_m", true, false, "final position error [m]"},
-    {"rms_yaw_error_deg", true, false, "RMS heading error [deg]"},
-    {"max_attitude_deg", true, false, "largest |roll| or |pitch| [deg]"},
-    {"saturation_fraction", true, false, "fraction of control updates that saturated"},
-    {"max_saturation", true, false, "largest fraction of a command that was cut"},
-    {"control_effort", true, false, "normalised RMS command deviation"},
-    {"command_variation_per_s", true, false, "normalised command total variation per second"},
-    {"energy_J", true, false, "rotor shaft energy [J]"},
-};
+/// The campaign metrics: the run's own two, `stable`, then every FlightMetrics number (FlightMetricFields).
+const std::vector<MetricInfo>& Metrics() {
+  static const std::vector<MetricInfo> metrics = [] {
+    std::vector<MetricInfo> m{{"t_final_s", false, false, "time the run ended [s]"},
+                              {"final_distance_m", false, false, "distance between the initial and the final position [m]"},
+                              {"stable", true, true, "FlightMetrics::stable (1/0)"}};
+    for (const FlightMetricField& f : FlightMetricFields()) m.push_back({f.name, true, false, f.description});
+    return m;
+  }();
+  return metrics;
+}
 
 double Phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -185,18 +179,7 @@ double MetricValue(const std::string& name, const Scenario& s, const ScenarioRes
   if (!r.closed_loop) return kNaN;
   const FlightMetrics& m = r.closed_loop->metrics;
   if (name == "stable") return m.stable ? 1.0 : 0.0;
-  if (name == "settle_time_s") return m.settle_time_s;
-  if (name == "overshoot_m") return m.overshoot_m;
-  if (name == "rms_position_error_m") return m.rms_position_error_m;
-  if (name == "max_position_error_m") return m.max_position_error_m;
-  if (name == "final_position_error_m") return m.final_position_error_m;
-  if (name == "rms_yaw_error_deg") return m.rms_yaw_error_deg;
-  if (name == "max_attitude_deg") return m.max_attitude_deg;
-  if (name == "saturation_fraction") return m.saturation_fraction;
-  if (name == "max_saturation") return m.max_saturation;
-  if (name == "control_effort") return m.control_effort;
-  if (name == "command_variation_per_s") return m.command_variation_per_s;
-  if (name == "energy_J") return m.energy_J;
+  if (const FlightMetricField* f = FindFlightMetric(name)) return m.*(f->member);
   throw std::logic_error("unknown metric " + name);
 }
 
@@ -234,7 +217,7 @@ std::span<const ParameterPathInfo> CampaignParameterPaths() {
   return infos;
 }
 
-std::span<const MetricInfo> CampaignMetrics() { return kMetrics; }
+std::span<const MetricInfo> CampaignMetrics() { return Metrics(); }
 
 std::uint64_t Fnv1a(std::string_view s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -264,7 +247,7 @@ const ParameterPathInfo* FindCampaignParameterPath(std::string_view path) {
 }
 
 const MetricInfo* FindCampaignMetric(std::string_view name) {
-  for (const MetricInfo& m : kMetrics)
+  for (const MetricInfo& m : Metrics())
     if (m.name == name) return &m;
   return nullptr;
 }

@@ -34,10 +34,7 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
     FlightMetrics& m = row.metrics;
     m.stable = false;
     m.unstable_reason = row.error;
-    for (double* x : {&m.settle_time_s, &m.overshoot_m, &m.rms_position_error_m, &m.max_position_error_m,
-                      &m.final_position_error_m, &m.rms_yaw_error_deg, &m.max_attitude_deg, &m.saturation_fraction,
-                      &m.max_saturation, &m.control_effort, &m.command_variation_per_s, &m.energy_J})
-      *x = nan;
+    for (const FlightMetricField& f : FlightMetricFields()) m.*(f.member) = nan;
   }
   return row;
 }

@@ -4,7 +4,9 @@
 /// Flight metrics of a closed-loop run (docs/CONTROL.md "Metrics"), computed from the logged
 /// samples and the reference at the same times. Errors are taken at the logged samples (the output
 /// rate); angles are reported in degrees at this boundary (names say so).
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tiltrotor/control/controller.hpp"
@@ -43,6 +45,19 @@ struct FlightMetrics {
   double command_variation_per_s = 0;  ///< total variation of the normalised commands per second (chattering)
   double energy_J = 0;             ///< rotor shaft energy ∫ Σ Q_i ω_i dt (the rotor model at the actual speeds)
 };
+
+/// One number of FlightMetrics: its name in every output (summary.json, evaluation.csv and .mat,
+/// campaign metrics and pass rules), the member, and what it means with its unit. The one place a
+/// metric is described: the writers and the campaigns read this table.
+struct FlightMetricField {
+  std::string_view name;
+  double FlightMetrics::*member;
+  std::string_view description;
+};
+/// Every numeric member of FlightMetrics, in the campaigns' order (`stable`, a bool, is apart).
+std::span<const FlightMetricField> FlightMetricFields();
+/// The row of `name`, or null.
+const FlightMetricField* FindFlightMetric(std::string_view name);
 
 /// The rotor shaft power Σ Q_i ω_i [W] at a logged sample: the rotor model at the actual speeds, at
 /// the rotors' inflow and air density.
