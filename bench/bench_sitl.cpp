@@ -17,7 +17,7 @@
 
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/sitl.hpp"
-#include "tiltrotor/io/sitl_server.hpp"
+#include "tiltrotor/bridge/sitl_server.hpp"
 
 namespace tiltrotor {
 namespace {

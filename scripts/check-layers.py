@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Fail when an include points up a layer (docs/ARCHITECTURE.md).
 
-The library's layers, lowest first: util and math, model, analysis, sim, control, study, io. A file of
+The library's layers, lowest first: util and math, model, analysis, sim, control, study, io, bridge. A file of
 include/tiltrotor/LAYER/ or src/LAYER/ may include "tiltrotor/OTHER/..." only for OTHER at its own
 level or below. apps/, python/, bench/, tests/ and examples/ sit above every layer and may include
 any. Usage: scripts/check-layers.py [SOURCE_DIR]; prints each offending line, exits 1 if any.
@@ -11,7 +11,8 @@ import re
 import sys
 from pathlib import Path
 
-LEVEL = {"util": 0, "math": 0, "model": 1, "analysis": 2, "sim": 3, "control": 4, "study": 5, "io": 6}
+LEVEL = {"util": 0, "math": 0, "model": 1, "analysis": 2, "sim": 3, "control": 4, "study": 5, "io": 6,
+         "bridge": 7}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"tiltrotor/([a-z_]+)/')
 
 

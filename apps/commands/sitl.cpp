@@ -12,7 +12,7 @@
 #include "common.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
-#include "tiltrotor/io/sitl_server.hpp"
+#include "tiltrotor/bridge/sitl_server.hpp"
 
 namespace tiltrotor::cli {
 namespace {

@@ -23,7 +23,7 @@
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/sitl.hpp"
-#include "tiltrotor/io/sitl_server.hpp"
+#include "tiltrotor/bridge/sitl_server.hpp"
 #include "tiltrotor/math/rotation.hpp"
 
 namespace tiltrotor {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The lockstep physics server for ArduPilot's JSON SITL interface.
-#include "tiltrotor/io/sitl_server.hpp"
+#include "tiltrotor/bridge/sitl_server.hpp"
 
 #include <arpa/inet.h>
 #include <fmt/format.h>
