@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,57 +50,15 @@ struct ReportArgs {
 };
 
 /// trajectory.csv as columns.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
-  std::size_t rows = 0;
-};
+using Table = TrajectoryColumns;
 
-Table ReadTrajectoryCsv(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError(fmt::format("report: cannot read '{}'", path.string()));
-  std::string line;
-  if (!std::getline(in, line) || line.find_first_not_of(" \t\r") == std::string::npos)
-    throw UsageError(fmt::format("report: {}: empty file (expected a trajectory.csv header)", path.string()));
-  Table t;
-  auto strip = [](std::string& s) { if (!s.empty() && s.back() == '\r') s.pop_back(); };
-  strip(line);
-  for (std::size_t a = 0;;) {
-    const std::size_t b = line.find(',', a);
-    t.names.push_back(line.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
+/// The run's trajectory.csv (io's reader), its errors as the report's.
+Table ReadTable(const fs::path& path) {
+  try {
+    return ReadTrajectoryCsv(path);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("report: {}", e.what()));
   }
-  t.cols.resize(t.names.size());
-  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
-    strip(line);
-    if (line.empty()) continue;
-    std::size_t k = 0;
-    for (const char *p = line.data(), *end = line.data() + line.size();; ++k) {
-      const char* comma = std::find(p, end, ',');
-      double v = 0;
-      const auto [ptr, ec] = std::from_chars(p, comma, v);
-      if (ec != std::errc() || ptr != comma)
-        throw UsageError(fmt::format("report: {}:{}: value {} '{}' is not a number", path.string(), lineno, k + 1,
-                                     std::string(p, comma)));
-      if (k < t.cols.size()) t.cols[k].push_back(v);
-      if (comma == end) break;
-      p = comma + 1;
-    }
-    if (k + 1 != t.names.size())
-      throw UsageError(fmt::format("report: {}:{}: {} values but {} column names", path.string(), lineno, k + 1,
-                                   t.names.size()));
-    ++t.rows;
-  }
-  if (t.rows == 0) throw UsageError(fmt::format("report: {}: no samples", path.string()));
-  std::vector<std::string> missing;
-  for (const char* need : {"t", "x", "y", "z", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r", "omega_l", "omega_r",
-                           "omega_b", "delta_l", "delta_r"})
-    if (std::find(t.names.begin(), t.names.end(), need) == t.names.end()) missing.emplace_back(need);
-  if (!missing.empty())
-    throw UsageError(fmt::format("report: {}: missing column(s) {} (is this a `tiltrotor simulate` trajectory.csv?)",
-                                 path.string(), fmt::join(missing, ", ")));
-  return t;
 }
 
 /// The columns the page shows: everything but the attitude quaternion, the wind and the per-component
@@ -278,7 +235,7 @@ int RunReport(const ReportArgs& a) {
     throw std::runtime_error(
       "report: this tiltrotor was built without the report front-end (TILTROTOR_BUILD_REPORT=OFF, or no Node.js/npm "
       "at build time): rebuild with -DTILTROTOR_BUILD_REPORT=ON (docs/report.md)");
-  Table table = ReadTrajectoryCsv(dir / "trajectory.csv");
+  Table table = ReadTable(dir / "trajectory.csv");
   AddPositionError(table);
 
   nlohmann::json summary = nlohmann::json::object();

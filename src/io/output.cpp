@@ -8,7 +8,9 @@
 #include <sys/vfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <cmath>
@@ -240,6 +242,53 @@ void WriteScenarioOutputs(const std::filesystem::path& dir, const ScenarioResult
   nlohmann::json summary = ScenarioSummary(result);
   summary.update(extra);
   WriteTrajectoryOutputs(dir, MakeTrajectoryTable(result), summary);
+}
+
+TrajectoryColumns ReadTrajectoryCsv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(fmt::format("cannot read '{}'", path.string()));
+  std::string line;
+  if (!std::getline(in, line) || line.find_first_not_of(" \t\r") == std::string::npos)
+    throw std::invalid_argument(fmt::format("{}: empty file (expected a trajectory.csv header)", path.string()));
+  TrajectoryColumns t;
+  auto strip = [](std::string& s) { if (!s.empty() && s.back() == '\r') s.pop_back(); };
+  strip(line);
+  for (std::size_t a = 0;;) {
+    const std::size_t b = line.find(',', a);
+    t.names.push_back(line.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  t.cols.resize(t.names.size());
+  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
+    strip(line);
+    if (line.empty()) continue;
+    std::size_t k = 0;
+    for (const char *p = line.data(), *end = line.data() + line.size();; ++k) {
+      const char* comma = std::find(p, end, ',');
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(p, comma, v);
+      if (ec != std::errc() || ptr != comma)
+        throw std::invalid_argument(fmt::format("{}:{}: value {} '{}' is not a number", path.string(), lineno, k + 1,
+                                     std::string(p, comma)));
+      if (k < t.cols.size()) t.cols[k].push_back(v);
+      if (comma == end) break;
+      p = comma + 1;
+    }
+    if (k + 1 != t.names.size())
+      throw std::invalid_argument(fmt::format("{}:{}: {} values but {} column names", path.string(), lineno, k + 1,
+                                   t.names.size()));
+    ++t.rows;
+  }
+  if (t.rows == 0) throw std::invalid_argument(fmt::format("{}: no samples", path.string()));
+  std::vector<std::string> missing;
+  for (const char* need : {"t", "x", "y", "z", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r", "omega_l", "omega_r",
+                           "omega_b", "delta_l", "delta_r"})
+    if (std::find(t.names.begin(), t.names.end(), need) == t.names.end()) missing.emplace_back(need);
+  if (!missing.empty())
+    throw std::invalid_argument(fmt::format("{}: missing column(s) {} (is this a `tiltrotor simulate` trajectory.csv?)",
+                                 path.string(), fmt::join(missing, ", ")));
+  return t;
 }
 
 }  // namespace tiltrotor

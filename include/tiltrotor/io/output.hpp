@@ -46,6 +46,17 @@ struct TrajectoryTable {
 };
 TrajectoryTable MakeTrajectoryTable(const ScenarioResult& result);
 
+/// A trajectory.csv read back, column by column (`tiltrotor report`).
+struct TrajectoryColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;  ///< cols[c][i]: column names[c] at sample i
+  std::size_t rows = 0;
+};
+/// Read a trajectory.csv: a header, then one number per column on every line, at least one line,
+/// and the state and actuator columns present. Throws std::invalid_argument "FILE[:LINE]: ..."
+/// (the value, the column, the counts, or the missing columns) otherwise.
+TrajectoryColumns ReadTrajectoryCsv(const std::filesystem::path& path);
+
 /// summary.json content: status, reason, t_final, final_state (12), steps, wall_time_s, and more;
 /// for a closed loop also "controller", "metrics" and "controller_stats" (docs/CONTROL.md).
 nlohmann::json ScenarioSummary(const ScenarioResult& result);
