@@ -32,6 +32,7 @@
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/lqr.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 

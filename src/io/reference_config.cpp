@@ -14,6 +14,12 @@
 #include <vector>
 
 #include "schema_builder.hpp"
+#include "tiltrotor/control/references/figure8.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
+#include "tiltrotor/control/references/speed_profile.hpp"
+#include "tiltrotor/control/references/steps.hpp"
+#include "tiltrotor/control/references/waypoints.hpp"
+#include "tiltrotor/control/references/yaw.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {

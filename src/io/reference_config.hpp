@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The checked reader of a `reference:` mapping (private to src/io): the reference types of
-/// include/tiltrotor/control/reference.hpp with an optional `yaw:` profile. The schema is
+/// include/tiltrotor/control/references/ with an optional `yaw:` profile. The schema is
 /// docs/references.md.
 #include <memory>
 #include <span>

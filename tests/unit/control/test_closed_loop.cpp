@@ -7,6 +7,7 @@
 #include "../test_support.hpp"
 #include "tiltrotor/control/allocation.hpp"
 #include "tiltrotor/control/controller.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
 
 namespace tiltrotor {
 namespace {

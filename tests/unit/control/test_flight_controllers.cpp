@@ -14,6 +14,7 @@
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/control/pid_tuning.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/wind.hpp"
 

@@ -12,6 +12,7 @@
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/lqr.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
 #include "tiltrotor/math/rotation.hpp"
 
 namespace tiltrotor {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Reference trajectories (control/reference.hpp): derivative consistency of every type by central
+// Reference trajectories (control/references/): derivative consistency of every type by central
 // differences, closed forms (min-jerk and single-segment min-snap polynomials, Gerono's lemniscate, the
 // speed-profile ramps), min-snap optimality conditions at interior waypoints, speeds and limits.
 #include <gtest/gtest.h>
@@ -12,6 +12,12 @@
 #include <vector>
 
 #include "tiltrotor/control/reference.hpp"
+#include "tiltrotor/control/references/figure8.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
+#include "tiltrotor/control/references/speed_profile.hpp"
+#include "tiltrotor/control/references/steps.hpp"
+#include "tiltrotor/control/references/waypoints.hpp"
+#include "tiltrotor/control/references/yaw.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {

@@ -16,6 +16,11 @@
 
 #include "../../../src/io/reference_config.hpp"
 #include "../test_support.hpp"
+#include "tiltrotor/control/references/figure8.hpp"
+#include "tiltrotor/control/references/setpoint.hpp"
+#include "tiltrotor/control/references/speed_profile.hpp"
+#include "tiltrotor/control/references/waypoints.hpp"
+#include "tiltrotor/control/references/yaw.hpp"
 #include "tiltrotor/io/config.hpp"
 
 namespace tiltrotor {
