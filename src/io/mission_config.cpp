@@ -9,7 +9,7 @@
 
 #include "reference_config.hpp"
 #include "schema_builder.hpp"
-#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/control/references/mission.hpp"
 
 namespace tiltrotor {
 namespace {

@@ -7,7 +7,7 @@
 /// touchdown speed. From the logged samples (the output rate).
 #include <vector>
 
-#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/sim/simulator.hpp"
 

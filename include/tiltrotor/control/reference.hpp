@@ -12,7 +12,7 @@
 ///
 /// This header holds what every type shares (Reference, ReferenceSample, FlightPhase, Setpoint); each
 /// type has its own header in tiltrotor/control/references/ (setpoint, steps, waypoints, figure8,
-/// speed_profile, yaw), to be included where that type is used.
+/// speed_profile, yaw, mission), to be included where that type is used.
 #include <limits>
 
 #include "tiltrotor/math/types.hpp"

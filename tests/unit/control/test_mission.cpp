@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "../test_support.hpp"
-#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/io/config.hpp"
 
 namespace tiltrotor {

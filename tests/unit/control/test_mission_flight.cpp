@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "../test_support.hpp"
-#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The VTOL mission reference: legs built from path segments (lines, horizontal arcs) flown with
 // smooth speed plans.
-#include "tiltrotor/control/mission.hpp"
+#include "tiltrotor/control/references/mission.hpp"
 
 #include <fmt/format.h>
 
