@@ -10,8 +10,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 # NO_EXTRAS: no LTO (a long serial link on a busy machine, for no measurable gain here).
-pybind11_add_module(tiltrotor_python MODULE NO_EXTRAS tiltrotor_module.cpp control_binding.cpp vec_env_binding.cpp
-                    action_map.cpp gym_registration.cpp)
+pybind11_add_module(tiltrotor_python MODULE NO_EXTRAS tiltrotor_module.cpp model_binding.cpp sim_binding.cpp
+                    analysis_binding.cpp control_binding.cpp vec_env_binding.cpp action_map.cpp gym_registration.cpp)
 set_target_properties(tiltrotor_python PROPERTIES OUTPUT_NAME tiltrotor
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(tiltrotor_python PRIVATE tiltrotor tiltrotor_warnings)

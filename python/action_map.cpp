@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The actions of tiltrotor.Env and tiltrotor.VecEnv (bindings.hpp ActionMap): actuator commands, or a
-// body wrench through the control allocation.
+// body wrench through the control allocation; and their action and observation spaces.
 #include <fmt/ranges.h>
 
 #include <limits>
 
 #include "bindings.hpp"
+#include "tiltrotor/model/model.hpp"
 
 namespace py = pybind11;
 
@@ -42,6 +43,18 @@ InputVector<double> ActionMap::Command(const Eigen::VectorXd& action, const char
   InputVector<double> u = a.u;
   if (allocation) *allocation = std::move(a);
   return u;
+}
+
+py::object ActionBox(const ActuatorLayout& layout) {
+  Eigen::VectorXd lo(layout.size()), hi(layout.size());
+  for (int i = 0; i < layout.size(); ++i) lo[i] = layout[i].min, hi[i] = layout[i].max;
+  return Box(lo, hi, layout.names());
+}
+
+py::object ObservationBox() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return Box(Eigen::VectorXd::Constant(12, -inf), Eigen::VectorXd::Constant(12, inf),
+             std::vector<std::string>(StateNames().begin(), StateNames().end()));
 }
 
 }  // namespace tiltrotor::python

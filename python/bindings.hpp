@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// What the binding files of the tiltrotor Python module share (tiltrotor_module.cpp: the module,
-// model, simulation and analysis; control_binding.cpp: controllers, references and LQR;
-// vec_env_binding.cpp: the vectorised environment; action_map.cpp: the environments' actions;
-// gym_registration.cpp: the Gymnasium registration).
+// What the binding files of the tiltrotor Python module share (tiltrotor_module.cpp: the module and
+// its exceptions; model_binding.cpp: vehicles and the model; sim_binding.cpp: scenarios, simulation
+// and Env; analysis_binding.cpp: trim, corridor, linearization and analysis; control_binding.cpp:
+// controllers, references and LQR; vec_env_binding.cpp: the vectorised environment; action_map.cpp:
+// the environments' actions and spaces; gym_registration.cpp: the Gymnasium registration).
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -18,12 +21,27 @@
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/math/types.hpp"
 #include "tiltrotor/model/actuator_layout.hpp"
+#include "tiltrotor/model/model.hpp"
 
 namespace tiltrotor::python {
 
 /// os.fspath(o) as a string: a str or any path-like object.
 inline std::string PathString(const pybind11::handle& o) {
   return pybind11::str(pybind11::module_::import("os").attr("fspath")(o));
+}
+/// Whether o is a file path: a str or an os.PathLike.
+inline bool IsPath(const pybind11::handle& o) {
+  return pybind11::isinstance<pybind11::str>(o) ||
+         pybind11::isinstance(o, pybind11::module_::import("os").attr("PathLike"));
+}
+
+/// A Python dict as YAML text for the checked loaders (model_binding.cpp): dicts, lists/tuples/numpy
+/// arrays, numbers, bools, strings, None, paths; numbers written with repr() (shortest round trip).
+std::string DictToYaml(const pybind11::dict& d);
+
+/// A JSON value as Python objects (dict, list, str, float, ...).
+inline pybind11::object JsonToPython(const nlohmann::json& j) {
+  return pybind11::module_::import("json").attr("loads")(j.dump());
 }
 
 /// A 12-state from numpy (ValueError naming `what` and the states otherwise).
@@ -33,6 +51,26 @@ inline Vector12<double> Vec12(const Eigen::VectorXd& v, const char* what) {
         fmt::format("{} must have 12 elements [x y z u v w phi theta psi p q r], got {}", what, v.size()));
   return v;
 }
+
+/// One value per actuator channel of the vehicle (ValueError naming the channels otherwise).
+inline InputVector<double> Inputs(const VehicleParams& vehicle, const Eigen::VectorXd& v, const char* what) {
+  const ActuatorLayout layout(vehicle);
+  if (v.size() != layout.size())
+    throw pybind11::value_error(fmt::format("{} must have {} elements [{}] (this vehicle's actuator channels), got {}",
+                                            what, layout.size(), fmt::join(layout.names(), " "), v.size()));
+  return v;
+}
+
+/// A 3-vector (NED) or zero when absent (ValueError naming `what` otherwise).
+inline Eigen::Vector3d Vec3(const std::optional<Eigen::VectorXd>& v, const char* what) {
+  if (!v) return Eigen::Vector3d::Zero();
+  if (v->size() != 3)
+    throw pybind11::value_error(fmt::format("{} must have 3 elements (NED), got {}", what, v->size()));
+  return *v;
+}
+
+/// The model of a vehicle in the standard environment (g = 9.80665, ISA).
+inline Model<double> MakeModel(const VehicleParams& v) { return Model<double>(v, EnvironmentParams{}); }
 
 /// Gymnasium-style space descriptions (gymnasium.spaces.Box when gymnasium is installed, else a dict
 /// with low, high, shape, dtype and names).
@@ -54,7 +92,7 @@ inline pybind11::object Box(const Eigen::VectorXd& low, const Eigen::VectorXd& h
   }
 }
 
-/// The actuator ranges of `layout` as a Box, and the unbounded 12-state.
+/// The actuator ranges of `layout` as a Box, and the unbounded 12-state (action_map.cpp).
 pybind11::object ActionBox(const ActuatorLayout& layout);
 pybind11::object ObservationBox();
 
@@ -84,6 +122,13 @@ class ActionMap {
 /// A reference sample as Python sees it: {position, velocity, acceleration, jerk, yaw, yaw_rate, phase}.
 pybind11::dict ReferenceDict(const ReferenceSample& r);
 
+/// Vehicle, load_vehicle, rhs, wrenches (model_binding.cpp).
+void BindModel(pybind11::module_& m);
+/// Scenario, load_scenario, Result, simulate, Env (sim_binding.cpp).
+void BindSimulation(pybind11::module_& m);
+/// Trim, ForwardTrim, trim, corridor, HoverTrim, hover_trim, LinearModel, linearize, analyze, zoh
+/// (analysis_binding.cpp).
+void BindAnalysis(pybind11::module_& m);
 /// Controller, lqr, dlqr (control_binding.cpp).
 void BindControl(pybind11::module_& m);
 /// VecEnv (vec_env_binding.cpp).
