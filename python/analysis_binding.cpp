@@ -37,6 +37,15 @@ using namespace pybind11::literals;
 namespace tiltrotor::python {
 namespace {
 
+/// A trim's (Trim's, ForwardTrim's) distance to the actuator limits by channel: {input: (to_min, to_max)}.
+template <class TrimT>
+py::dict Margins(const TrimT& t) {
+  py::dict d;
+  for (std::size_t i = 0; i < t.margins.size(); ++i)
+    d[py::str(t.input_names[i])] = py::make_tuple(t.margins[i].to_min, t.margins[i].to_max);
+  return d;
+}
+
 /// The linearization point: (x, u) if given, else the level hover trim at heading `yaw`.
 std::pair<Vector12<double>, InputVector<double>> Point(const VehicleParams& v, const std::optional<Eigen::VectorXd>& x,
                                                        const std::optional<Eigen::VectorXd>& u, double yaw, const char* fn) {
@@ -60,15 +69,8 @@ void BindAnalysis(py::module_& m) {
       .def_readonly("objective", &TrimResult::objective)
       .def_readonly("input_names", &TrimResult::input_names, "the actuator channels of u")
       .def_readonly("iterations", &TrimResult::iterations)
-      .def_property_readonly(
-          "margins",
-          [](const TrimResult& t) {
-            py::dict d;
-            for (std::size_t i = 0; i < t.margins.size(); ++i)
-              d[py::str(t.input_names[i])] = py::make_tuple(t.margins[i].to_min, t.margins[i].to_max);
-            return d;
-          },
-          "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
+      .def_property_readonly("margins", &Margins<TrimResult>,
+                             "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
       .def("__repr__", [](const TrimResult& t) {
         return fmt::format("<tiltrotor.Trim u = [{:.6g}], residual {:.3g}>", fmt::join(t.u, ", "), t.residual);
       });
@@ -94,15 +96,8 @@ void BindAnalysis(py::module_& m) {
       .def_readonly("wing_matters", &ForwardTrim::wing_matters)
       .def_readonly("solver", &ForwardTrim::solver)
       .def_readonly("iterations", &ForwardTrim::iterations)
-      .def_property_readonly(
-          "margins",
-          [](const ForwardTrim& t) {
-            py::dict d;
-            for (std::size_t i = 0; i < t.margins.size(); ++i)
-              d[py::str(t.input_names[i])] = py::make_tuple(t.margins[i].to_min, t.margins[i].to_max);
-            return d;
-          },
-          "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
+      .def_property_readonly("margins", &Margins<ForwardTrim>,
+                             "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
       .def("__repr__", [](const ForwardTrim& t) {
         return fmt::format("<tiltrotor.ForwardTrim {} {}, P = {:.4g} W, alpha = {:.3g} deg>", ToString(t.mode),
                            t.feasible ? "feasible" : "infeasible", t.shaft_power, t.alpha * kRadToDeg);
