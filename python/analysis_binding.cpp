@@ -63,12 +63,13 @@ void BindAnalysis(py::module_& m) {
       .def_readonly("x", &TrimResult::x, "trim state (12, SI, rad)")
       .def_readonly("u", &TrimResult::u, "trim input, one per actuator channel (vehicle.input_names; rad/s, rad)")
       .def_readonly("v", &TrimResult::v, "virtual input [X_l Z_l X_r Z_r T_b] [N]")
-      .def_readonly("x_dot", &TrimResult::x_dot, "the steady derivative (zero at hover)")
+      .def_readonly("x_dot", &TrimResult::x_dot, "the steady derivative (12, state units per s; zero at hover)")
       .def_readonly("residual", &TrimResult::residual, "||f(x*, u*) - x_dot*||_inf")
       .def_readonly("fixed", &TrimResult::fixed, "the trim variables held (name: SI value)")
-      .def_readonly("objective", &TrimResult::objective)
+      .def_readonly("objective", &TrimResult::objective,
+                    "how the free direction was chosen (user fixes, level fuselage, nearest pitch)")
       .def_readonly("input_names", &TrimResult::input_names, "the actuator channels of u")
-      .def_readonly("iterations", &TrimResult::iterations)
+      .def_readonly("iterations", &TrimResult::iterations, "Jacobian evaluations, summed over all solves")
       .def_property_readonly("margins", &Margins<TrimResult>,
                              "{input: (to_min, to_max)} distance to the actuator limits (rad/s, rad)")
       .def("__repr__", [](const TrimResult& t) {
@@ -180,10 +181,10 @@ corridor.json (docs/corridor.md). airspeeds [m/s] and tilts [rad] default to 0:1
 output: a directory to write corridor.json and corridor.csv into (optional).)doc");
 
   py::class_<HoverTrim>(m, "HoverTrim", "The hover trim of MODEL_SPEC §5 (virtual-input solve).")
-      .def_readonly("x", &HoverTrim::x)
-      .def_readonly("u", &HoverTrim::u)
-      .def_readonly("v", &HoverTrim::v)
-      .def_readonly("residual", &HoverTrim::residual);
+      .def_readonly("x", &HoverTrim::x, "trim state (12, SI, rad; at rest, phi = 0)")
+      .def_readonly("u", &HoverTrim::u, "trim input, one per actuator channel (rad/s, rad; control surfaces 0)")
+      .def_readonly("v", &HoverTrim::v, "virtual input [X_l Z_l X_r Z_r T_b] [N]")
+      .def_readonly("residual", &HoverTrim::residual, "||f(x*, u*)||_inf of the 12-state model");
   m.def(
       "hover_trim",
       [](const VehicleParams& v, double yaw, std::optional<Eigen::VectorXd> position, double theta) {
@@ -197,14 +198,14 @@ output: a directory to write corridor.json and corridor.csv into (optional).)doc
   py::class_<LinearModel>(m, "LinearModel",
                           "xdot ~ f0 + A (x - x0) + B (u - u0), y ~ y0 + C (x - x0) + D (u - u0), with names and units.")
       .def_property_readonly("form", [](const LinearModel& l) { return std::string(ToString(l.form)); }, "'euler' or 'actuator'")
-      .def_readonly("A", &LinearModel::A)
-      .def_readonly("B", &LinearModel::B)
-      .def_readonly("C", &LinearModel::C)
-      .def_readonly("D", &LinearModel::D)
-      .def_readonly("f0", &LinearModel::f0)
-      .def_readonly("y0", &LinearModel::y0)
-      .def_readonly("x0", &LinearModel::x0)
-      .def_readonly("u0", &LinearModel::u0)
+      .def_readonly("A", &LinearModel::A, "df/dx (n, n); x and f in state_units (f per s)")
+      .def_readonly("B", &LinearModel::B, "df/du (n, m); u in input_units")
+      .def_readonly("C", &LinearModel::C, "dy/dx (p, n); y in output_units")
+      .def_readonly("D", &LinearModel::D, "dy/du (p, m)")
+      .def_readonly("f0", &LinearModel::f0, "f(x0, u0) (n) [state units per s]; zero at an equilibrium")
+      .def_readonly("y0", &LinearModel::y0, "y(x0, u0) (p) [output units]")
+      .def_readonly("x0", &LinearModel::x0, "the state of the linearization point (n) [state units]")
+      .def_readonly("u0", &LinearModel::u0, "the input of the linearization point (m) [input units]")
       .def_readonly("state_names", &LinearModel::state_names)
       .def_readonly("input_names", &LinearModel::input_names)
       .def_readonly("output_names", &LinearModel::output_names)

@@ -174,11 +174,13 @@ it explicitly. Bad options raise ConfigError at their key in the file.)doc")
            "Start anew at time t from the measured state x (clears integrators, filters and modes).")
       .def("update", &PyController::Update, "t"_a, "x"_a, "reference"_a, "airspeed"_a = 0.0,
            "One control step: the command (numpy, one per actuator channel).")
-      .def_property_readonly("name", [](const PyController& c) { return c.config().name; })
-      .def_property_readonly("type", [](const PyController& c) { return c.config().type; })
-      .def_property_readonly("rate_hz", [](const PyController& c) { return c.config().rate; })
+      .def_property_readonly("name", [](const PyController& c) { return c.config().name; }, "the configuration's name")
+      .def_property_readonly("type", [](const PyController& c) { return c.config().type; },
+                             "the controller type (pid, ndi, lqr, ...)")
+      .def_property_readonly("rate_hz", [](const PyController& c) { return c.config().rate; }, "control rate [Hz]")
       .def_property_readonly("dt", [](const PyController& c) { return 1.0 / c.config().rate; }, "1/rate_hz [s]")
-      .def_property_readonly("action_names", [](const PyController& c) { return c.layout().names(); })
+      .def_property_readonly("action_names", [](const PyController& c) { return c.layout().names(); },
+                             "the actuator channels of update()'s command (rad/s, rad)")
       .def_property_readonly("stats", &PyController::Stats,
                              "{updates, saturated_updates, max_saturation, modes: [(t, mode), ...]}")
       .def("__repr__", [](const PyController& c) {

@@ -282,7 +282,8 @@ void BindSimulation(py::module_& m) {
           "command update (ZOH) rate [Hz]")
       .def_property(
           "ideal_actuators", [](const Scenario& s) { return s.options.ideal_actuators; },
-          [](Scenario& s, bool v) { s.options.ideal_actuators = v; })
+          [](Scenario& s, bool v) { s.options.ideal_actuators = v; },
+          "True: the actual actuator positions are the held commands (saturated), without actuator dynamics")
       .def_property_readonly(
           "controller", [](const Scenario& s) { return s.control ? py::object(py::str(s.control->controller.name)) : py::object(py::none()); },
           "the controller's name for a closed-loop scenario (control: section), else None")
@@ -335,13 +336,13 @@ may also be a dict. Trims in the inputs (`trim`) are resolved at load time. Rais
   py::class_<Result>(m, "Result",
                      "A simulation result: arrays over the logged samples (rows) with named columns, as trajectory.csv.")
       .def_property_readonly("t", [](const Result& r) { return Eigen::VectorXd(r.table.data.col(0)); }, "time [s] (n,)")
-      .def_property_readonly("x", [](const Result& r) { return r.Block(1, 12); }, "12-state (n, 12), columns STATE_NAMES")
+      .def_property_readonly("x", [](const Result& r) { return r.Block(1, 12); }, "12-state (n, 12), columns STATE_NAMES (SI, rad)")
       .def_property_readonly("u_actual", [](const Result& r) { return r.Block(13, r.num_inputs()); },
-                             "actual actuator positions (n, m), columns input_names")
+                             "actual actuator positions (n, m), columns input_names (rad/s, rad)")
       .def_property_readonly("u_cmd", [](const Result& r) { return r.Block(13 + r.num_inputs(), r.num_inputs()); },
-                             "held commands (n, m), as given")
+                             "held commands (n, m), as given (rad/s, rad)")
       .def_property_readonly("q_NB", [](const Result& r) { return r.Block(13 + 2 * r.num_inputs(), 4); },
-                             "attitude quaternion qw qx qy qz (n, 4)")
+                             "attitude quaternion qw qx qy qz (n, 4), rotating body FRD into NED")
       .def_property_readonly("wind_N", [](const Result& r) { return r.Block(17 + 2 * r.num_inputs(), 3); },
                              "wind NED [m/s] (n, 3)")
       .def_property_readonly("input_names", [](const Result& r) { return r.sim().input_names; },
@@ -350,11 +351,14 @@ may also be a dict. Trims in the inputs (`trim`) are resolved at load time. Rais
                              "column names of to_numpy(), as in trajectory.csv (a closed loop adds ref_x_N ... ref_psi)")
       .def_property_readonly("status", [](const Result& r) { return std::string(ToString(r.sim().status)); },
                              "'completed', 'ground_impact', 'nan_detected', 'state_limit_exceeded', 'step_size_underflow' or 'interrupted'")
-      .def_property_readonly("reason", [](const Result& r) { return r.sim().reason; })
-      .def_property_readonly("t_final", [](const Result& r) { return r.sim().t_final; })
-      .def_property_readonly("final_state", [](const Result& r) { return Vector12<double>(r.sim().final_state); })
-      .def_property_readonly("steps", [](const Result& r) { return r.sim().steps; })
-      .def_property_readonly("components", [](const Result& r) { return r.sim().component_names; })
+      .def_property_readonly("reason", [](const Result& r) { return r.sim().reason; },
+                             "what ended the run, when, and the state then")
+      .def_property_readonly("t_final", [](const Result& r) { return r.sim().t_final; }, "the time the run ended [s]")
+      .def_property_readonly("final_state", [](const Result& r) { return Vector12<double>(r.sim().final_state); },
+                             "the 12-state at t_final (SI, rad)")
+      .def_property_readonly("steps", [](const Result& r) { return r.sim().steps; }, "accepted integrator steps")
+      .def_property_readonly("components", [](const Result& r) { return r.sim().component_names; },
+                             "the model's force/moment components (their NAME_Fx_B ... NAME_Mz_B columns)")
       .def_property_readonly("summary", [](const Result& r) { return JsonToPython(r.Summary()); },
                              "the content of summary.json as a dict, as Result.write writes it (a closed loop adds "
                              "controller, metrics)")
@@ -468,9 +472,16 @@ columns). Driven by the scenario's own commands an episode is simulate(scenario)
       .def("result", &Env::Finish, "The episode so far as a Result; ends the episode.")
       .def_property_readonly("t", &Env::time, "time [s]")
       .def_property_readonly("dt", &Env::dt, "the command period 1/input_rate [s]")
-      .def_property_readonly("action_names", [](const Env& e) { return e.actions().names(); })
-      .def_property_readonly("action_type", [](const Env& e) { return e.actions().wrench() ? "wrench" : "actuators"; })
-      .def_property_readonly("observation_names", [](const Env&) { return std::vector<std::string>(StateNames().begin(), StateNames().end()); })
+      .def_property_readonly(
+          "action_names", [](const Env& e) { return e.actions().names(); },
+          "the action's values: the actuator channels (rad/s, rad), or Fx_N Fz_N Mx_N_m My_N_m Mz_N_m (body FRD)")
+      .def_property_readonly(
+          "action_type", [](const Env& e) { return e.actions().wrench() ? "wrench" : "actuators"; },
+          "'actuators' or 'wrench'")
+      .def_property_readonly(
+          "observation_names",
+          [](const Env&) { return std::vector<std::string>(StateNames().begin(), StateNames().end()); },
+          "STATE_NAMES: NED position [m], FRD body velocity [m/s], Z-Y-X Euler angles [rad], body rates [rad/s]")
       .def_property_readonly(
           "action_space", [](const Env& e) { return e.actions().Space(); },
           "the actuator ranges, or an unbounded wrench (a gymnasium Box if gymnasium is installed, else a dict)")

@@ -225,9 +225,12 @@ closed-loop scenario's reference, else 0 (as Env). info: t, episode, reset (arra
       .def("reason", &VecEnv::Reason, "i"_a, "Why vehicle i's episode stopped ('' if it did not).")
       .def_property_readonly("num_envs", &VecEnv::size)
       .def_property_readonly("dt", &VecEnv::dt, "the command period 1/input_rate [s]")
-      .def_property_readonly("action_names", [](const VecEnv& e) { return e.actions().names(); })
-      .def_property_readonly("single_action_space", [](const VecEnv& e) { return e.actions().Space(); })
-      .def_property_readonly("single_observation_space", [](const VecEnv&) { return ObservationBox(); })
+      .def_property_readonly("action_names", [](const VecEnv& e) { return e.actions().names(); },
+                             "one vehicle's action values, as Env.action_names (rad/s, rad; or N, N m body FRD)")
+      .def_property_readonly("single_action_space", [](const VecEnv& e) { return e.actions().Space(); },
+                             "one vehicle's action space, as Env.action_space")
+      .def_property_readonly("single_observation_space", [](const VecEnv&) { return ObservationBox(); },
+                             "one vehicle's observation space: the unbounded 12-state (SI, rad)")
       .def("__len__", &VecEnv::size)
       .def("__repr__", [](const VecEnv& e) {
         return fmt::format("<tiltrotor.VecEnv '{}', {} vehicles, {} parameters>", e.campaign().name, e.size(),
