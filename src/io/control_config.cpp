@@ -158,8 +158,8 @@ Json ControllerSchema(std::span<const VehicleParams> vehicles) {
       if (type.needs_wing && !HasWingAndElevons(vehicle)) continue;
       const ControllerOptions none;
       (void)type.make(ControllerSetup{vehicle, ControllerEnvironment({}), 250}, none);
-      for (const auto& [key, value] : none.Resolved())
-        std::visit([&](const auto& v) { options[key] = {{"default", v}}; }, value);
+      for (const auto& option : none.Resolved())  // (a pair, not a structured binding: clang 14 cannot capture one)
+        std::visit([&](const auto& v) { options[option.first] = {{"default", v}}; }, option.second);
     }
     names.push_back(type.name);
     variants.push_back(Mapping(kControllerKeys, {{"name", String()},
