@@ -19,13 +19,13 @@
 
 namespace tiltrotor {
 
-/// One sample of a reference trajectory (SI, NED).
 /// What a reference asks the vehicle to fly, for controllers that switch modes (px4-style), as a
 /// mission item tells an autopilot: a mission's legs set it (take-off, hover, landing: kHover;
 /// transition: kForwardTransition; cruise: kForward; back-transition: kBackTransition); every other
 /// reference is flown as a multicopter (kHover).
 enum class FlightPhase { kHover, kForwardTransition, kForward, kBackTransition };
 
+/// One sample of a reference trajectory (SI, NED).
 struct ReferenceSample {
   Eigen::Vector3d p_N = Eigen::Vector3d::Zero();  ///< position [m]
   Eigen::Vector3d v_N = Eigen::Vector3d::Zero();  ///< velocity [m/s]

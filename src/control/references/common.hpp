@@ -3,12 +3,14 @@
 /// @file
 /// What several reference types share (private to src/control/references): the quintic smoothstep
 /// and the ramp-hold-ramp progress built on it (figure8, speed_profile), the checks of a point list's
-/// times (steps, waypoints) and of positive parameters (all but steps), and the rotation of a
-/// horizontal vector into NED (figure8, speed_profile).
+/// times (steps, waypoints) and of positive parameters (all but steps), the rotation of a
+/// horizontal vector into NED (figure8, speed_profile), and the 2π branch of a heading nearest
+/// another (yaw, mission).
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "tiltrotor/control/reference.hpp"
@@ -59,6 +61,11 @@ inline void CheckPositive(double value, const char* field, const char* what) {
 inline Eigen::Vector3d Rotate(double heading, double x, double y, double z = 0) {
   const double c = std::cos(heading), s = std::sin(heading);
   return {c * x - s * y, s * x + c * y, z};
+}
+
+/// The 2π branch of `angle` nearest to `near`.
+inline double NearestBranch(double angle, double near) {
+  return angle + 2 * std::numbers::pi * std::round((near - angle) / (2 * std::numbers::pi));
 }
 
 }  // namespace tiltrotor::references

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
@@ -106,8 +107,6 @@ struct Segment {
 
 /// Heading of a horizontal direction (north, east).
 double HeadingOf(const Eigen::Vector2d& d) { return std::atan2(d.y(), d.x()); }
-/// `a` moved by whole turns to within π of `reference` (headings stay continuous).
-double Near(double a, double reference) { return a + 2 * kPi * std::round((reference - a) / (2 * kPi)); }
 
 class Path {
  public:
@@ -194,7 +193,7 @@ std::size_t Polyline(Path& path, const std::vector<Eigen::Vector2d>& pts, double
   }
   for (std::size_t i = 0; i + 1 < n; ++i)
     if ((pts[i + 1] - pts[i]).norm() < cut[i] + cut[i + 1] - 1e-9) return i + 1;
-  psi = Near(HeadingOf(dir(0)), psi);
+  psi = references::NearestBranch(HeadingOf(dir(0)), psi);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Eigen::Vector2d d = dir(i);
     const Eigen::Vector2d a = pts[i] + d * cut[i], b = pts[i + 1] - d * cut[i + 1];
@@ -351,7 +350,7 @@ class Builder {
         positive("accel", leg.accel);
         positive("yaw_rate", leg.yaw_rate);
         positive("yaw_accel", leg.yaw_accel);
-        const double heading = Near(leg.heading, psi_);
+        const double heading = references::NearestBranch(leg.heading, psi_);
         L.dpsi = heading - psi_;
         double t_yaw = 0;
         if (std::abs(L.dpsi) > 1e-12) {

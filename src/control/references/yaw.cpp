@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -16,13 +15,7 @@
 namespace tiltrotor {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// The 2π branch of `angle` nearest to `near`.
-double NearestBranch(double angle, double near) {
-  return angle + 2 * kPi * std::round((near - angle) / (2 * kPi));
-}
 
 }  // namespace
 
