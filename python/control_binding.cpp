@@ -125,7 +125,7 @@ std::unique_ptr<PyController> ControllerForScenario(const Scenario& s) {
   if (!s.control)
     throw py::value_error(fmt::format("Controller.for_scenario: scenario '{}' has no control: section", s.name));
   const ClosedLoopSpec& c = *s.control;
-  return std::make_unique<PyController>(c.controller, ControllerModel(c.model ? *c.model : s.vehicle, c.mismatch),
+  return std::make_unique<PyController>(c.controller, ControllerModel(s.Nominal(), c.mismatch),
                                         s.environment);
 }
 

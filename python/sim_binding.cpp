@@ -36,11 +36,17 @@ using namespace pybind11::literals;
 namespace tiltrotor::python {
 namespace {
 
+/// Read and check (CheckScenario: the trims, the controller's design), so that errors are raised here.
 Scenario LoadScenarioObject(const py::object& source, const py::object& base_dir) {
+  Scenario s;
   if (py::isinstance<py::dict>(source))
-    return LoadScenarioFromText(DictToYaml(source.cast<py::dict>()), "<dict>", base_dir.is_none() ? "." : PathString(base_dir));
-  if (IsPath(source)) return LoadScenario(PathString(source));
-  throw py::type_error("load_scenario: expected a YAML file path or a dict with the keys of a scenario file");
+    s = LoadScenarioFromText(DictToYaml(source.cast<py::dict>()), "<dict>", base_dir.is_none() ? "." : PathString(base_dir));
+  else if (IsPath(source))
+    s = LoadScenario(PathString(source));
+  else
+    throw py::type_error("load_scenario: expected a YAML file path or a dict with the keys of a scenario file");
+  CheckScenario(s);
+  return s;
 }
 
 // ---- commands from Python -------------------------------------------------------------------------------
@@ -141,7 +147,7 @@ class Env {
   /// before its faults).
   Env(Scenario sc, const std::string& action)
       : sc_(std::move(sc)),
-        actions_(sc_.control && sc_.control->model ? *sc_.control->model : sc_.vehicle, sc_.environment, action) {
+        actions_(sc_.Nominal(), sc_.environment, action) {
     sc_.options.Validate();
     Reset(std::nullopt);
   }
@@ -330,7 +336,8 @@ void BindSimulation(py::module_& m) {
   m.def("load_scenario", &LoadScenarioObject, "source"_a, "base_dir"_a = py::none(),
         R"doc(Load a scenario from a YAML file path, or build it from a dict with the keys of a scenario file.
 For a dict, a `vehicle:` path is relative to base_dir (default: the current directory); `vehicle`
-may also be a dict. Trims in the inputs (`trim`) are resolved at load time. Raises ConfigError.)doc");
+may also be a dict. The scenario is checked as it loads (the inputs' `trim` terms have a trim, the
+controller's design accepts its options). Raises ConfigError.)doc");
 
   // ---- simulation ----
   py::class_<Result>(m, "Result",

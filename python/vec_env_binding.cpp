@@ -37,8 +37,7 @@ class VecEnv {
   /// for every vehicle (a mixer designed for the vehicle as specified, flying the sampled ones).
   VecEnv(Campaign campaign, std::size_t n, int threads, const std::string& action)
       : c_(std::move(campaign)),
-        actions_(c_.base.control && c_.base.control->model ? *c_.base.control->model : c_.base.vehicle,
-                 c_.base.environment, action),
+        actions_(c_.base.Nominal(), c_.base.environment, action),
         batch_(n, threads),
         episodes_(n, 0),
         pending_(n, 1) {
@@ -190,6 +189,7 @@ std::unique_ptr<VecEnv> MakeVecEnv(const py::object& source, std::size_t n, std:
     c.name = c.base.name;
   } else {
     c = LoadCampaign(PathString(source));
+    CheckScenario(c.base);
   }
   if (seed) c.seed = *seed;
   c.base.options.Validate();

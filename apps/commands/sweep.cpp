@@ -214,6 +214,7 @@ int RunSweep(const SweepArgs& a) {
 
 int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
   Campaign c = LoadCampaign(a.campaign);
+  CheckScenario(c.base);  // its trims and controller, before anything runs
   if (a.runs) SetCampaignRuns(c, *a.runs);
   if (a.threads < 0) throw UsageError(fmt::format("sweep: --threads {}: expected >= 0 (0: all cores)", a.threads));
   const CampaignHeader header = MakeHeader(c);

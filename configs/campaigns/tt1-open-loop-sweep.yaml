@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # An open-loop campaign (no controller needed): how far does TT-1 drift from its hover trim within
 # the tt1-open-loop scenario's 6 s when mass, thrust coefficients, CoM and wind are off?
-# The trim inputs stay those of the nominal vehicle (resolved when the base scenario is loaded).
+# The trim inputs stay those of the nominal vehicle (the base scenario's, not each run's perturbed one).
 name: tt1-open-loop-sweep
 description: TT-1 open-loop drift under mass, k_T, CoM and wind errors
 base: ../scenarios/tt1-open-loop.yaml

@@ -52,21 +52,26 @@ EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant) {
   return e;
 }
 
-ScenarioResult RunScenario(const Scenario& scenario) {
-  const Model<double> model(scenario.vehicle, scenario.environment);
-  const WindField wind(scenario.wind, scenario.options.duration);
-  ScenarioResult out;
+void CheckScenario(const Scenario& scenario) {
   if (!scenario.control) {
-    InputSchedule inputs = scenario.inputs;
-    out.simulation = Simulate(model, scenario.initial, inputs, wind, scenario.options);
-    return out;
+    (void)ResolvedInputs(scenario);
+    return;
   }
   const ClosedLoopSpec& c = *scenario.control;
-  ControllerSetup setup;
-  setup.vehicle = ControllerModel(c.model ? *c.model : scenario.vehicle, c.mismatch);
-  setup.environment = ControllerEnvironment(scenario.environment);
-  setup.rate = c.controller.rate;
-  const std::unique_ptr<Controller> controller = MakeController(c.controller.type, setup, c.controller.options);
+  CheckController(c.controller, ControllerModel(scenario.Nominal(), c.mismatch), scenario.environment);
+}
+
+ScenarioResult RunScenario(const Scenario& scenario) {
+  ScenarioResult out;
+  if (!scenario.control) {
+    out.simulation = RunOpenLoop(scenario);
+    return out;
+  }
+  const Model<double> model(scenario.vehicle, scenario.environment);
+  const WindField wind(scenario.wind, scenario.options.duration);
+  const ClosedLoopSpec& c = *scenario.control;
+  const std::unique_ptr<Controller> controller =
+      BuildController(c.controller, ControllerModel(scenario.Nominal(), c.mismatch), scenario.environment);
   ClosedLoop loop(*controller, *c.reference, c.sensor, &wind);
   SimulationOptions options = scenario.options;
   options.input_rate = c.controller.rate;

@@ -15,7 +15,6 @@
 #include <string_view>
 #include <vector>
 
-#include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/model/component.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "control_config.hpp"
@@ -446,49 +445,95 @@ class ChannelKeys {
   std::vector<std::string_view> keys_;
 };
 
-/// Schedule term types and the keys of each (the `type:` is read first to pick the key list).
-constexpr std::string_view kTermTypes[] = {"constant", "trim", "step", "ramp", "table", "sine"};
+/// The reading of one term type's mapping `m` (the `type:` is read first to pick the row); the
+/// channel's unit applies to its values. Adding a term type is one function and one row.
+using TermReader = void (*)(const YamlMap& m, const YamlValue& value, const UnitKey& unit, ScheduleTerm* term);
+
+NumberSpec AnyIn(const UnitKey& unit) { return {Sign::kAny, fmt::format("a number in {}", unit.unit)}; }
+
+void ReadConstantTerm(const YamlMap& m, const YamlValue&, const UnitKey& unit, ScheduleTerm* term) {
+  term->value = RequireNumber(m, "value", AnyIn(unit)) * unit.to_si;
+}
+
+void ReadTrimTerm(const YamlMap&, const YamlValue& value, const UnitKey&, ScheduleTerm* term) {
+  term->type = ScheduleTerm::Type::kTrim;  // resolved when the scenario runs (sim/scenario.hpp: ResolvedInputs)
+  term->where = value.Location();
+}
+
+void ReadStepTerm(const YamlMap& m, const YamlValue&, const UnitKey& unit, ScheduleTerm* term) {
+  term->type = ScheduleTerm::Type::kStep;
+  term->t_start = RequireNumber(m, "t_s", {Sign::kAny, "a step time in s"});
+  term->value = RequireNumber(m, "value", AnyIn(unit)) * unit.to_si;
+}
+
+void ReadRampTerm(const YamlMap& m, const YamlValue&, const UnitKey& unit, ScheduleTerm* term) {
+  term->type = ScheduleTerm::Type::kRamp;
+  term->t_start = RequireNumber(m, "t_start_s", {Sign::kAny, "a ramp start time in s"});
+  const YamlValue end = m.Require("t_end_s", "a ramp end time in s");
+  term->t_end = end.Number({Sign::kAny, "a ramp end time in s"});
+  if (!(term->t_end > term->t_start))
+    throw end.Error(fmt::format("value {} is out of range: expected a ramp end time > t_start_s = {:g} s",
+                                end.Text(), term->t_start));
+  term->from = RequireNumber(m, "from", AnyIn(unit)) * unit.to_si;
+  term->to = RequireNumber(m, "to", AnyIn(unit)) * unit.to_si;
+}
+
+void ReadTableTerm(const YamlMap& m, const YamlValue&, const UnitKey& unit, ScheduleTerm* term) {
+  term->type = ScheduleTerm::Type::kTable;
+  const YamlValue t = m.Require("t_s", "a list of >= 2 strictly increasing times in s");
+  term->table_t = t.Numbers({Sign::kAny, "a list of >= 2 strictly increasing times in s"}, 2);
+  const std::vector<YamlValue> times = t.Items("a list");
+  for (std::size_t k = 1; k < term->table_t.size(); ++k)
+    if (!(term->table_t[k] > term->table_t[k - 1]))
+      throw times[k].Error(
+          fmt::format("value {} is out of range: expected a time > the previous one ({:g} s); "
+                      "table times must be strictly increasing",
+                      times[k].Text(), term->table_t[k - 1]));
+  const YamlValue v = m.Require("value", "a list of values, one per time");
+  const std::string expected =
+      fmt::format("a list of {} values in {} (one per entry of t_s)", term->table_t.size(), unit.unit);
+  term->table_value = v.Numbers({Sign::kAny, expected}, 0);
+  if (term->table_value.size() != term->table_t.size())
+    throw v.Error(fmt::format("value {} has {} elements: expected {}", v.Text(), term->table_value.size(),
+                              expected));
+  for (double& x : term->table_value) x *= unit.to_si;
+}
+
+constexpr UnitKey kSinePhase[] = {{"phase", 1.0, "rad"}, {"phase_deg", kDegToRad, "deg"}};
+
+void ReadSineTerm(const YamlMap& m, const YamlValue&, const UnitKey& unit, ScheduleTerm* term) {
+  term->type = ScheduleTerm::Type::kSine;
+  term->amplitude = RequireNumber(m, "amplitude", AnyIn(unit)) * unit.to_si;
+  term->frequency = RequireNumber(m, "frequency_hz", {Sign::kNonNegative, "a frequency >= 0 Hz"});
+  ReadNumber(m, kSinePhase, {Sign::kAny, "a phase"}, &term->phase);
+}
+
+/// Schedule term types: the `type:` name, the keys of its mapping, its reader.
+struct TermType {
+  std::string_view name;
+  std::span<const std::string_view> keys;
+  TermReader read;
+};
 constexpr std::string_view kConstantTermKeys[] = {"type", "value"};
 constexpr std::string_view kTrimTermKeys[] = {"type"};
 constexpr std::string_view kStepTermKeys[] = {"type", "t_s", "value"};
 constexpr std::string_view kRampTermKeys[] = {"type", "t_start_s", "t_end_s", "from", "to"};
 constexpr std::string_view kTableTermKeys[] = {"type", "t_s", "value"};
 constexpr std::string_view kSineTermKeys[] = {"type", "amplitude", "frequency_hz", "phase", "phase_deg"};
-constexpr std::span<const std::string_view> kTermKeys[] = {kConstantTermKeys, kTrimTermKeys,  kStepTermKeys,
-                                                           kRampTermKeys,     kTableTermKeys, kSineTermKeys};
-constexpr UnitKey kSinePhase[] = {{"phase", 1.0, "rad"}, {"phase_deg", kDegToRad, "deg"}};
-
-/// The level hover trim, solved once on first use by a `{type: trim}` term.
-class TrimResolver {
- public:
-  TrimResolver(const VehicleParams& vehicle, const EnvironmentParams& env, const Vector12<double>& x0)
-      : vehicle_(vehicle), env_(env), x0_(x0) {}
-  /// The trim input of `channel`; a failure becomes a ConfigError at `term`.
-  double Input(int channel, const YamlValue& term) {
-    if (!trim_) {
-      try {
-        trim_ = SolveHoverTrim(Model<double>(vehicle_, env_), x0_[8], x0_.head<3>());
-      } catch (const std::exception& e) {  // TrimError (or ParameterError from the model)
-        throw term.Error(
-            fmt::format("value {} cannot be resolved: no level hover trim at psi = {:g} deg for "
-                        "this vehicle: {}",
-                        term.Text(), x0_[8] / kDegToRad, e.what()));
-      }
-    }
-    return trim_->u[channel];
-  }
-
- private:
-  const VehicleParams& vehicle_;
-  const EnvironmentParams& env_;
-  Vector12<double> x0_;
-  std::optional<HoverTrim> trim_;
-};
+constexpr TermType kTermTypes[] = {{"constant", kConstantTermKeys, ReadConstantTerm},
+                                   {"trim", kTrimTermKeys, ReadTrimTerm},
+                                   {"step", kStepTermKeys, ReadStepTerm},
+                                   {"ramp", kRampTermKeys, ReadRampTerm},
+                                   {"table", kTableTermKeys, ReadTableTerm},
+                                   {"sine", kSineTermKeys, ReadSineTerm}};
+constexpr std::array<std::string_view, std::size(kTermTypes)> kTermTypeNames = [] {
+  std::array<std::string_view, std::size(kTermTypes)> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kTermTypes[i].name;
+  return names;
+}();
 
 /// One schedule term (a number is a constant); the channel's unit applies to its values.
-ScheduleTerm ReadTerm(const YamlValue& value, int channel, const UnitKey& unit, TrimResolver* trim) {
-  using Type = ScheduleTerm::Type;
-  const NumberSpec any{Sign::kAny, fmt::format("a number in {}", unit.unit)};
+ScheduleTerm ReadTerm(const YamlValue& value, const UnitKey& unit) {
   ScheduleTerm term;
   if (value.IsScalar()) {
     term.value =
@@ -502,82 +547,28 @@ ScheduleTerm ReadTerm(const YamlValue& value, int channel, const UnitKey& unit, 
     value.FailType("a term", fmt::format("a number in {} or a term mapping {{type: ...}}", unit.unit));
   const auto type_value = value.Peek("type");
   if (!type_value)
-    throw value.ErrorAbout(
-        value.ChildPath("type"),
-        fmt::format("required key 'type' is missing (in the term that starts here): expected "
-                    "one of constant, trim, step, ramp, table, sine"));
-  const std::size_t type = type_value->Choice(kTermTypes, "term type");
-  const YamlMap m = value.Map(kTermKeys[type]);
-  switch (type) {
-    case 0:  // constant
-      term.value = RequireNumber(m, "value", any) * unit.to_si;
-      break;
-    case 1:  // trim
-      term.value = trim->Input(channel, value);
-      break;
-    case 2:  // step
-      term.type = Type::kStep;
-      term.t_start = RequireNumber(m, "t_s", {Sign::kAny, "a step time in s"});
-      term.value = RequireNumber(m, "value", any) * unit.to_si;
-      break;
-    case 3: {  // ramp
-      term.type = Type::kRamp;
-      term.t_start = RequireNumber(m, "t_start_s", {Sign::kAny, "a ramp start time in s"});
-      const YamlValue end = m.Require("t_end_s", "a ramp end time in s");
-      term.t_end = end.Number({Sign::kAny, "a ramp end time in s"});
-      if (!(term.t_end > term.t_start))
-        throw end.Error(fmt::format("value {} is out of range: expected a ramp end time > t_start_s = {:g} s",
-                                    end.Text(), term.t_start));
-      term.from = RequireNumber(m, "from", any) * unit.to_si;
-      term.to = RequireNumber(m, "to", any) * unit.to_si;
-      break;
-    }
-    case 4: {  // table
-      term.type = Type::kTable;
-      const YamlValue t = m.Require("t_s", "a list of >= 2 strictly increasing times in s");
-      term.table_t = t.Numbers({Sign::kAny, "a list of >= 2 strictly increasing times in s"}, 2);
-      const std::vector<YamlValue> times = t.Items("a list");
-      for (std::size_t k = 1; k < term.table_t.size(); ++k)
-        if (!(term.table_t[k] > term.table_t[k - 1]))
-          throw times[k].Error(
-              fmt::format("value {} is out of range: expected a time > the previous one ({:g} s); "
-                          "table times must be strictly increasing",
-                          times[k].Text(), term.table_t[k - 1]));
-      const YamlValue v = m.Require("value", "a list of values, one per time");
-      const std::string expected =
-          fmt::format("a list of {} values in {} (one per entry of t_s)", term.table_t.size(), unit.unit);
-      term.table_value = v.Numbers({Sign::kAny, expected}, 0);
-      if (term.table_value.size() != term.table_t.size())
-        throw v.Error(fmt::format("value {} has {} elements: expected {}", v.Text(), term.table_value.size(),
-                                  expected));
-      for (double& x : term.table_value) x *= unit.to_si;
-      break;
-    }
-    default: {  // sine
-      term.type = Type::kSine;
-      term.amplitude = RequireNumber(m, "amplitude", any) * unit.to_si;
-      term.frequency = RequireNumber(m, "frequency_hz", {Sign::kNonNegative, "a frequency >= 0 Hz"});
-      ReadNumber(m, kSinePhase, {Sign::kAny, "a phase"}, &term.phase);
-      break;
-    }
-  }
+    throw value.ErrorAbout(value.ChildPath("type"),
+                           fmt::format("required key 'type' is missing (in the term that starts here): expected "
+                                       "one of {}",
+                                       fmt::join(kTermTypeNames, ", ")));
+  const TermType& type = kTermTypes[type_value->Choice(kTermTypeNames, "term type")];
+  type.read(value.Map(type.keys), value, unit, &term);
   return term;
 }
 
 /// A channel: a number, one term mapping or a list of terms (summed).
-std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, int channel, const UnitKey& unit,
-                                      TrimResolver* trim) {
+std::vector<ScheduleTerm> ReadChannel(const YamlValue& value, const UnitKey& unit) {
   std::vector<ScheduleTerm> terms;
   if (value.IsSequence()) {
     for (const YamlValue& item : value.Items("a list of terms"))
-      terms.push_back(ReadTerm(item, channel, unit, trim));
+      terms.push_back(ReadTerm(item, unit));
   } else {
-    terms.push_back(ReadTerm(value, channel, unit, trim));
+    terms.push_back(ReadTerm(value, unit));
   }
   return terms;
 }
 
-InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, TrimResolver* trim, double* rate,
+InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, double* rate,
                          FieldLocations* locations) {
   const ChannelKeys keys(layout, {"rate_hz"});
   const YamlMap m = keys.Map(value);
@@ -585,7 +576,7 @@ InputSchedule ReadInputs(const YamlValue& value, const ActuatorLayout& layout, T
   std::vector<std::vector<ScheduleTerm>> channels(static_cast<std::size_t>(layout.size()));
   for (int i = 0; i < layout.size(); ++i)
     if (const auto given = m.FindOneOf(keys.Spellings(i)))
-      channels[static_cast<std::size_t>(i)] = ReadChannel(given->first, i, given->second, trim);
+      channels[static_cast<std::size_t>(i)] = ReadChannel(given->first, given->second);
   return InputSchedule(std::move(channels));
 }
 
@@ -799,28 +790,27 @@ Scenario ParseScenario(const std::filesystem::path& file, const std::filesystem:
     s.wind = ReadWind(*w, std::max(altitude, 3.0), s.options.duration);
   }
 
-  TrimResolver trim(s.vehicle, s.environment, s.initial.x0);
   const auto inputs = m.Find("inputs");
   const auto control = m.Find("control");
   if (inputs && control)
     throw control->Error("a scenario has either 'inputs' (open loop) or 'control' (closed loop), not both");
   const ActuatorLayout layout(s.vehicle);
-  if (inputs) s.inputs = ReadInputs(*inputs, layout, &trim, &s.options.input_rate, &options_at);
+  if (inputs) s.inputs = ReadInputs(*inputs, layout, &s.options.input_rate, &options_at);
   else s.inputs = InputSchedule(std::vector<std::vector<ScheduleTerm>>(static_cast<std::size_t>(layout.size())));
   if (control) {
-    s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, s.environment, &s.sources);
+    s.control = ReadControl(*control, base_dir / file.filename(), s.vehicle, &s.sources);
     s.options.input_rate = s.control->controller.rate;
   }
   if (const auto a = m.Find("initial_actuators")) s.initial.actuators = ReadInitialActuators(*a, layout);
-  // Faults of the plant, after the inputs' trims and the controller's design (both of the vehicle as
-  // it should be): the controller keeps the nominal model.
+  // Faults of the plant: the inputs' trims and the controller's design stay of the vehicle as it
+  // should be (nominal_vehicle).
   if (const auto f = m.Find("faults")) {
     const YamlMap fm = f->Map(kFaultKeys);
     if (const auto k = fm.Find("rotor_thrust_scale")) {
       const std::vector<double> scale =
           k->Numbers({Sign::kPositive, "3 thrust factors > 0 [left, right, back] (1: as built)"}, 3);
       if (scale.size() != 3) throw k->Error(fmt::format("expected 3 factors [left, right, back], got {}", scale.size()));
-      if (s.control && !s.control->model) s.control->model = s.vehicle;
+      if (!s.nominal_vehicle) s.nominal_vehicle = s.vehicle;
       for (std::size_t i = 0; i < 3; ++i) s.vehicle.rotors[i].ScaleThrust(scale[i]);
     }
   }
@@ -901,8 +891,8 @@ Json ScenarioSchema() {
   const ActuatorLayout layout(every);
   const ChannelKeys inputs(layout, {"rate_hz"}), initial(layout, {});
   std::vector<Json> terms;
-  for (std::span<const std::string_view> keys : kTermKeys) terms.push_back(Mapping(keys));
-  const Json term = ByType(kTermTypes, std::move(terms));
+  for (const TermType& type : kTermTypes) terms.push_back(Mapping(type.keys));
+  const Json term = ByType(kTermTypeNames, std::move(terms));
   const Json channel = AnyOf({Number(), term, ListOf(AnyOf({Number(), term}), 1)});
   std::vector<Child> input_children{{"rate_hz", Number()}};
   std::vector<Child> initial_children;

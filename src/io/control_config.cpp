@@ -20,11 +20,6 @@ constexpr std::string_view kMismatchKeys[] = {"mass_scale", "inertia_scale", "th
 constexpr std::string_view kMetricKeys[] = {"settle_position_m", "settle_yaw_deg",    "stable_position_m",
                                             "stable_rate_rad_s", "stable_attitude_deg", "final_window_s"};
 
-SourceLocation LocationOf(const YamlValue& v) {
-  const YAML::Mark mark = v.node().Mark();
-  return {v.document().file, mark.line + 1, mark.column + 1, v.path()};
-}
-
 /// One option value as the controller will read it: a number, a list of numbers or a string.
 ControllerOptions::Value ReadOptionValue(const YamlValue& v) {
   if (v.IsSequence()) return v.Numbers({Sign::kAny, "a list of numbers"}, 1);
@@ -48,7 +43,7 @@ ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string&
   const YamlMap m = value.Map(kControllerKeys);
   ControllerConfig c;
   c.name = default_name;
-  c.location = LocationOf(value);
+  c.location = value.Location();
   if (const auto n = m.Find("name")) c.name = n->String("a controller name");
   c.type = m.Require("type", "a controller type").String("a controller type");
   const auto& types = ControllerTypes();
@@ -59,7 +54,7 @@ ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string&
   }
   if (const auto d = m.Find("description")) c.description = d->String("a description (text)");
   if (const auto rate = ReadNumber(m, "rate_hz", {Sign::kPositive, "a control rate > 0 Hz"}, &c.rate))
-    c.rate_location = LocationOf(*rate);
+    c.rate_location = rate->Location();
   if (const auto opts = m.Find("options")) {
     if (!opts->IsMap()) opts->FailType("not a mapping", "a mapping of option names to values");
     for (const auto& kv : opts->node()) {
@@ -74,8 +69,7 @@ ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string&
 }
 
 ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& scenario_file,
-                           const VehicleParams& plant, const EnvironmentParams& environment,
-                           std::vector<SourceFile>* sources) {
+                           const VehicleParams& plant, std::vector<SourceFile>* sources) {
   const YamlMap m = value.Map(kControlKeys);
   ClosedLoopSpec spec;
   const YamlValue ctrl = m.Require("controller", "a controller file path (relative to this file) or a mapping");
@@ -135,13 +129,11 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
     if (ReadNumber(mm, "settle_yaw_deg", positive, &o.settle_yaw)) o.settle_yaw *= kDegToRad;
     if (ReadNumber(mm, "stable_attitude_deg", positive, &o.stable_attitude)) o.stable_attitude *= kDegToRad;
   }
-  VehicleParams model;
   try {
-    model = ControllerModel(plant, spec.mismatch);
+    (void)ControllerModel(plant, spec.mismatch);  // the scaled vehicle is valid (its design: CheckScenario)
   } catch (const ParameterError& e) {
     throw mismatch_locations.Translate(e);
   }
-  CheckController(spec.controller, model, environment);
   return spec;
 }
 

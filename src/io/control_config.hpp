@@ -12,11 +12,11 @@ namespace tiltrotor {
 
 /// A controller configuration from a mapping; `default_name` names it if it has no `name:`.
 ControllerConfig ReadControllerConfig(const YamlValue& value, const std::string& default_name);
-/// The `control:` section of `scenario_file` (controller paths are relative to that file). The
-/// controller is built once against the scenario's vehicle, so a bad option fails here, at its key.
+/// The `control:` section of `scenario_file` (controller paths are relative to that file), read
+/// and validated as data: the controller's design for the vehicle (`plant`, which validates the
+/// model mismatch) is CheckScenario's (control/scenario.hpp), whose errors point at the option's key.
 /// A controller file it reads is appended to `sources` (as read).
 ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& scenario_file,
-                           const VehicleParams& plant, const EnvironmentParams& environment,
-                           std::vector<SourceFile>* sources);
+                           const VehicleParams& plant, std::vector<SourceFile>* sources);
 
 }  // namespace tiltrotor

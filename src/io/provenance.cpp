@@ -163,7 +163,9 @@ template <typename T> void FromJson(const json& j, T& x) {
 }
 
 
-json Control(const ClosedLoopSpec& c) {
+/// The closed loop, with the controller's nominal model (the scenario's, recorded here as before it
+/// was the closed loop's own).
+json Control(const ClosedLoopSpec& c, const std::optional<VehicleParams>& model) {
   json options = json::object();
   for (const auto& [key, value] : c.controller.options.Resolved())
     std::visit([&options, &key](const auto& v) { options[key] = v; }, value);
@@ -171,7 +173,7 @@ json Control(const ClosedLoopSpec& c) {
            {{"name", c.controller.name}, {"type", c.controller.type}, {"rate", c.controller.rate}, {"options", options}}},
           {"sensor", ToJson(c.sensor)},
           {"mismatch", ToJson(c.mismatch)},
-          {"model", ToJson(c.model)},
+          {"model", ToJson(model)},
           {"metrics", ToJson(c.metrics)},
           {"evaluate_with", c.evaluate_with}};
 }
@@ -262,7 +264,7 @@ json ScenarioConfigurationJson(const Scenario& s) {
           {"wind", ToJson(s.wind)},
           {"initial", ToJson(s.initial)},
           {"options", ToJson(s.options)},
-          {"control", s.control ? Control(*s.control) : json(nullptr)},
+          {"control", s.control ? Control(*s.control, s.nominal_vehicle) : json(nullptr)},
           {"files", ToJson(s.sources)}};
 }
 

@@ -169,6 +169,11 @@ std::string YamlValue::Where() const {
 
 ConfigError YamlValue::Error(std::string_view message) const { return ErrorAbout(path_, message); }
 
+SourceLocation YamlValue::Location() const {
+  const YAML::Mark mark = ErrorMark();
+  return {doc_->file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, path_};
+}
+
 void YamlValue::FailType(std::string_view kind, std::string_view expected) const {
   if (IsNull() && path_.empty()) throw Error(fmt::format("the document is empty: expected {}", expected));
   if (IsNull()) throw Error(fmt::format("no value given: expected {}", expected));

@@ -86,6 +86,9 @@ class YamlValue {
 
   /// A ConfigError at this value (at its key if the value is empty): "FILE:L:C: key 'PATH': MESSAGE".
   ConfigError Error(std::string_view message) const;
+  /// Where Error() would point, for an error raised later by another layer (the document's note is
+  /// not part of it).
+  SourceLocation Location() const;
   /// A ConfigError at this value that names another key (used for a missing key of this mapping).
   ConfigError ErrorAbout(const std::string& key_path, std::string_view message) const;
 

@@ -30,6 +30,8 @@ double ScheduleTerm::Evaluate(double t) const {
     }
     case Type::kSine:
       return amplitude * std::sin(2 * std::numbers::pi * frequency * t + phase);
+    case Type::kTrim:
+      throw std::logic_error("an unresolved {type: trim} schedule term: resolve it first (ResolvedInputs, sim/scenario.hpp)");
   }
   return 0.0;
 }

@@ -276,7 +276,10 @@ std::vector<double> SampleParameters(const Campaign& c, long index) {
 
 Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, std::uint64_t run_seed) {
   Scenario s = c.base;
-  if (s.control && !s.control->model) s.control->model = c.base.vehicle;
+  // The perturbations change the plant, not what was designed for it: the controller's model and
+  // the open-loop trims stay those of the base scenario.
+  if (!s.nominal_vehicle) s.nominal_vehicle = c.base.vehicle;
+  if (!s.control) s.inputs = ResolvedInputs(c.base);
   // In the table's order, not the file's, so that e.g. a rotor's kT_scale applies after vehicle.kT_scale.
   for (const ParameterPath& p : Paths())
     for (std::size_t k = 0; k < c.parameters.size(); ++k)

@@ -17,9 +17,7 @@ EvaluationRow EvaluateScenario(const Scenario& scenario, const ControllerConfig&
   try {
     Scenario s = scenario;
     s.control->controller = controller;
-    CheckController(controller, ControllerModel(s.control->model ? *s.control->model : s.vehicle, s.control->mismatch),
-                    s.environment);
-    ScenarioResult r = RunScenario(s);
+    ScenarioResult r = RunScenario(s);  // a design the controller refuses: ConfigError at its option
     row.status = ToString(r.simulation.status);
     row.metrics = r.closed_loop->metrics;
     row.mission = r.closed_loop->mission;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// A complete, resolved scenario (what a scenario YAML file becomes after loading): the plant, its
-/// environment and initial state, and either an open-loop input schedule or a closed loop
-/// (controller + reference + sensor + the controller's model mismatch + metric thresholds).
+/// A complete scenario (what a scenario YAML file becomes after loading): the plant part
+/// (sim/scenario.hpp: vehicle, environment, wind, initial state, an open-loop schedule) and, for a
+/// closed loop, the controller + reference + sensor + the controller's model mismatch + metric
+/// thresholds. RunScenario() composes the simulator and the controller.
 #include <map>
 #include <memory>
 #include <optional>
@@ -16,26 +17,10 @@
 #include "tiltrotor/control/options.hpp"
 #include "tiltrotor/control/reference.hpp"
 #include "tiltrotor/model/params.hpp"
-#include "tiltrotor/model/wind.hpp"
-#include "tiltrotor/sim/input_schedule.hpp"
-#include "tiltrotor/sim/simulator.hpp"
+#include "tiltrotor/sim/scenario.hpp"
+#include "tiltrotor/util/errors.hpp"
 
 namespace tiltrotor {
-
-/// Where a setting was written (a config file's 1-based line and column; 0 if unknown), so errors
-/// found later (e.g. when the controller is built) can point at it.
-struct SourceLocation {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string key;  ///< the dotted key path written there, if any
-};
-
-/// A configuration file as it was read (a scenario's provenance: summary.json records each).
-struct SourceFile {
-  std::string path;  ///< as the loader opened it (relative to the working directory, or absolute)
-  std::string text;
-};
 
 /// A controller configuration (configs/controllers/NAME.yaml).
 struct ControllerConfig {
@@ -78,31 +63,22 @@ struct ClosedLoopSpec {
   SensorParams sensor;
   ModelMismatch mismatch;
   MetricOptions metrics;
-  /// The controller's nominal vehicle model before `mismatch` (none: the plant). Campaigns set it
-  /// to the base scenario's vehicle so that perturbing the plant does not move the model with it.
-  std::optional<VehicleParams> model;
   /// The controllers (names of files in configs/controllers/) that `tiltrotor evaluate` flies this
   /// scenario with; empty: every one. A mission on the wing is flown by the mission controllers only.
   std::vector<std::string> evaluate_with;
 };
 
-struct Scenario {
-  std::string name;                   ///< defaults to the file stem
-  std::string description;
-  VehicleParams vehicle;              ///< the plant
-  EnvironmentParams environment;
-  WindParams wind;
-  InitialConditions initial;
-  InputSchedule inputs;               ///< open loop: the schedule, SI, trims resolved to numbers
+/// A scenario: the plant and either its open-loop schedule (`control` empty) or a closed loop. The
+/// controller is designed for Nominal() (scaled by the mismatch), so that faults and a campaign's
+/// perturbations of the plant do not move the controller's model with it.
+struct Scenario : PlantScenario {
   std::optional<ClosedLoopSpec> control;  ///< closed loop (then `inputs` is unused)
-  SimulationOptions options;          ///< closed loop: input_rate is the controller's rate
-  /// The files it was loaded from, as read: the scenario, then its vehicle and controller files
-  /// (those given by path; an inline mapping is in the scenario's text). Empty: built in code.
-  std::vector<SourceFile> sources;
-  /// Where its `vehicle:` and `control.controller:` paths were resolved (absolute; empty: built in
-  /// code): with sources[0], what reloads it (Python's pickling).
-  std::string base_dir;
 };
+
+/// The checks a loaded scenario needs its model for, so that they fail before anything runs: the
+/// open loop's `{type: trim}` terms (ResolvedInputs) or the controller's design (CheckController).
+/// Throws ConfigError at the term or the option.
+void CheckScenario(const Scenario& scenario);
 
 /// The outcome of a closed-loop run.
 struct ClosedLoopOutcome {
@@ -118,9 +94,9 @@ struct ScenarioResult {
   std::optional<ClosedLoopOutcome> closed_loop;  ///< set for closed-loop scenarios
 };
 
-/// Run a scenario: builds the model and the wind field, and for a closed loop the controller (from
-/// its model of the vehicle) and the loop, then calls Simulate() and computes the metrics.
-/// Throws ParameterError for a bad controller configuration.
+/// Run a scenario: an open loop is RunOpenLoop(); a closed loop builds the model, the wind field,
+/// the controller (from its model of the vehicle) and the loop, then calls Simulate() and computes
+/// the metrics. Throws ConfigError for a bad controller option or a trim term without a trim.
 ScenarioResult RunScenario(const Scenario& scenario);
 
 }  // namespace tiltrotor

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tiltrotor/math/types.hpp"
+#include "tiltrotor/util/errors.hpp"
 
 namespace tiltrotor {
 
@@ -21,7 +22,9 @@ class CommandSource {
 
 /// One additive term of a channel's open-loop schedule. All values are SI (rad/s, rad, s).
 struct ScheduleTerm {
-  enum class Type { kConstant, kStep, kRamp, kTable, kSine };
+  /// kTrim: the channel's input of the scenario's hover trim, a placeholder until ResolvedInputs
+  /// (sim/scenario.hpp) makes it a constant; evaluating it throws std::logic_error.
+  enum class Type { kConstant, kStep, kRamp, kTable, kSine, kTrim };
   Type type = Type::kConstant;
   double value = 0;      ///< constant: the value; step: the increment applied for t >= t_start
   double t_start = 0;    ///< step time; ramp start [s]
@@ -29,6 +32,7 @@ struct ScheduleTerm {
   double from = 0, to = 0;           ///< ramp: value before t_start and after t_end (linear between)
   std::vector<double> table_t, table_value;  ///< table: piecewise linear, held beyond the ends
   double amplitude = 0, frequency = 0, phase = 0;  ///< sine: A sin(2π f t + phase) (f in Hz)
+  SourceLocation where;  ///< trim: where it was written (its error names it)
 
   double Evaluate(double t) const;
 };

@@ -246,10 +246,10 @@ TEST(Campaign, PlantPerturbationsLeaveTheControllersModelNominal) {
   const Campaign c = LoadCampaign(f);
   ASSERT_TRUE(c.base.control);
   const Scenario s = MakeRunScenario(c, SampleParameters(c, 0), RunSeed(c.seed, 0));
-  ASSERT_TRUE(s.control && s.control->model);
+  ASSERT_TRUE(s.control && s.nominal_vehicle);
   EXPECT_DOUBLE_EQ(s.vehicle.mass, 1.2 * c.base.vehicle.mass);
-  EXPECT_EQ(s.control->model->mass, c.base.vehicle.mass);  // the controller still designs for the nominal vehicle
-  EXPECT_EQ(s.control->model->rotors[kLeft].position_B, c.base.vehicle.rotors[kLeft].position_B);
+  EXPECT_EQ(s.nominal_vehicle->mass, c.base.vehicle.mass);  // the controller still designs for the nominal vehicle
+  EXPECT_EQ(s.nominal_vehicle->rotors[kLeft].position_B, c.base.vehicle.rotors[kLeft].position_B);
   EXPECT_DOUBLE_EQ(s.vehicle.rotors[kLeft].position_B.y(), c.base.vehicle.rotors[kLeft].position_B.y() - 0.02);
   EXPECT_EQ(s.control->mismatch.inertia_scale, 0.9);
   EXPECT_EQ(s.control->sensor.seed, SubSeed(RunSeed(c.seed, 0), "control.sensor.seed"));

@@ -324,10 +324,14 @@ TEST_F(ConfigTest, ScenarioTrimTermEqualsSolveHoverTrim) {
                                  "  delta_r: [{type: trim}]\n"));
   const HoverTrim trim = SolveHoverTrim(Model<double>(LoadVehicle(vehicle_), EnvironmentParams{}), 45 * kDeg,
                                         Eigen::Vector3d(5, -3, -20));
-  const Vector5d u0 = s.inputs.Evaluate(0);
+  // Loaded as data: the terms are placeholders, each where the file has it, until the run resolves them.
+  EXPECT_EQ(s.inputs.channels()[2][0].type, ScheduleTerm::Type::kTrim);
+  EXPECT_EQ(s.inputs.channels()[2][0].where.key, "inputs.omega_b_rpm[0]");
+  const InputSchedule inputs = ResolvedInputs(s);
+  const Vector5d u0 = inputs.Evaluate(0);
   for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(u0[i], trim.u[i]) << i;
   EXPECT_GT(trim.u[0], 900);  // a real hover speed, not a default
-  EXPECT_DOUBLE_EQ(s.inputs.Evaluate(1)[2], trim.u[2] + 100 * kRpm);
+  EXPECT_DOUBLE_EQ(inputs.Evaluate(1)[2], trim.u[2] + 100 * kRpm);
   EXPECT_DOUBLE_EQ(s.initial.x0[8], 45 * kDeg);
 }
 
@@ -809,8 +813,21 @@ TEST_F(ConfigTest, ErrorTrimThatDoesNotExist) {
   const fs::path f = Write("s.yaml",
                            "vehicle: slow.yaml\nduration_s: 1\ninputs:\n  omega_l: 0\n"
                            "  omega_b: [100, {type: trim}]\n");
-  ExpectConfigError([&] { LoadScenario(f); }, f, 5, "inputs.omega_b[1]",
+  // Read as data; the trim is solved (and fails, at the term) when the scenario is checked or run.
+  const Scenario s = LoadScenario(f);
+  ExpectConfigError([&] { CheckScenario(s); }, f, 5, "inputs.omega_b[1]",
                     {"value {type: trim} cannot be resolved", "omega_max"});
+  ExpectConfigError([&] { (void)RunScenario(s); }, f, 5, "inputs.omega_b[1]", {"value {type: trim} cannot be resolved"});
+}
+
+TEST_F(ConfigTest, AControllerOptionTheDesignRefusesFailsTheCheckAtItsKey) {
+  const fs::path c = Write("c.yaml", "type: lqr\noptions:\n  max_attitude_error_deg: [10, 10]\n");
+  const fs::path f = WriteScenario("control:\n  controller: c.yaml\n  reference: {type: setpoint, position_m: [0, 0, -5]}\n");
+  const Scenario s = LoadScenario(f);  // read as data: the controller is designed by the check and the run
+  ASSERT_TRUE(s.control);
+  for (const auto& check : std::vector<std::function<void()>>{[&] { CheckScenario(s); }, [&] { (void)RunScenario(s); }})
+    ExpectConfigError(check, c, 3, "options.max_attitude_error_deg",
+                      {"controller 'c' (type lqr): expected a list of 3 numbers, got 2"});
 }
 
 // ---- docs/simulate.md against the loader ----------------------------------------------------------------
@@ -840,7 +857,8 @@ TEST_F(ConfigTest, DocsExampleScenarioLoads) {
   EXPECT_FALSE(s.initial.actuators.has_value());
   const HoverTrim trim =
       SolveHoverTrim(Model<double>(s.vehicle, s.environment), 30 * kDeg, Eigen::Vector3d(0, 0, -10));
-  const Vector5d u0 = s.inputs.Evaluate(0), u35 = s.inputs.Evaluate(3.5);
+  const InputSchedule inputs = ResolvedInputs(s);
+  const Vector5d u0 = inputs.Evaluate(0), u35 = inputs.Evaluate(3.5);
   EXPECT_DOUBLE_EQ(u0[0], trim.u[0]);
   EXPECT_DOUBLE_EQ(u0[2], trim.u[2]);
   EXPECT_DOUBLE_EQ(u35[2], trim.u[2] + 200 * kRpm);
