@@ -58,11 +58,11 @@ int RunSchema(SchemaArgs a) {
   if (a.output.empty() && a.kinds.size() != 1)
     throw UsageError(fmt::format("schema: {} kinds to stdout; name one ({}) or write them all with -o DIR",
                                  a.kinds.size(), fmt::join(names, ", ")));
-  const std::vector<VehicleParams> vehicles = Vehicles(a);
+  const std::vector<ControllerTypeOptions> controllers = ControllerOptionDefaults(Vehicles(a));
   if (!a.output.empty()) std::filesystem::create_directories(a.output);
   for (const std::string& kind : a.kinds) {
     const auto k = static_cast<ConfigKind>(std::find(names.begin(), names.end(), kind) - names.begin());
-    const std::string text = ConfigSchema(k, vehicles).dump(2) + "\n";
+    const std::string text = ConfigSchema(k, controllers).dump(2) + "\n";
     if (a.output.empty()) {
       std::cout << text;
       continue;

@@ -46,6 +46,21 @@ std::unique_ptr<Controller> BuildController(const ControllerConfig& config, cons
   }
 }
 
+std::vector<ControllerTypeOptions> ControllerOptionDefaults(std::span<const VehicleParams> vehicles) {
+  std::vector<ControllerTypeOptions> out;
+  for (const ControllerType& type : ControllerTypes()) {
+    ControllerTypeOptions& t = out.emplace_back();
+    t.type = type.name;
+    for (const VehicleParams& vehicle : vehicles) {
+      if (type.needs_wing && !HasWingAndElevons(vehicle)) continue;
+      const ControllerOptions none;
+      (void)type.make(ControllerSetup{vehicle, ControllerEnvironment({}), 250}, none);
+      for (auto& [key, value] : none.Resolved()) t.defaults[key] = std::move(value);
+    }
+  }
+  return out;
+}
+
 EnvironmentParams ControllerEnvironment(const EnvironmentParams& plant) {
   EnvironmentParams e = plant;
   e.ground_altitude.reset();

@@ -140,20 +140,14 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
 
 namespace schema {
 
-Json ControllerSchema(std::span<const VehicleParams> vehicles) {
+Json ControllerSchema(std::span<const ControllerTypeOptions> controllers) {
   std::vector<std::string_view> names;
   std::vector<Json> variants;
-  for (const ControllerType& type : ControllerTypes()) {
-    // The options this type reads, with their defaults, when designed for each vehicle it flies.
+  for (const ControllerTypeOptions& type : controllers) {
     Json options = Json::object();
-    for (const VehicleParams& vehicle : vehicles) {
-      if (type.needs_wing && !HasWingAndElevons(vehicle)) continue;
-      const ControllerOptions none;
-      (void)type.make(ControllerSetup{vehicle, ControllerEnvironment({}), 250}, none);
-      for (const auto& option : none.Resolved())  // (a pair, not a structured binding: clang 14 cannot capture one)
-        std::visit([&](const auto& v) { options[option.first] = {{"default", v}}; }, option.second);
-    }
-    names.push_back(type.name);
+    for (const auto& option : type.defaults)  // (a pair, not a structured binding: clang 14 cannot capture one)
+      std::visit([&](const auto& v) { options[option.first] = {{"default", v}}; }, option.second);
+    names.push_back(type.type);
     variants.push_back(Mapping(kControllerKeys, {{"name", String()},
                                                  {"description", String()},
                                                  {"rate_hz", Number()},

@@ -84,7 +84,7 @@ std::span<const std::string_view> ConfigKindNames() {
   return kNames;
 }
 
-nlohmann::json ConfigSchema(ConfigKind kind, std::span<const VehicleParams> vehicles) {
+nlohmann::json ConfigSchema(ConfigKind kind, std::span<const ControllerTypeOptions> controllers) {
   using schema::Json;
   Json j;
   std::string what;
@@ -96,11 +96,11 @@ nlohmann::json ConfigSchema(ConfigKind kind, std::span<const VehicleParams> vehi
     case ConfigKind::kScenario:
       j = schema::ScenarioSchema();
       j["$defs"]["vehicle"] = schema::VehicleSchema();
-      j["$defs"]["controller"] = schema::ControllerSchema(vehicles);
+      j["$defs"]["controller"] = schema::ControllerSchema(controllers);
       what = "a scenario file (configs/scenarios/, docs/simulate.md)";
       break;
     case ConfigKind::kController:
-      j = schema::ControllerSchema(vehicles);
+      j = schema::ControllerSchema(controllers);
       what = "a controller file (configs/controllers/, docs/CONTROL.md)";
       break;
     case ConfigKind::kCampaign:

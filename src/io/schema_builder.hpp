@@ -61,7 +61,7 @@ Json VehicleSchema();
 Json ScenarioSchema();
 /// A controller mapping (src/io/control_config.cpp): its `options:` list what each type reads (with
 /// the default) when designed for each of `vehicles` it can fly. And a scenario's `control:` section.
-Json ControllerSchema(std::span<const VehicleParams> vehicles);
+Json ControllerSchema(std::span<const ControllerTypeOptions> controllers);
 Json ControlSchema();
 /// A `reference:` mapping (src/io/reference_config.cpp) and its `type: mission` variant
 /// (src/io/mission_config.cpp).

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ std::unique_ptr<Controller> BuildController(const ControllerConfig& config, cons
                                             const EnvironmentParams& environment);
 /// BuildController, for its checks only.
 void CheckController(const ControllerConfig& config, const VehicleParams& model, const EnvironmentParams& environment);
+
+/// The options a controller type reads, each with the default it got, when designed (with no option
+/// given) for each of `vehicles` it flies; a later vehicle's default replaces an earlier one's.
+struct ControllerTypeOptions {
+  std::string type;
+  std::map<std::string, ControllerOptions::Value> defaults;
+};
+/// ControllerTypeOptions of every registered type, in ControllerTypes() order (`tiltrotor schema`
+/// lists them for the shipped vehicles). Throws what a design throws.
+std::vector<ControllerTypeOptions> ControllerOptionDefaults(std::span<const VehicleParams> vehicles);
 
 /// How the controller's model of the vehicle differs from the plant: the controller is designed
 /// for mass × mass_scale, inertia × inertia_scale and every rotor's k_T × thrust_coefficient_scale.

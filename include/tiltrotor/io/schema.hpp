@@ -6,14 +6,15 @@
 /// misplaced one as the loader would. They check the structure (keys, choices, lists and mappings);
 /// the loader still checks values, ranges and units, and its messages name file, line and key.
 /// A controller's `options:` list the options its type reads, with their defaults, when designed
-/// for the given vehicles; other option names are left to the loader (a controller may read an
-/// option only when another has a value, or only for some vehicles).
+/// for some vehicles (ControllerOptionDefaults, control/scenario.hpp); other option names are left
+/// to the loader (a controller may read an option only when another has a value, or only for some
+/// vehicles).
 #include <nlohmann/json.hpp>
 
 #include <span>
 #include <string_view>
 
-#include "tiltrotor/model/params.hpp"
+#include "tiltrotor/control/scenario.hpp"
 
 namespace tiltrotor {
 
@@ -22,8 +23,8 @@ enum class ConfigKind { kVehicle, kScenario, kController, kCampaign };
 /// Their names, in ConfigKind order ("vehicle", "scenario", "controller", "campaign").
 std::span<const std::string_view> ConfigKindNames();
 /// The JSON Schema of one kind of file (self-contained: definitions it shares are in `$defs`); the
-/// controllers' options are those read when designed for `vehicles` (`tiltrotor schema`: the shipped
-/// vehicles). Throws what a controller's design throws for one of them.
-nlohmann::json ConfigSchema(ConfigKind kind, std::span<const VehicleParams> vehicles);
+/// controllers' options are `controllers` (`tiltrotor schema`: ControllerOptionDefaults of the
+/// shipped vehicles).
+nlohmann::json ConfigSchema(ConfigKind kind, std::span<const ControllerTypeOptions> controllers);
 
 }  // namespace tiltrotor
