@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Campaigns (study/campaign.hpp): the parameter-path and metric tables, seeds and sampling, the
-// runner on a TBB pool, and the aggregate statistics.
+// runner on a TBB pool, a record's exact encoding, and the aggregate statistics.
 #include "tiltrotor/study/campaign.hpp"
 
 #include <fmt/format.h>
@@ -9,12 +9,15 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 #include <boost/math/special_functions/erf.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 
 #include "tiltrotor/math/units.hpp"
 
@@ -326,6 +329,96 @@ std::vector<RunRecord> RunCampaignIndices(const Campaign& c, const std::vector<l
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, indices.size(), 1), body, tbb::simple_partitioner());
   });
   return out;
+}
+
+// ---- a record's exact encoding ------------------------------------------------------------------
+
+namespace {
+
+void PutWord(std::string& s, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+
+void PutBytes(std::string& s, const std::string& text) {
+  PutWord(s, text.size());
+  s += text;
+}
+
+void PutDoubles(std::string& s, const std::vector<double>& v) {
+  PutWord(s, v.size());
+  for (const double x : v) PutWord(s, std::bit_cast<std::uint64_t>(x));
+}
+
+/// Reads EncodeRunRecord's fields in order; throws std::invalid_argument past the end.
+class RecordReader {
+ public:
+  explicit RecordReader(std::string_view bytes) : rest_(bytes) {}
+  std::uint64_t Word() {
+    Need(1, 8, "a number");
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= std::uint64_t{static_cast<unsigned char>(rest_[static_cast<std::size_t>(i)])} << (8 * i);
+    rest_.remove_prefix(8);
+    return v;
+  }
+  std::uint8_t Byte() {
+    Need(1, 1, "the pass byte");
+    const auto v = static_cast<std::uint8_t>(rest_.front());
+    rest_.remove_prefix(1);
+    return v;
+  }
+  std::string Bytes() {
+    const std::uint64_t n = Word();
+    Need(n, 1, "a string");
+    std::string s(rest_.substr(0, n));
+    rest_.remove_prefix(n);
+    return s;
+  }
+  std::vector<double> Doubles() {
+    const std::uint64_t n = Word();
+    Need(n, 8, "a list of numbers");
+    std::vector<double> v(n);
+    for (double& x : v) x = std::bit_cast<double>(Word());
+    return v;
+  }
+  std::size_t left() const { return rest_.size(); }
+
+ private:
+  /// Throws unless `count` items of `size` bytes each are left.
+  void Need(std::uint64_t count, std::size_t size, const char* what) const {
+    if (count > rest_.size() / size)
+      throw std::invalid_argument(fmt::format("DecodeRunRecord: the bytes end inside {} ({} left)", what, rest_.size()));
+  }
+  std::string_view rest_;
+};
+
+}  // namespace
+
+std::string EncodeRunRecord(const RunRecord& r) {
+  std::string s;
+  PutWord(s, static_cast<std::uint64_t>(r.run));
+  PutWord(s, r.seed);
+  PutDoubles(s, r.parameters);
+  PutBytes(s, r.status);
+  PutDoubles(s, r.metrics);
+  s.push_back(r.pass ? 1 : 0);
+  PutBytes(s, r.reason);
+  return s;
+}
+
+RunRecord DecodeRunRecord(std::string_view bytes) {
+  RecordReader in(bytes);
+  RunRecord r;
+  r.run = static_cast<long>(in.Word());
+  r.seed = in.Word();
+  r.parameters = in.Doubles();
+  r.status = in.Bytes();
+  r.metrics = in.Doubles();
+  const std::uint8_t pass = in.Byte();
+  if (pass > 1) throw std::invalid_argument(fmt::format("DecodeRunRecord: pass byte {} is neither 0 nor 1", static_cast<int>(pass)));
+  r.pass = pass == 1;
+  r.reason = in.Bytes();
+  if (in.left() != 0) throw std::invalid_argument(fmt::format("DecodeRunRecord: {} bytes after the record", in.left()));
+  return r;
 }
 
 nlohmann::json AggregateRuns(const CampaignHeader& h, const std::vector<RunRecord>& runs) {

@@ -108,6 +108,14 @@ struct RunRecord {
   bool pass = false;
   std::string reason;            ///< not in the CSV
 };
+/// The exact bytes of a record, for another process of the same campaign (the MPI workers' replies,
+/// study/distributed.hpp): every field, `reason` too, in order; integers and doubles as
+/// little-endian 64-bit words (a double's IEEE 754 bits: signed zeros and NaN payloads kept),
+/// strings and vectors after their length, `pass` as one byte. Unlike the CSV row it needs no
+/// header, and DecodeRunRecord(EncodeRunRecord(r)) equals r field for field, bit for bit.
+std::string EncodeRunRecord(const RunRecord& r);
+/// Inverse of EncodeRunRecord; throws std::invalid_argument for bytes that are not exactly one record.
+RunRecord DecodeRunRecord(std::string_view bytes);
 /// Run one index (never throws for a failing run: status "error"). If `result` is given, the
 /// scenario's full result is stored there (for `--only`).
 RunRecord RunCampaignIndex(const Campaign& campaign, long index, ScenarioResult* result = nullptr);
