@@ -13,8 +13,9 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <set>
+#include <stdexcept>
 #include <thread>
+#include <utility>
 
 #ifdef TILTROTOR_HAVE_MPI
 #include <mpi.h>
@@ -25,6 +26,7 @@
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/output.hpp"
 #include "tiltrotor/io/provenance.hpp"
+#include "tiltrotor/study/shard.hpp"
 
 namespace tiltrotor::cli {
 namespace {
@@ -37,42 +39,6 @@ struct SweepArgs {
   int threads = 0;
   bool resume = false, quiet = false;
 };
-
-struct Shard {
-  long index = 0, count = 1;
-  std::string Text() const { return fmt::format("{}/{}", index, count); }
-};
-
-/// --shard I/N, else SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN if set) / SLURM_ARRAY_TASK_COUNT.
-Shard ResolveShard(const std::string& text) {
-  Shard s;
-  std::string spec = text;
-  if (spec.empty()) {
-    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
-    const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
-    if (!id || !count) return s;
-    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-    try {
-      spec = fmt::format("{}/{}", std::stol(id) - (min ? std::stol(min) : 0), count);
-    } catch (const std::exception&) {
-      throw UsageError(fmt::format("sweep: SLURM_ARRAY_TASK_ID '{}' / SLURM_ARRAY_TASK_COUNT '{}' are not integers", id, count));
-    }
-  }
-  const auto slash = spec.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used = 0;
-    s.index = std::stol(spec.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("trailing");
-    s.count = std::stol(spec.substr(slash + 1), &used);
-    if (used != spec.size() - slash - 1) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw UsageError(fmt::format("sweep: shard '{}': expected I/N with integers 0 <= I < N", spec));
-  }
-  if (s.count < 1 || s.index < 0 || s.index >= s.count)
-    throw UsageError(fmt::format("sweep: shard '{}': expected I/N with 0 <= I < N", spec));
-  return s;
-}
 
 /// MPI (when built with it and started by mpirun): rank and size, MPI_Finalize on scope exit.
 struct MpiSession {
@@ -226,7 +192,12 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
   const fs::path dir = a.output_dir;
   if (a.only && (*a.only < 0 || *a.only >= c.runs))
     throw UsageError(fmt::format("sweep: --only {}: expected a run index in [0, {})", *a.only, c.runs));
-  const Shard shard = ResolveShard(a.shard);
+  Shard shard;
+  try {
+    shard = ResolveShard(a.shard);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("sweep: {}", e.what()));
+  }
   // Everything is checked before a file is touched: the directory can hold results, no other sweep
   // writes there (the lock, held to the end), and a --resume journal is of this campaign.
   CreateOutputDirectory(dir);
@@ -260,32 +231,21 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
     }
   } stop_on_error{mpi.size};
 #endif
-  std::vector<long> indices;
-  for (long i = shard.index; i < c.runs; i += shard.count) indices.push_back(i);
   Journal::Contents resumed;
   if (a.resume) resumed = Journal::Read(dir / ".journal", header, shard.Text());
-  std::set<long> done;
-  std::vector<RunRecord> all;
-  for (const RunRecord& r : resumed.finished) {
-    if (r.run % shard.count != shard.index) continue;
-    done.insert(r.run);
-    all.push_back(r);
-  }
+  ShardPlan plan = PlanShardRuns(c.runs, shard, resumed.finished);
   if (!a.quiet && resumed.dropped > 0)
     std::cerr << fmt::format("sweep: resuming: {} journal line{} failed the checksum (edited, or of another "
                              "campaign) or repeated a run: {} run again\n",
                              resumed.dropped, resumed.dropped == 1 ? "" : "s", resumed.dropped == 1 ? "it is" : "they are");
-  // Results of an earlier run in this directory would be stale: remove them before anything runs,
-  // so an interrupted campaign never leaves complete-looking result files behind.
-  for (const char* f : {"runs.csv", "runs.mat", "aggregate.json", "aggregate.md", "campaign.json"}) fs::remove(dir / f);
-  Journal journal(dir / ".journal", header, shard.Text(), all);
-  std::vector<long> todo;
-  for (const long i : indices)
-    if (!done.count(i)) todo.push_back(i);
-  if (!a.quiet && !done.empty())
-    std::cerr << fmt::format("sweep: resuming: {} of {} runs already done\n", done.size(), indices.size());
+  // Results of an earlier run in this directory would be stale: removed before anything runs, so an
+  // interrupted campaign never leaves complete-looking result files behind.
+  RemoveCampaignResults(dir);
+  Journal journal(dir / ".journal", header, shard.Text(), plan.finished);
+  if (!a.quiet && !plan.finished.empty())
+    std::cerr << fmt::format("sweep: resuming: {} of {} runs already done\n", plan.finished.size(), plan.planned);
 
-  Progress progress(static_cast<long>(todo.size()), "runs", a.quiet);
+  Progress progress(static_cast<long>(plan.todo.size()), "runs", a.quiet);
   const auto on_done = [&](const RunRecord& r) {
     journal.Append(r);
     progress.Step(fmt::format("run {}: {}", r.run, r.pass ? "pass" : r.status == "completed" ? "fail" : r.status));
@@ -294,11 +254,12 @@ int RunSweepOn(const SweepArgs& a, const MpiSession& mpi) {
 #ifdef TILTROTOR_HAVE_MPI
   if (distributed) {
     stop_on_error.armed = false;  // MpiMaster stops every worker itself
-    fresh = MpiMaster(c, header, todo, mpi.size, on_done);
+    fresh = MpiMaster(c, header, plan.todo, mpi.size, on_done);
   }
 #endif
-  if (!distributed) fresh = RunCampaignIndices(c, todo, a.threads, on_done);
+  if (!distributed) fresh = RunCampaignIndices(c, plan.todo, a.threads, on_done);
   progress.Finish();
+  std::vector<RunRecord> all = std::move(plan.finished);
   all.insert(all.end(), fresh.begin(), fresh.end());
   nlohmann::json extra = {{"provenance", ScenarioProvenanceJson(c.base)}};  // the base scenario and the campaign file
   if (shard.count > 1) extra["shard"] = shard.Text();

@@ -219,6 +219,10 @@ void WriteCampaignResults(const fs::path& dir, const CampaignHeader& h, std::vec
   WriteFileAtomic(dir / "aggregate.md", [&](std::ostream& os) { os << AggregateMarkdown(h, a) << ProvenanceMarkdown(provenance); });
 }
 
+void RemoveCampaignResults(const fs::path& dir) {
+  for (const char* f : {"runs.csv", "runs.mat", "aggregate.json", "aggregate.md", "campaign.json"}) fs::remove(dir / f);
+}
+
 std::pair<CampaignHeader, std::vector<RunRecord>> ReadCampaignResults(const fs::path& dir) {
   std::ifstream jin(dir / "campaign.json");
   if (!jin) throw std::runtime_error(fmt::format("'{}' has no campaign.json", dir.string()));

@@ -50,6 +50,10 @@ RunRecord ParseCsvRowLine(const CampaignHeader& h, const std::string& line);
 /// are present (else the aggregate says which shard/part it covers).
 void WriteCampaignResults(const std::filesystem::path& dir, const CampaignHeader& header, std::vector<RunRecord> runs,
                           const nlohmann::json& extra = nlohmann::json::object());
+/// Delete the files WriteCampaignResults writes from DIR, where present (a campaign about to run
+/// there: an interrupted one must not leave complete-looking results behind); the journal and the
+/// lock stay. Throws std::filesystem::filesystem_error if one cannot be deleted.
+void RemoveCampaignResults(const std::filesystem::path& dir);
 
 /// The journal DIR/.journal: two header lines (version, campaign fingerprint, build, shard; the CSV
 /// columns), then one line per finished run, each appended with a single write and fdatasync'd:
