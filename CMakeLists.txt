@@ -63,7 +63,8 @@ if(TILTROTOR_BUILD_BENCHMARKS)
 endif()
 
 # ---- install + package export: find_package(tiltrotor) gives tiltrotor::tiltrotor ----
-install(DIRECTORY include/tiltrotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# study/distributed.hpp is the CLI's own tiltrotor_study_mpi (src/CMakeLists.txt), which is not installed.
+install(DIRECTORY include/tiltrotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN distributed.hpp EXCLUDE)
 install(TARGETS tiltrotor EXPORT tiltrotorTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

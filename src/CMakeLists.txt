@@ -1,4 +1,6 @@
 file(GLOB_RECURSE TILTROTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# study/distributed.cpp (MPI) is the target tiltrotor_study_mpi below, not this library's.
+list(REMOVE_ITEM TILTROTOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/study/distributed.cpp)
 add_library(tiltrotor ${TILTROTOR_SOURCES})
 # Constrained optimisation: Ipopt from Debian's coinor-libipopt-dev (3.11, MUMPS), for
 # analysis/nlp.cpp only (no public header includes it). Link libipopt.so alone, not pkg-config's
@@ -53,4 +55,18 @@ set_target_properties(tiltrotor PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # headers must be compiled with the same -march: the flag is PUBLIC and exported to consumers.
 if(TILTROTOR_NATIVE)
   target_compile_options(tiltrotor PUBLIC -march=native)
+endif()
+
+# tiltrotor_study_mpi: a campaign's runs over MPI ranks (study/distributed.hpp: the session, rank 0's
+# master, the workers), linked by the CLI only, so that the tiltrotor library and the Python module
+# built from it never link MPI. Optional: without MPI (CMake finds none) a session is one rank.
+# Static and not installed. MPI reaches the CLI's link line through this target only, as a direct
+# dependency; MUMPS, with its MPI stubs, is no direct dependency of anything (libipopt.so loads it,
+# see the Ipopt comment above), so OpenMPI's MPI_Init is the one bound under mpirun.
+add_library(tiltrotor_study_mpi STATIC study/distributed.cpp)
+target_link_libraries(tiltrotor_study_mpi PUBLIC tiltrotor PRIVATE tiltrotor_warnings)
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(tiltrotor_study_mpi PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(tiltrotor_study_mpi PRIVATE TILTROTOR_HAVE_MPI=1)
 endif()

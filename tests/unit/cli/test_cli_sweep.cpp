@@ -348,22 +348,49 @@ TEST(CliSweep, ClosedLoopPassFollowsTheCriteria) {
   }
 }
 
+/// `mpirun -np NP tiltrotor ARGS`; as root, OpenMPI needs the OMPI_ALLOW_RUN_AS_ROOT* variables, and more
+/// ranks than cores need oversubscription (docs/sweep.md).
+std::string Mpirun(int np, const std::string& args) {
+  return fmt::format("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                     "mpirun -np {} '{}' {}",
+                     np, TILTROTOR_CLI, args);
+}
+
+/// A campaign file of `runs` runs that are all errors: a sampled mass whose weight overflows, so no
+/// run's scenario can be built.
+fs::path ErrorCampaign(const fs::path& dir, int runs) {
+  const fs::path c = dir / "c.yaml";
+  std::ofstream(c) << "name: bad\nbase: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/tt1-open-loop.yaml\n"
+                   << "runs: " << runs << "\nseed: 1\nparameters:\n  vehicle.mass_kg: {dist: uniform, low: 1e308, high: 1.5e308}\n"
+                   << "metrics: [final_distance_m]\n";
+  return c;
+}
+
 TEST(CliSweep, MpiRanksGiveTheSingleRunsResults) {
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path d = Scratch();
   ASSERT_EQ(Cli(fmt::format("sweep {} -o '{}' --runs 13 --threads 1 -q", kCampaign, (d / "single").string())).code, 0);
-  // 2 ranks (rank 0 distributes and runs on a thread of its own, rank 1 runs) and 3 ranks (dynamic balancing); as
-  // root, OpenMPI needs the OMPI_ALLOW_RUN_AS_ROOT* variables (docs/sweep.md).
+  // 2 ranks (rank 0 distributes and runs on a thread of its own, rank 1 runs) and 3 ranks (dynamic balancing).
   for (const int np : {2, 3}) {
     const fs::path out = d / fmt::format("mpi{}", np);
-    const std::string cmd = fmt::format(
-        "cd '{}' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-        "mpirun -np {} '{}' sweep {} -o '{}' --runs 13 -q",
-        TILTROTOR_SOURCE_DIR, np, TILTROTOR_CLI, kCampaign, out.string());
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << np;
+    const CliResult r = Shell(Mpirun(np, fmt::format("sweep {} -o '{}' --runs 13 -q", kCampaign, out.string())));
+    ASSERT_EQ(r.code, 0) << np << r.err;
     ExpectSameResults(d / "single", out);
     EXPECT_EQ(Lines(Slurp(out / ".journal")).size(), 2u + 13u);
   }
+}
+
+TEST(CliSweep, MpiErrorRunsKeepTheirReason) {
+  // A worker sends its run back whole (study's exact encoding), the error's reason too: the message
+  // names the first error's reason whichever rank ran it (a runs.csv row, which has no reason, would lose it).
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path d = Scratch();
+  const CliResult r = Shell(Mpirun(3, fmt::format("sweep '{}' -o '{}' -q", ErrorCampaign(d, 8).string(),
+                                                  (d / "out").string())));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("8 of 8 runs are errors"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gives a weight m g0 = inf N"), std::string::npos) << r.err;
+  EXPECT_EQ(Lines(Slurp(d / "out" / "runs.csv")).size(), 1u + 8u);
 }
 
 TEST(CliSweep, BadCampaignFailsBeforeAnyRun) {
@@ -382,11 +409,7 @@ TEST(CliSweep, ErrorRunsHaveNanMetricsAndExitTwo) {
   // Runs whose scenario cannot be built (a sampled mass whose weight overflows) are errors: NaN
   // metrics, status error, the results still written and saying so, exit 2 with the first reason.
   const fs::path d = Scratch();
-  const fs::path c = d / "c.yaml";
-  std::ofstream(c) << "name: bad\nbase: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/tt1-open-loop.yaml\n"
-                   << "runs: 3\nseed: 1\nparameters:\n  vehicle.mass_kg: {dist: uniform, low: 1e308, high: 1.5e308}\n"
-                   << "metrics: [final_distance_m]\n";
-  const CliResult r = Cli(fmt::format("sweep '{}' -o '{}' -q", c.string(), (d / "out").string()));
+  const CliResult r = Cli(fmt::format("sweep '{}' -o '{}' -q", ErrorCampaign(d, 3).string(), (d / "out").string()));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("3 of 3 runs are errors"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("weight m g0 = inf N"), std::string::npos) << r.err;
