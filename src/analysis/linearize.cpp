@@ -220,11 +220,8 @@ Linearization Linearize(const Model<AutoDiff16>& model, const Vector12<double>& 
   lin.B.setZero(12, m);
   const int directions = EulerDirections(m);
   for (int offset = 0; offset < directions; offset += kAdWidth) {  // one AD pass per 16 directions
-    Vector12<AutoDiff16> x;
-    InputVector<AutoDiff16> u(m);
-    for (int i = 0; i < 12; ++i) x[i] = SeedDirection(x0[i], StateDirection(i), offset);
-    for (int j = 0; j < m; ++j) u[j] = SeedDirection(u0[j], InputDirection(j), offset);
-    const Vector12<AutoDiff16> f = model.EulerDerivative(x, u, u_dot, w);
+    const EulerPointAd p = SeedEulerPoint(x0, u0, offset);
+    const Vector12<AutoDiff16> f = model.EulerDerivative(p.x, p.u, u_dot, w);
     for (int r = 0; r < 12; ++r) {
       const auto& d = f[r].derivatives();
       if (offset == 0) lin.f0[r] = f[r].value();

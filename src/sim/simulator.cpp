@@ -67,12 +67,9 @@ class SuccessiveLinearization {
     const Vector3<AutoDiff16> w = wind_k_.cast<AutoDiff16>();
     const int directions = EulerDirections(m_);
     for (int offset = 0; offset < directions; offset += kAdWidth) {  // one AD16 pass per 16 directions
-      Vector12<AutoDiff16> x;
-      InputVector<AutoDiff16> u(m_);
-      for (int i = 0; i < 12; ++i) x[i] = SeedDirection(x_k_[i], StateDirection(i), offset);
-      for (int j = 0; j < m_; ++j) u[j] = SeedDirection(u_k_[j], InputDirection(j), offset);
-      const InputVector<AutoDiff16> ud = model_.actuators().Rates<AutoDiff16>(u, rhs.cmd);
-      const Vector12<AutoDiff16> f = model_.EulerDerivative(x, u, ud, w);
+      const EulerPointAd p = SeedEulerPoint(x_k_, u_k_, offset);
+      const InputVector<AutoDiff16> ud = model_.actuators().Rates<AutoDiff16>(p.u, rhs.cmd);
+      const Vector12<AutoDiff16> f = model_.EulerDerivative(p.x, p.u, ud, w);
       for (int r = 0; r < n; ++r) {
         const AutoDiff16& fr = r < 12 ? f[r] : ud[r - 12];
         M_(r, n) = fr.value();

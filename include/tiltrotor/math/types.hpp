@@ -54,6 +54,19 @@ constexpr int InputDirection(int j) { return kNumStates - 2 + j; }
 /// Number of Euler-form directions for `num_inputs` inputs.
 constexpr int EulerDirections(int num_inputs) { return kNumStates - 2 + num_inputs; }
 
+/// An Euler-form point (x, u) as AutoDiff16 values.
+struct EulerPointAd {
+  Vector12<AutoDiff16> x;
+  InputVector<AutoDiff16> u;
+};
+/// (x0, u0) seeded for the pass that starts at direction `offset` (StateDirection, InputDirection).
+inline EulerPointAd SeedEulerPoint(const Vector12<double>& x0, const InputVector<double>& u0, int offset) {
+  EulerPointAd p{Vector12<AutoDiff16>(), InputVector<AutoDiff16>(u0.size())};
+  for (int i = 0; i < 12; ++i) p.x[i] = SeedDirection(x0[i], StateDirection(i), offset);
+  for (int j = 0; j < u0.size(); ++j) p.u[j] = SeedDirection(u0[j], InputDirection(j), offset);
+  return p;
+}
+
 /// Plain value of a scalar (identity for double, `.value()` for AutoDiff).
 inline double ValueOf(double x) { return x; }
 template <typename D> double ValueOf(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }
