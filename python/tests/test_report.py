@@ -336,10 +336,13 @@ def test_page_in_headless_chromium(run, tmp_path):
     # The first WebGL frame read back with gl.readPixels: sky, grid, path and vehicle give many colours.
     assert first["webgl"] == "rendered"
     assert int(first["webglColors"]) >= 20 and float(first["webglStddev"]) > 2, first
-    # #autoplay: the replay runs at 1× and the two reads are 1.5 s of wall time apart; headless frames
-    # may be throttled, so only ask for 0.3 s of progress (and less than the 4 s run).
+    # #autoplay: the replay runs at 1×; the two reads are ≥ 1.5 s of wall time apart (more on a loaded
+    # machine: the plots are read between them). Headless frames may be throttled, so only ask for
+    # 0.3 s of progress, and no more than the wall time from before the first read to after the second
+    # (plus a frame's rounding).
     assert second["replayPlaying"] == "true"
-    assert 0.3 < float(second["replayTime"]) - float(first["replayTime"]) <= 2.0, (first, second)
+    wall_s = (r["secondAtMs"] - r["firstAtMs"]) / 1000
+    assert 0.3 < float(second["replayTime"]) - float(first["replayTime"]) <= wall_s + 0.05, (first, second, wall_s)
     # Pause stops the replay; the slider at 500/1000 is the middle of the run exactly.
     assert r["afterPause"]["replayPlaying"] == "false"
     assert float(r["afterScrub"]["replayTime"]) == pytest.approx(DURATION_S / 2, abs=1e-3)

@@ -36,6 +36,7 @@ try {
       errorList: [...document.querySelectorAll('#report-errors li')].map((li) => li.textContent),
       plotsInDom: document.querySelectorAll('.plot .uplot canvas').length };
   });
+  out.firstAtMs = Date.now();  // before the first read and after the second: the replay (1×) cannot advance more
   out.first = await status();
   // Every plot drawn, by id, with the labels of its series (its legend) and, from the uPlot chart itself
   // (plots.js keeps it as the box's `uplot`), each series as drawn, in drawing order: label, stroke colour,
@@ -55,6 +56,7 @@ try {
     mode: l.dataset.mode, left: l.style.left, width: l.style.width })));
   await page.waitForTimeout(1500);
   out.second = await status();
+  out.secondAtMs = Date.now();
   out.title = await page.title();
   // The controls: pause, then scrub to the middle; hover the north position plot and read its legend. A short run may have
   // played to its end already on a loaded machine (the replay stops there, and Play would restart it), so
