@@ -27,6 +27,7 @@
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/output.hpp"
 #include "tiltrotor/io/provenance.hpp"
+#include "tiltrotor/io/trajectory_columns.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/actuator_layout.hpp"
 #include "report_bundle.hpp"
@@ -89,117 +90,6 @@ nlohmann::json ActuatorLimitsJson(const VehicleParams& vehicle) {
   return limits;
 }
 
-/// A closed-loop run's position error, as four more columns (NED, m): pos_err_{x,y,z}_N = p − p_ref and
-/// pos_err_m = |p − p_ref|. Computed here from every sample, before the decimation, so that the error's
-/// own peaks are kept (they need not fall on a sample kept for the position or the reference).
-void AddPositionError(Table& t) {
-  const auto column = [&](std::string_view name) -> const std::vector<double>* {
-    const auto it = std::find(t.names.begin(), t.names.end(), name);
-    return it == t.names.end() ? nullptr : &t.cols[static_cast<std::size_t>(it - t.names.begin())];
-  };
-  std::array<std::vector<double>, 3> error;
-  std::vector<double> distance(t.rows, 0.0);
-  for (std::size_t k = 0; k < 3; ++k) {
-    const std::string axis(1, "xyz"[k]);
-    const std::vector<double>* p = column(axis);
-    const std::vector<double>* ref = column(fmt::format("ref_{}_N", axis));
-    if (!ref) return;  // open loop: no reference, no error
-    error[k].resize(t.rows);
-    for (std::size_t i = 0; i < t.rows; ++i) {
-      error[k][i] = (*p)[i] - (*ref)[i];
-      distance[i] += error[k][i] * error[k][i];
-    }
-  }
-  for (double& d : distance) d = std::sqrt(d);
-  for (std::size_t k = 0; k < 3; ++k) {
-    t.names.push_back(fmt::format("pos_err_{}_N", "xyz"[k]));
-    t.cols.push_back(std::move(error[k]));
-  }
-  t.names.emplace_back("pos_err_m");
-  t.cols.push_back(std::move(distance));
-}
-
-/// The rows kept with `buckets` buckets: the rows cut into that many runs of equal length, each keeping
-/// its first and last row and, for every column in `columns`, the rows of its minimum and its maximum
-/// (non-finite values aside), in time order.
-std::vector<std::size_t> BucketExtremes(const Table& t, const std::vector<std::size_t>& columns, std::size_t buckets) {
-  std::vector<bool> keep(t.rows, false);
-  for (std::size_t b = 0; b < buckets; ++b) {
-    const std::size_t begin = b * t.rows / buckets, end = (b + 1) * t.rows / buckets;
-    keep[begin] = keep[end - 1] = true;
-    for (std::size_t c : columns) {
-      const std::vector<double>& col = t.cols[c];
-      std::size_t lo = begin, hi = begin;
-      for (std::size_t i = begin + 1; i < end; ++i) {
-        if (!std::isfinite(col[lo]) || col[i] < col[lo]) lo = i;
-        if (!std::isfinite(col[hi]) || col[i] > col[hi]) hi = i;
-      }
-      keep[lo] = keep[hi] = true;
-    }
-  }
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < t.rows; ++i)
-    if (keep[i]) idx.push_back(i);
-  return idx;
-}
-
-/// The rows the page gets, at most `max_points`: every row if they fit; else a min-max decimation
-/// (BucketExtremes) with the most buckets that fit (by bisection), so that a spike of any shown column
-/// survives however long the run (an evenly spread subset would step over it). `buckets` is 0 if nothing
-/// was decimated.
-struct KeptRows {
-  std::vector<std::size_t> idx;
-  std::size_t buckets = 0;
-};
-
-KeptRows KeptSamples(const Table& t, const std::vector<std::size_t>& columns, std::size_t max_points) {
-  if (t.rows <= max_points) {
-    KeptRows all;
-    for (std::size_t i = 0; i < t.rows; ++i) all.idx.push_back(i);
-    return all;
-  }
-  const auto fits = [&](std::size_t buckets) { return BucketExtremes(t, columns, buckets).size() <= max_points; };
-  if (!fits(1))
-    throw UsageError(fmt::format(
-        "report: --max-points {} is too few for this run: its first and last sample and the minimum and maximum of "
-        "each of its {} plotted columns are {} samples",
-        max_points, columns.size(), BucketExtremes(t, columns, 1).size()));
-  // Bisection between a count that fits (lo) and one that cannot (hi: more buckets than max_points, each
-  // keeping at least one row).
-  std::size_t lo = 1, hi = max_points + 1;
-  while (hi - lo > 1) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    (fits(mid) ? lo : hi) = mid;
-  }
-  return {BucketExtremes(t, columns, lo), lo};
-}
-
-/// {"name": [v, ...] or v (constant), ...}: 6 significant digits (7 for t), null for a non-finite value.
-std::string ColumnsJson(const Table& t, const std::vector<std::size_t>& shown, const std::vector<std::size_t>& idx) {
-  std::string s = "{";
-  bool first = true;
-  for (std::size_t c : shown) {
-    const std::vector<double>& col = t.cols[c];
-    const bool time = t.names[c] == "t";
-    auto num = [&](double v) { return !std::isfinite(v) ? std::string("null") : time ? fmt::format("{:.7g}", v) : fmt::format("{:.6g}", v); };
-    s += fmt::format("{}{}:", first ? "" : ",", nlohmann::json(t.names[c]).dump());
-    first = false;
-    bool constant = !time;
-    for (std::size_t i : idx) constant = constant && std::isfinite(col[i]) && col[i] == col[idx.front()];
-    if (constant) {
-      s += num(col[idx.front()]);
-      continue;
-    }
-    s += '[';
-    for (std::size_t k = 0; k < idx.size(); ++k) {
-      if (k) s += ',';
-      s += num(col[idx[k]]);
-    }
-    s += ']';
-  }
-  return s + "}";
-}
-
 std::string HtmlEscape(const std::string& in) {
   std::string out;
   for (char ch : in) {
@@ -236,7 +126,7 @@ int RunReport(const ReportArgs& a) {
       "report: this tiltrotor was built without the report front-end (TILTROTOR_BUILD_REPORT=OFF, or no Node.js/npm "
       "at build time): rebuild with -DTILTROTOR_BUILD_REPORT=ON (docs/report.md)");
   Table table = ReadTable(dir / "trajectory.csv");
-  AddPositionError(table);
+  AddPositionErrorColumns(&table);
 
   nlohmann::json summary = nlohmann::json::object();
   const fs::path summary_path = dir / "summary.json";
@@ -297,7 +187,12 @@ int RunReport(const ReportArgs& a) {
   const std::vector<std::size_t> shown = ShownColumns(table);
   std::vector<std::size_t> decimated;  // the shown columns but the time, whose extremes the buckets keep
   std::copy_if(shown.begin(), shown.end(), std::back_inserter(decimated), [&](std::size_t c) { return table.names[c] != "t"; });
-  const KeptRows kept = KeptSamples(table, decimated, static_cast<std::size_t>(a.max_points));
+  DecimatedRows kept;
+  try {
+    kept = DecimateKeepingExtremes(table, decimated, static_cast<std::size_t>(a.max_points));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("report: --max-points {} is too few for this run: {}", a.max_points, e.what()));
+  }
   const std::vector<std::size_t>& idx = kept.idx;
   if (kept.buckets) meta["decimation"] = {{"max_points", a.max_points}, {"buckets", kept.buckets}};
   nlohmann::json head = {{"meta", meta},
@@ -312,7 +207,7 @@ int RunReport(const ReportArgs& a) {
   // "\u003c" is the same character and cannot end the element ("</script>") early.
   std::string data = head.dump(-1, ' ', true, nlohmann::json::error_handler_t::replace);
   data.pop_back();  // the closing brace: the columns follow
-  data += ",\"columns\":" + ColumnsJson(table, shown, idx) + "}";
+  data += ",\"columns\":" + TrajectoryColumnsJson(table, shown, idx) + "}";
   std::string safe;
   safe.reserve(data.size());
   for (char ch : data) {
