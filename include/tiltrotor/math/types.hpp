@@ -61,7 +61,8 @@ struct EulerPointAd {
 };
 /// (x0, u0) seeded for the pass that starts at direction `offset` (StateDirection, InputDirection).
 inline EulerPointAd SeedEulerPoint(const Vector12<double>& x0, const InputVector<double>& u0, int offset) {
-  EulerPointAd p{Vector12<AutoDiff16>(), InputVector<AutoDiff16>(u0.size())};
+  EulerPointAd p;
+  p.u.resize(u0.size());
   for (int i = 0; i < 12; ++i) p.x[i] = SeedDirection(x0[i], StateDirection(i), offset);
   for (int j = 0; j < u0.size(); ++j) p.u[j] = SeedDirection(u0[j], InputDirection(j), offset);
   return p;

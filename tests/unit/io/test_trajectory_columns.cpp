@@ -31,7 +31,7 @@ TEST(TrajectoryColumns, DecimationKeepsTheEndsAndEverySpikeWithinTheBudget) {
   const DecimatedRows d = DecimateKeepingExtremes(t, {1, 2}, 500);
   ASSERT_GT(d.buckets, 0u);
   EXPECT_LE(d.idx.size(), 500u);
-  EXPECT_GT(d.idx.size(), 400u);  // the bisection fills the budget: 6 rows a bucket at most, ≥ 500 − 6
+  EXPECT_GT(d.idx.size(), 400u);  // the bisection uses the budget (≤ 6 rows a bucket: ≥ 67 buckets), not a few
   EXPECT_EQ(d.idx.front(), 0u);
   EXPECT_EQ(d.idx.back(), t.rows - 1);
   EXPECT_TRUE(std::is_sorted(d.idx.begin(), d.idx.end()));
