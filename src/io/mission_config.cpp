@@ -14,7 +14,7 @@
 namespace tiltrotor {
 namespace {
 
-constexpr std::string_view kKeys[] = {"type", "start_m", "psi", "psi_deg", "t_start_s", "legs"};
+constexpr std::string_view kKeys[] = {"type", "start_m", "psi", "psi_deg", "t_start_s", "planned_wind_m_s", "legs"};
 constexpr std::string_view kLegTypes[] = {"takeoff", "hover", "transition", "cruise", "back-transition", "land"};
 constexpr std::string_view kTakeoffKeys[] = {"type", "altitude_m", "climb_rate_m_s", "vertical_accel_m_s2"};
 constexpr std::string_view kHoverKeys[] = {"type", "duration_s"};
@@ -23,7 +23,8 @@ constexpr std::string_view kTransitionKeys[] = {"type",       "airspeed_m_s", "h
 constexpr std::string_view kCruiseKeys[] = {"type",       "airspeed_m_s", "waypoints_m",    "loiter",
                                             "bank_max_deg", "accel_m_s2", "altitude_m", "climb_rate_m_s",
                                             "vertical_accel_m_s2"};
-constexpr std::string_view kBackTransitionKeys[] = {"type", "to_m", "decel_m_s2", "bank_max_deg"};
+constexpr std::string_view kBackTransitionKeys[] = {"type",         "to_m",    "heading", "heading_deg",
+                                                    "decel_m_s2", "bank_max_deg"};
 constexpr std::string_view kLandKeys[] = {"type", "altitude_m", "descent_rate_m_s", "vertical_accel_m_s2"};
 constexpr std::span<const std::string_view> kLegKeys[] = {kTakeoffKeys, kHoverKeys, kTransitionKeys,
                                                           kCruiseKeys, kBackTransitionKeys, kLandKeys};
@@ -86,6 +87,9 @@ MissionLeg ReadLeg(const YamlValue& value, const std::string& field, FieldLocati
   } else {
     leg.airspeed = number("airspeed_m_s", positive_speed, "airspeed").value_or(0.0);
   }
+  if (leg.type == MissionLeg::Type::kBackTransition)
+    leg.approach_heading = FindNumber(m, kHeading, {Sign::kAny, "the track heading of the final approach, from north"},
+                                      locations, at("heading"));
   leg.accel = number("accel_m_s2", positive_accel, "accel")
                   .value_or(number("decel_m_s2", positive_accel, "accel").value_or(leg.accel));
   leg.yaw_rate = number("yaw_rate_deg_s", {Sign::kPositive, "a turn rate > 0 deg/s"}, "yaw_rate", kDeg)
@@ -135,7 +139,7 @@ schema::Json schema::MissionSchema() {
     add("loiter", Mapping(kLoiterKeys, {{"direction", Enum(kDirections)}}, kLoiterRequired));
     legs.push_back(Mapping(keys, std::move(children)));
   }
-  return Mapping(kKeys, {{"start_m", Numbers(3)}, {"legs", ListOf(ByType(kLegTypes, std::move(legs)))}}, kRequired);
+  return Mapping(kKeys, {{"start_m", Numbers(3)}, {"planned_wind_m_s", Numbers(2)}, {"legs", ListOf(ByType(kLegTypes, std::move(legs)))}}, kRequired);
 }
 
 std::shared_ptr<const Reference> ReadMission(const YamlMap& m, FieldLocations* locations) {
@@ -146,6 +150,13 @@ std::shared_ptr<const Reference> ReadMission(const YamlMap& m, FieldLocations* l
   }
   start.psi = FindNumber(m, kPsi, {Sign::kAny, "a heading"}).value_or(0.0);
   start.t_start = FindNumber(m, "t_start_s", {Sign::kAny, "a start time in s"}).value_or(0.0);
+  if (const auto w = m.Find("planned_wind_m_s")) {
+    const std::vector<double> v = w->Numbers({Sign::kAny, "a wind [north, east] in m/s"}, 2);
+    if (v.size() != 2) throw w->Error("expected the planned wind [north, east]: two numbers in m/s (where the air goes)");
+    start.wind.x() = v[0];
+    start.wind.y() = v[1];
+    locations->Add("planned_wind", *w);
+  }
   const YamlValue legs_node = m.Require("legs", "a list of legs {type: takeoff | hover | transition | cruise | "
                                                 "back-transition | land, ...}");
   locations->Add("legs", legs_node);

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 #include "common.hpp"
 #include "tiltrotor/model/params.hpp"
@@ -140,6 +143,7 @@ class Path {
     *local = std::clamp(s - starts_[i], 0.0, segments_[i].length);
     return segments_[i];
   }
+  const Segment& Last() const { return segments_.back(); }
   /// The end point and the track heading there.
   Eigen::Vector3d End() const { return segments_.back().At(segments_.back().length)[0]; }
   double EndHeading() const { return segments_.back().Heading(segments_.back().length); }
@@ -178,6 +182,168 @@ bool TurnToward(Path& path, const Eigen::Vector3d& p, double psi, const Eigen::V
   return true;
 }
 
+/// An angle reduced to [0, 2π), a whisker below 2π counted as 0 (no turn).
+double Sweep(double a) {
+  a = std::fmod(std::fmod(a, 2 * kPi) + 2 * kPi, 2 * kPi);
+  return a > 2 * kPi - 1e-9 ? 0.0 : a;
+}
+
+/// The shortest turn–straight–turn path (Dubins CSC) of radius R from (p, ψ) to the horizontal point
+/// `a` reached with track heading χ, appended to `path`: of the four (a right or left turn at each
+/// end), the shortest that exists (the two with turns of opposite sense need the circles ≥ 2R apart;
+/// the two of the same sense always exist).
+void ApproachAlong(Path& path, const Eigen::Vector3d& p, double psi, const Eigen::Vector2d& a, double chi, double R) {
+  const auto right = [](double h) { return Eigen::Vector2d(-std::sin(h), std::cos(h)); };
+  struct Candidate {
+    double length = std::numeric_limits<double>::infinity();
+    double s1 = 1, s2 = 1, sweep1 = 0, sweep2 = 0, line = 0;
+    Eigen::Vector2d c1, c2, t1, t2;
+  } best;
+  for (const double s1 : {1.0, -1.0})
+    for (const double s2 : {1.0, -1.0}) {
+      Candidate k;
+      k.s1 = s1;
+      k.s2 = s2;
+      k.c1 = p.head<2>() + s1 * R * right(psi);
+      k.c2 = a + s2 * R * right(chi);
+      const Eigen::Vector2d d = k.c2 - k.c1;
+      const double D = d.norm();
+      if (s1 == s2) {
+        k.line = D > 1e-9 * R ? HeadingOf(d) : chi;  // one circle: the turn alone
+      } else {
+        if (D < 2 * R) continue;
+        k.line = HeadingOf(d) + std::atan2(2 * s1 * R, std::sqrt(D * D - 4 * R * R));
+      }
+      k.t1 = k.c1 - s1 * R * right(k.line);
+      k.t2 = k.c2 - s2 * R * right(k.line);
+      k.sweep1 = Sweep(s1 * (k.line - psi));
+      k.sweep2 = Sweep(s2 * (chi - k.line));
+      k.length = R * (k.sweep1 + k.sweep2) + (k.t2 - k.t1).norm();
+      if (k.length < best.length) best = k;
+    }
+  const double z = p.z();
+  const Eigen::Vector2d r1 = p.head<2>() - best.c1, r2 = best.t2 - best.c2;
+  path.Arc(Eigen::Vector3d(best.c1.x(), best.c1.y(), z), R, std::atan2(r1.y(), r1.x()), best.s1 * best.sweep1, psi);
+  const double psi_line = psi + best.s1 * best.sweep1;
+  path.Line(Eigen::Vector3d(best.t1.x(), best.t1.y(), z), Eigen::Vector3d(best.t2.x(), best.t2.y(), z), psi_line);
+  path.Arc(Eigen::Vector3d(best.c2.x(), best.c2.y(), z), R, std::atan2(r2.y(), r2.x()), best.s2 * best.sweep2,
+           psi_line);
+}
+
+/// The along-track motion s(τ) of a forward-flight leg: its speed through the air along the track
+/// follows a speed plan V(τ), and the wind the mission is planned for adds its component along the
+/// track, W(χ) = w_N cos χ + w_E sin χ (a tailwind > 0): ṡ = V(τ) + W(χ(s)). In still air that is the
+/// plan itself. In wind, s(τ) is integrated once (classical RK4 on a 10-ms grid, cubic Hermite between
+/// the nodes) and ṡ, s̈ = V̇ + W′ χ′ ṡ, s⃛ = V̈ − W χ′² ṡ² + W′ χ′ s̈ (χ′ = dχ/ds) follow from the
+/// equation at s(τ), so the derivatives are those of the position to the integration's accuracy.
+class TrackMotion {
+ public:
+  explicit TrackMotion(const Eigen::Vector2d& wind = Eigen::Vector2d::Zero()) : wind_(wind) {}
+  bool still() const { return wind_.isZero(0); }
+  /// The wind's component along the track heading χ [m/s].
+  double Along(double chi) const { return wind_.x() * std::cos(chi) + wind_.y() * std::sin(chi); }
+  /// Appends a speed change v0 → v1 of the airspeed along the track over T.
+  void Add(double T, double v0, double v1) { air_.Add(T, v0, v1); }
+  /// How long the airspeed v, held after the plan's end, takes to bring the track distance to `s`
+  /// (negative if the plan already goes beyond it); NaN if the ground speed falls to zero first (a
+  /// headwind as strong as the airspeed).
+  double HoldTime(double v, double s, const Path& path) const {
+    if (still()) return (s - air_.Distance()) / v;
+    const Table t = Integrate(path, s, std::numeric_limits<double>::infinity(), v);
+    return t.reached ? t.T - air_.Duration() : std::numeric_limits<double>::quiet_NaN();
+  }
+  /// Integrates the complete plan along `path` (a no-op in still air).
+  void Finish(const Path& path) {
+    if (!still())
+      table_ = Integrate(path, std::numeric_limits<double>::infinity(), air_.Duration(), air_.At(air_.Duration())[1]);
+  }
+  /// In wind, the least ground speed ṡ over τ ∈ [from, to], at the integration's nodes.
+  double MinGroundSpeed(double from, double to) const {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < table_.v.size(); ++k) {
+      const double tau = static_cast<double>(k) * kStep;
+      if (tau >= from && tau <= to) m = std::min(m, table_.v[k]);
+    }
+    return m;
+  }
+  double Duration() const { return air_.Duration(); }
+  /// [s, ṡ, s̈, s⃛] at τ (held at the ends as SpeedPlan::At).
+  Eigen::Vector4d At(double tau, const Path& path) const {
+    if (still()) return air_.At(tau);
+    tau = std::clamp(tau, 0.0, table_.T);
+    const std::size_t n = table_.s.size();
+    const std::size_t k = std::min(static_cast<std::size_t>(tau / kStep), n - 2);
+    const double h = kStep, u = (tau - static_cast<double>(k) * h) / h;
+    const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
+                 h11 = u * u * (u - 1);
+    const double s = h00 * table_.s[k] + h10 * h * table_.v[k] + h01 * table_.s[k + 1] + h11 * h * table_.v[k + 1];
+    const Eigen::Vector4d a = air_.At(tau);
+    double local = 0;
+    const Segment& g = path.Find(s, &local);
+    const double chi = g.Heading(local), chi_s = g.HeadingRate();
+    const double W = Along(chi), dW = -wind_.x() * std::sin(chi) + wind_.y() * std::cos(chi);
+    const double v = a[1] + W;
+    const double acc = a[2] + dW * chi_s * v;
+    return {s, v, acc, a[3] - W * chi_s * chi_s * v * v + dW * chi_s * acc};
+  }
+
+ private:
+  static constexpr double kStep = 0.01;  ///< [s]
+  struct Table {
+    std::vector<double> s, v;  ///< s and ṡ at the nodes k·kStep
+    double T = 0;              ///< where the integration stopped
+    bool reached = false;      ///< the target distance was reached (T: when)
+  };
+  /// RK4 from s = 0 until the distance `target` (a crossing: T is when) or the time `t_end`, or until
+  /// the ground speed falls to zero; the airspeed `v_hold` after the plan's end.
+  Table Integrate(const Path& path, double target, double t_end, double v_hold) const {
+    const double plan_end = air_.Duration();
+    const auto f = [&](double tau, double s) {
+      double local = 0;
+      const Segment& g = path.Find(s, &local);
+      return (tau < plan_end ? air_.At(tau)[1] : v_hold) + Along(g.Heading(local));
+    };
+    Table t;
+    double tau = 0, s = 0;
+    t.s.push_back(s);
+    t.v.push_back(f(0, 0));
+    for (;;) {
+      const double h = kStep;
+      const double k1 = f(tau, s), k2 = f(tau + h / 2, s + h / 2 * k1), k3 = f(tau + h / 2, s + h / 2 * k2),
+                   k4 = f(tau + h, s + h * k3);
+      const double s1 = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), v1 = f(tau + h, s1);
+      if (s1 >= target) {  // the crossing, by bisection on the node-to-node Hermite cubic
+        double lo = 0, hi = 1;
+        const double v0 = t.v.back();
+        for (int i = 0; i < 60; ++i) {
+          const double u = 0.5 * (lo + hi);
+          const double x = (1 + 2 * u) * (1 - u) * (1 - u) * s + u * (1 - u) * (1 - u) * h * v0 +
+                           u * u * (3 - 2 * u) * s1 + u * u * (u - 1) * h * v1;
+          (x < target ? lo : hi) = u;
+        }
+        t.T = tau + 0.5 * (lo + hi) * h;
+        t.reached = true;
+        t.s.push_back(s1);
+        t.v.push_back(v1);
+        return t;
+      }
+      if (v1 <= 0 || tau + h >= t_end) {
+        t.T = std::min(tau + h, t_end);
+        t.s.push_back(s1);
+        t.v.push_back(v1);
+        return t;
+      }
+      tau += h;
+      s = s1;
+      t.s.push_back(s);
+      t.v.push_back(v1);
+    }
+  }
+  SpeedPlan air_;
+  Eigen::Vector2d wind_;
+  Table table_;
+};
+
 /// Straight lines through the horizontal points pts[0] → … → pts[n−1] at height z, each interior
 /// corner cut by a turn of radius R that begins R tan(|Δ|/2) before it and ends as far after it
 /// (Δ: the change of track). `psi` is the heading of the first line, continued. Returns the index of
@@ -215,9 +381,12 @@ struct LegMotion {
   double t0 = 0, t1 = 0;     ///< the leg's time span [s]
   Eigen::Vector3d p0;        ///< where it starts
   double psi0 = 0;           ///< heading at the start
-  // The horizontal (or vertical, for take-off and landing) path and its speed plan, from t_path.
+  // The horizontal (or vertical, for take-off and landing) path and its speed plan, from t_path:
+  // `speed` for take-off and landing, `track` (the airspeed along the track in the planned wind) for
+  // the transition and the forward-flight legs.
   Path path;
   SpeedPlan speed;
+  std::optional<TrackMotion> track;
   double t_path = 0;
   // A vertical move superimposed (take-off and landing have theirs on the path): Δz over `vertical`.
   double dz = 0;
@@ -259,7 +428,7 @@ struct MissionReference::Impl {
       r.psi_rate = sgn * y[1];
     }
     if (!L.path.Empty()) {
-      const Eigen::Vector4d s = L.speed.At(tau - L.t_path);
+      const Eigen::Vector4d s = L.track ? L.track->At(tau - L.t_path, L.path) : L.speed.At(tau - L.t_path);
       double local = 0;
       const Segment& g = L.path.Find(s[0], &local);
       const auto P = g.At(local);
@@ -289,7 +458,7 @@ namespace {
 /// Builds the legs one after another, carrying the state at the end of the previous one.
 class Builder {
  public:
-  Builder(const MissionStart& start, MissionReference::Impl* m) : m_(m), g_(start.gravity) {
+  Builder(const MissionStart& start, MissionReference::Impl* m) : m_(m), g_(start.gravity), wind_(start.wind) {
     p_ = start.p_N;
     psi_ = start.psi;
     t_ = start.t_start;
@@ -358,11 +527,21 @@ class Builder {
           t_yaw = L.yaw.Duration();
         }
         L.t_path = t_yaw;
-        const double ramp = RampTime(leg.airspeed, leg.accel);
-        L.speed.Add(ramp, 0, leg.airspeed);
+        // From hover (ground speed 0: an airspeed −W along the track) to the airspeed V, i.e. the
+        // ground speed V + W, W the planned wind along the heading (still air: W = 0).
+        TrackMotion track(wind_);
+        const double v_ground = leg.airspeed + track.Along(heading);
+        if (!(v_ground > 0))
+          throw fail("airspeed", fmt::format("{:.3g} m/s heading {:.4g} deg: the planned headwind, {:.3g} m/s, leaves "
+                                             "no speed over the ground; fly another heading or faster",
+                                             leg.airspeed, leg.heading * 180 / kPi, -track.Along(heading)));
+        const double ramp = RampTime(v_ground, leg.accel);
+        track.Add(ramp, leg.airspeed - v_ground, leg.airspeed);
         const Eigen::Vector3d dir(std::cos(heading), std::sin(heading), 0);
-        const Eigen::Vector3d p1 = p_ + dir * L.speed.Distance();
+        const Eigen::Vector3d p1 = p_ + dir * (0.5 * v_ground * ramp);
         L.path.Line(p_, p1, heading);
+        track.Finish(L.path);
+        L.track = std::move(track);
         L.track_heading = true;
         duration = t_yaw + ramp;
         p_ = p1;
@@ -378,7 +557,16 @@ class Builder {
         const bool cruise = leg.type == MissionLeg::Type::kCruise;
         const double v1 = cruise && leg.airspeed > 0 ? leg.airspeed : speed_;
         if (!std::isfinite(v1) || v1 < 0) throw fail("airspeed", fmt::format("value {} must be >= 0 m/s", v1));
-        const double R = std::max(speed_, v1) * std::max(speed_, v1) / (g_ * std::tan(leg.bank_max));
+        // The turns' radius is that of the fastest ground speed: the airspeed and the whole planned wind.
+        const double v_max = std::max(speed_, v1) + wind_.norm();
+        const double R = v_max * v_max / (g_ * std::tan(leg.bank_max));
+        TrackMotion track(wind_);
+        double headway_until = 0;  ///< the ground speed must stay > 0 until then (the stop's start)
+        const auto no_headway = [&](const char* field) {
+          return fail(field, fmt::format("the planned wind, {:.3g} m/s, is as strong as the airspeed {:.3g} m/s: the "
+                                         "vehicle would stop over the ground; fly faster or another track",
+                                         wind_.norm(), v1));
+        };
         if (cruise) {
           const bool loiter = leg.loiter_turns > 0;
           if (loiter == !leg.waypoints.empty())
@@ -395,32 +583,68 @@ class Builder {
             FlyTo(L.path, leg.waypoints, R, fail, "waypoints");
           }
           const double ramp = RampTime(v1 - speed_, leg.accel);
-          L.speed.Add(ramp, speed_, v1);
-          const double rest = L.path.Length() - L.speed.Distance();
-          if (rest < 0)
-            throw fail("airspeed", fmt::format("the speed change from {:.3g} to {:.3g} m/s at {:.3g} m/s² needs {:.4g} m "
-                                               "of path; the leg has {:.4g} m",
-                                               speed_, v1, leg.accel, L.speed.Distance(), L.path.Length()));
-          L.speed.Add(rest / v1, v1, v1);
+          track.Add(ramp, speed_, v1);
+          const double hold = track.HoldTime(v1, L.path.Length(), L.path);
+          if (std::isnan(hold)) throw no_headway("airspeed");
+          if (hold < 0)
+            throw fail("airspeed", fmt::format("the speed change from {:.3g} to {:.3g} m/s at {:.3g} m/s² does not fit in "
+                                               "the leg's {:.4g} m of path",
+                                               speed_, v1, leg.accel, L.path.Length()));
+          track.Add(hold, v1, v1);
+          headway_until = track.Duration();
         } else {
           if (leg.waypoints.size() > 1) throw fail("to", "a back-transition stops over one point at most");
-          const double stop = v1 * RampTime(v1, leg.accel) / 2;
+          if (leg.approach_heading && leg.waypoints.empty())
+            throw fail("heading", "an approach heading needs the point to stop over (to_m)");
+          // The stop is a quintic change of the ground speed v, the airspeed v1 plus the planned wind
+          // along the final track, down to 0 (the airspeed to −W, hovering in that wind).
+          double v_ground = 0, stop = 0;
+          const auto plan_stop = [&](double chi) {
+            v_ground = v1 + track.Along(chi);
+            if (!(v_ground > 0)) throw no_headway("to");
+            stop = v_ground * RampTime(v_ground, leg.accel) / 2;
+          };
           if (leg.waypoints.empty()) {
+            plan_stop(psi_);
             const Eigen::Vector3d dir(std::cos(psi_), std::sin(psi_), 0);
             L.path.Line(p_, p_ + dir * stop, psi_);
+          } else if (leg.approach_heading) {
+            // Turn, straight, turn onto the approach track, which then runs one turn radius at speed
+            // before the stop begins.
+            const double chi = *leg.approach_heading;
+            if (!leg.waypoints[0].allFinite()) throw fail("to", "must be two finite numbers [north, east] in m");
+            plan_stop(chi);
+            const Eigen::Vector2d dir(std::cos(chi), std::sin(chi)), a = leg.waypoints[0] - (stop + R) * dir;
+            ApproachAlong(L.path, p_, psi_, a, chi, R);
+            L.path.Line(Eigen::Vector3d(a.x(), a.y(), p_.z()),
+                        Eigen::Vector3d(leg.waypoints[0].x(), leg.waypoints[0].y(), p_.z()),
+                        L.path.Empty() ? psi_ : L.path.EndHeading());
           } else {
             FlyTo(L.path, leg.waypoints, R, fail, "to");
+            plan_stop(L.path.EndHeading());
           }
           const double rest = L.path.Length() - stop;
           if (rest < -1e-9)
             throw fail("to", fmt::format("the stop point is {:.4g} m along the track; decelerating from {:.3g} m/s at "
                                          "{:.3g} m/s² takes {:.4g} m",
-                                         L.path.Length(), v1, leg.accel, stop));
-          L.speed.Add(std::max(rest, 0.0) / v1, v1, v1);
-          L.speed.Add(RampTime(v1, leg.accel), v1, 0);
+                                         L.path.Length(), v_ground, leg.accel, stop));
+          if (!track.still() && L.path.Last().length < stop - 1e-9)
+            throw fail("to", fmt::format("in the planned wind the stop must lie on the final straight (the wind along "
+                                         "it constant), which is {:.4g} m long; decelerating from {:.3g} m/s over the "
+                                         "ground takes {:.4g} m: give an approach heading (heading_deg) or move the "
+                                         "point",
+                                         L.path.Last().length, v_ground, stop));
+          const double hold = track.HoldTime(v1, std::max(rest, 0.0), L.path);
+          if (std::isnan(hold)) throw no_headway("to");
+          track.Add(hold, v1, v1);
+          headway_until = track.Duration();
+          track.Add(RampTime(v_ground, leg.accel), v1, v1 - v_ground);
         }
+        track.Finish(L.path);
+        if (!track.still() && !(track.MinGroundSpeed(0, headway_until) > 0)) throw no_headway(cruise ? "airspeed" : "to");
+        L.track = std::move(track);
         L.track_heading = true;
-        duration = L.speed.Duration();
+        duration = L.track->Duration();
         if (cruise && leg.altitude) {
           positive("vertical_speed", leg.vertical_speed);
           positive("vertical_accel", leg.vertical_accel);
@@ -484,6 +708,7 @@ class Builder {
 
   MissionReference::Impl* m_;
   double g_;
+  Eigen::Vector2d wind_;  ///< the planned wind [north, east] [m/s]
   Eigen::Vector3d p_;
   double psi_ = 0, t_ = 0, speed_ = 0;
 };
@@ -495,6 +720,7 @@ MissionReference::MissionReference(const MissionStart& start, std::vector<Missio
   if (legs.empty()) throw ParameterError("legs", "a mission needs at least one leg");
   if (!start.p_N.allFinite() || !std::isfinite(start.psi) || !std::isfinite(start.t_start))
     throw ParameterError("start", "the start position, heading and time must be finite");
+  if (!start.wind.allFinite()) throw ParameterError("planned_wind", "the planned wind must be finite");
   impl_->t_start = start.t_start;
   Builder b(start, impl_.get());
   for (std::size_t k = 0; k < legs.size(); ++k) b.Add(legs[k], k);

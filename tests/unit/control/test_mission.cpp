@@ -114,8 +114,18 @@ TEST(Mission, EachLegReachesItsClosedFormValues) {
   EXPECT_NEAR(m.At(0.5 * (spans[6].t_start + spans[6].t_end)).v_N.z(), 0.5, 1e-12);
 }
 
-TEST(Mission, DerivativesAreThoseOfThePositionAndContinuousAtTheJoins) {
-  const MissionReference m(Start(), FullMission());
+/// The full mission planned for a wind (from the north-north-west, 5.4 m/s): every turn then has a
+/// ground speed that varies with the track.
+MissionStart WindyStart() {
+  MissionStart s = Start();
+  s.wind = {-5, 2};
+  return s;
+}
+
+class MissionDerivatives : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MissionDerivatives, AreThoseOfThePositionAndContinuousAtTheJoins) {
+  const MissionReference m(GetParam() ? WindyStart() : Start(), FullMission());
   const double h = 1e-4;
   long checked = 0, skipped = 0;
   for (double t = 0.01; t < m.EndTime(); t += 0.0937) {
@@ -142,6 +152,79 @@ TEST(Mission, DerivativesAreThoseOfThePositionAndContinuousAtTheJoins) {
     EXPECT_LT((l.v_N - r.v_N).norm(), 1e-6) << ToString(s.type);
   }
 }
+INSTANTIATE_TEST_SUITE_P(StillAirAndPlannedWind, MissionDerivatives, ::testing::Bool());
+
+/// Planned for a wind, the legs' speeds are airspeeds along the track: the ground speed is the airspeed
+/// plus the wind's component along the track, in the straight lines and all along the turns; the
+/// transition ends at that ground speed; the stop point is still reached, at rest.
+TEST(Mission, InAPlannedWindTheSpeedsAreAirspeedsAlongTheTrack) {
+  const MissionStart start = WindyStart();
+  const MissionReference m(start, FullMission());
+  const auto& spans = m.spans();
+  const auto air_along = [&](const ReferenceSample& r) {
+    return r.v_N.head<2>().norm() - (start.wind.x() * std::cos(r.psi) + start.wind.y() * std::sin(r.psi));
+  };
+  // The transition heads 30°: the wind along it is −5 cos 30° + 2 sin 30° = −3.33 m/s, so it ends at
+  // 12.67 m/s over the ground after 1.875 · 12.67 / 1.5 s of acceleration.
+  const double w30 = -5 * std::cos(30 * kDeg) + 2 * std::sin(30 * kDeg);
+  const ReferenceSample fast = m.At(spans[2].t_end);
+  EXPECT_NEAR(fast.v_N.norm(), 16 + w30, 1e-9);
+  const double yaw = std::sqrt(90 * kDeg * 30 * kDeg / 1.875);
+  EXPECT_NEAR(spans[2].t_end - spans[2].t_start, 2 * 1.875 * yaw / (90 * kDeg) + 1.875 * (16 + w30) / 1.5, 1e-9);
+  // Cruise and loiter: 16 m/s through the air along the track everywhere, the ground speed varying
+  // between 16 − 5.39 and 16 + 5.39 m/s over the loiter's full circle.
+  double lo = 1e9, hi = 0;
+  for (double t = spans[3].t_start; t < spans[4].t_end; t += 0.05) {
+    const ReferenceSample r = m.At(t);
+    EXPECT_NEAR(air_along(r), 16, 1e-6) << t;
+    if (t > spans[4].t_start) {
+      lo = std::min(lo, r.v_N.head<2>().norm());
+      hi = std::max(hi, r.v_N.head<2>().norm());
+    }
+  }
+  EXPECT_NEAR(lo, 16 - start.wind.norm(), 1e-3);
+  EXPECT_NEAR(hi, 16 + start.wind.norm(), 1e-3);
+  // The loiter still closes on itself, and the waypoints are still passed.
+  EXPECT_LT((m.At(spans[4].t_end).p_N - m.At(spans[3].t_end).p_N).norm(), 1e-6);
+  EXPECT_NEAR(m.At(spans[3].t_end).p_N.y(), 400, 1e-6);
+  // The back-transition stops over home, at rest, hovering.
+  const ReferenceSample stop = m.At(spans[5].t_end);
+  EXPECT_LT(stop.p_N.head<2>().norm(), 1e-6);
+  EXPECT_LT(stop.v_N.norm(), 1e-9);
+  EXPECT_LT(stop.a_N.norm(), 1e-6);
+  // The turns drawn from the bank limit (not the loiter's given radius) are those of the fastest
+  // ground speed: their normal acceleration is ≤ g tan 30°.
+  for (double t = spans[3].t_start; t < spans[5].t_end; t += 0.05) {
+    if (t >= spans[4].t_start && t < spans[4].t_end) continue;
+    const ReferenceSample r = m.At(t);
+    const Eigen::Vector2d v = r.v_N.head<2>();
+    const double normal = std::abs(v.x() * r.a_N.y() - v.y() * r.a_N.x()) / v.norm();
+    EXPECT_LE(normal, kG * std::tan(30 * kDeg) * (1 + 1e-9)) << t;
+  }
+}
+
+/// A back-transition with an approach heading: a turn, a straight and a turn onto that track, which is
+/// then flown straight for one turn radius and the stop; the stop point is reached on that heading.
+TEST(Mission, AnApproachHeadingEndsTheBackTransitionOnThatTrack) {
+  for (const double chi_deg : {0.0, 90.0, 180.0, -135.0}) {
+    std::vector<MissionLeg> legs = FullMission();
+    legs[5].approach_heading = chi_deg * kDeg;
+    for (const bool windy : {false, true}) {
+      const MissionReference m(windy ? WindyStart() : Start(), legs);
+      const auto& spans = m.spans();
+      const ReferenceSample stop = m.At(spans[5].t_end);
+      EXPECT_LT(stop.p_N.head<2>().norm(), 1e-6) << chi_deg;
+      EXPECT_LT(stop.v_N.norm(), 1e-9) << chi_deg;
+      // 5 s before the stop (its deceleration takes ≥ 1.875 (16 − 5.4) / 1.5 = 13 s): on the final
+      // straight, on the approach heading.
+      const ReferenceSample before = m.At(spans[5].t_end - 5);
+      const double track = std::atan2(before.v_N.y(), before.v_N.x());
+      EXPECT_NEAR(std::remainder(track - chi_deg * kDeg, 2 * std::numbers::pi), 0, 1e-9) << chi_deg;
+      EXPECT_NEAR(std::remainder(stop.psi - chi_deg * kDeg, 2 * std::numbers::pi), 0, 1e-9) << chi_deg;
+      EXPECT_LT(std::abs(before.psi_rate), 1e-12) << chi_deg;
+    }
+  }
+}
 
 TEST(Mission, MistakesAreRefusedNamingTheLegAndField) {
   struct Case {
@@ -166,6 +249,10 @@ TEST(Mission, MistakesAreRefusedNamingTheLegAndField) {
   inside.waypoints = {{160, 30}};  // abeam at 30 m (the transition ends at (160, 0)): inside the 45-m turn circle
   MissionLeg both = cruise;
   both.loiter_turns = 1;
+  MissionLeg heading_only = back;
+  heading_only.approach_heading = 0;
+  MissionLeg slow = transition;
+  slow.airspeed = 5;
   const std::vector<Case> cases{
       {{takeoff, cruise}, "legs[1].type", "needs forward flight"},
       {{takeoff, transition, land}, "legs[2].type", "put a back-transition before it"},
@@ -175,10 +262,34 @@ TEST(Mission, MistakesAreRefusedNamingTheLegAndField) {
       {{takeoff, transition, tight, back}, "legs[2].waypoints[1]", "too close"},
       {{takeoff, transition, inside, back}, "legs[2].waypoints[0]", "inside the turn circle"},
       {{takeoff, transition, both, back}, "legs[2].waypoints", "either waypoints or a loiter circle"},
+      {{takeoff, transition, heading_only}, "legs[2].heading", "needs the point to stop over"},
   };
   for (const Case& c : cases) {
     try {
       const MissionReference m(Start(), c.legs);
+      ADD_FAILURE() << c.field << ": accepted";
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.field(), c.field) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.piece), std::string::npos) << e.what();
+    }
+  }
+  // Planned for a wind: a headwind as strong as the airspeed, a stop in a turn (where the wind along
+  // the track varies: it would miss the point).
+  MissionStart gale = Start();
+  gale.wind = {-6, 0};
+  // The transition ends at (62.5, 0) at 10 m/s over the ground (16 through the air); the turns' radius
+  // is that of 16 + 6 m/s. A point 40 m along the tangent from the right-turn circle: the final straight
+  // (40 m, east: no wind along it) is shorter than the 160-m stop from 16 m/s, the whole track is not.
+  const double R = 22.0 * 22.0 / (kG * std::tan(30 * kDeg));
+  MissionLeg stop_in_turn = back;
+  stop_in_turn.waypoints = {{62.5 + R, R + 40}};
+  const std::vector<std::pair<MissionStart, Case>> windy{
+      {gale, {{takeoff, slow}, "legs[1].airspeed", "leaves no speed over the ground"}},
+      {gale, {{takeoff, transition, stop_in_turn}, "legs[2].to", "must lie on the final straight"}},
+  };
+  for (const auto& [start, c] : windy) {
+    try {
+      const MissionReference m(start, c.legs);
       ADD_FAILURE() << c.field << ": accepted";
     } catch (const ParameterError& e) {
       EXPECT_EQ(e.field(), c.field) << e.what();
@@ -211,6 +322,32 @@ TEST(Mission, FromAScenarioFileWithFileLineErrors) {
     EXPECT_EQ(e.key(), "control.reference.legs[1].type") << e.what();
     EXPECT_NE(std::string(e.what()).find("needs forward flight"), std::string::npos) << e.what();
   }
+  // A planned wind and an approach heading read from the file; an approach heading without the stop
+  // point is refused at that leg's key, a planned wind of three numbers at its own.
+  const std::string windy = "    planned_wind_m_s: [-6, 0]\n    legs:\n" + legs;
+  const std::string approach = std::string(windy).replace(windy.find("to_m: [0, 300]"), 14,
+                                                          "to_m: [0, 300], heading_deg: 0");
+  const Scenario w = LoadScenarioFromText(head.substr(0, head.size() - 10) + approach, "mission.yaml",
+                                          test::SourcePath("configs/scenarios"));
+  const auto* planned = dynamic_cast<const MissionReference*>(w.control->reference.get());
+  ASSERT_NE(planned, nullptr);
+  const ReferenceSample end = planned->At(planned->EndTime());
+  EXPECT_NEAR(end.p_N.y(), 300, 1e-6);
+  EXPECT_NEAR(std::remainder(end.psi, 2 * std::numbers::pi), 0, 1e-9);  // landed facing north, into the wind
+  const auto refused = [&](const std::string& text, int line, const std::string& key, const std::string& piece) {
+    try {
+      LoadScenarioFromText(head.substr(0, head.size() - 10) + text, "mission.yaml", test::SourcePath("configs/scenarios"));
+      ADD_FAILURE() << key << ": accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(piece), std::string::npos) << e.what();
+    }
+  };
+  refused(std::string(windy).replace(windy.find("to_m: [0, 300]"), 14, "heading_deg: 0"), 14,
+          "control.reference.legs[3].heading_deg", "needs the point to stop over");
+  refused("    planned_wind_m_s: [-6, 0, 0]\n    legs:\n" + legs, 9, "control.reference.planned_wind_m_s",
+          "two numbers");
   // An unknown leg type: the valid ones are listed.
   try {
     LoadScenarioFromText(head + "      - {type: hover-ish}\n", "mission.yaml", test::SourcePath("configs/scenarios"));

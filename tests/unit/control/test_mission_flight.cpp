@@ -88,6 +88,36 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, MissionInWind,
                          ::testing::Values("vtol-mission-tailwind5", "vtol-mission-crosswind5", "vtol-mission-gust",
                                            "vtol-mission-headwind12"));
 
+TEST(MissionFlight, LqrCorridorFliesAMissionPlannedForAStrongWindAndLandsIntoIt) {
+  // 8 m/s from the north, planned for it (airspeeds along the track, the approach into the wind):
+  // the whole acceptance for the flight and the landing. On its gear afterwards, still flying in
+  // that wind with nothing to cut the motors, it rocks by ±4° at 1 Hz: the final-window "stable"
+  // criterion (body rates ≤ 1 rad/s) is not met there (docs/CONTROL.md).
+  const Flown f = Fly("vtol-mission-planned-wind8");
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);
+  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
+  for (const Type t : {Type::kTransition, Type::kCruise, Type::kBackTransition})
+    EXPECT_GE(f.Leg(t).stall_margin_deg, 3.0) << ToString(t);
+  for (const Sample& s : f.result.simulation.samples) {
+    if (s.t <= f.result.simulation.samples.back().t - 5) continue;
+    EXPECT_LT(std::abs(s.x[6]), 6 * M_PI / 180) << s.t;
+  }
+}
+
+TEST(MissionFlight, TheSameWindUnplannedEndsDownwindAndMissesThePoint) {
+  // vtol-mission-planned-wind8's 8 m/s north wind on the calm mission's plan (ground speeds, the
+  // back-transition heading south): the hover in that tailwind is beyond the yaw authority, and it
+  // comes down far from the point — what planning for the wind (and landing into it) removes.
+  Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
+  f.scenario.wind.constant_N = Eigen::Vector3d(-8, 0, 0);
+  f.result = RunScenario(f.scenario);
+  ASSERT_TRUE(f.result.closed_loop && f.result.closed_loop->mission);
+  EXPECT_GT(f.mission().landing_error_m, 50.0);
+}
+
 TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind): it lands
   // on the point, but the forward transition loses 1.8 m (the acceptance's 1.0 m is not met) and the

@@ -27,6 +27,9 @@ struct MissionLeg {
   double duration = 0;          ///< kHover: how long [s] (≥ 0)
   double airspeed = 0;          ///< kTransition: the speed to reach; kCruise: the cruise speed (0: keep) [m/s]
   double heading = 0;           ///< kTransition: the direction of flight from north [rad]
+  /// kBackTransition: the track heading on the final approach to the stop point (e.g. into the wind:
+  /// the direction it blows from) [rad]; none: a turn toward the point, then straight to it.
+  std::optional<double> approach_heading;
   double accel = 1.5;           ///< kTransition, kCruise, kBackTransition: the along-track acceleration limit [m/s²]
   double yaw_rate = std::numbers::pi / 4;   ///< kTransition: the rate of the turn in place to the heading [rad/s] (45°/s)
   double yaw_accel = std::numbers::pi / 2;  ///< kTransition: its acceleration limit [rad/s²] (90°/s²)
@@ -52,6 +55,10 @@ struct MissionStart {
   double psi = 0;
   double t_start = 0;
   double gravity = 9.80665;  ///< for the turn radius of a coordinated turn, V²/(g tan bank) [m/s²]
+  /// The horizontal wind the mission is planned for [north, east] [m/s] (where the air goes). The
+  /// legs' airspeeds are then speeds through the air along the track: the ground speed is the
+  /// airspeed plus this wind's component along the track (zero: still air, airspeed = ground speed).
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();
 };
 
 /// The mission: position, velocity, acceleration and jerk are continuous except where a turn begins
