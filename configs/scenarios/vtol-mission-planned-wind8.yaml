@@ -12,7 +12,7 @@ duration_s: 270
 initial_state: {z: -0.1}        # on the gear (its points are 10 cm below the CoM)
 control:
   controller: ../controllers/lqr-corridor.yaml
-  evaluate_with: [lqr-corridor, px4-style]   # a wing-borne mission: the hover designs do not fly it
+  evaluate_with: [lqr-corridor]   # px4-style crashes in its back-transition here (docs/CONTROL.md)
   reference:
     type: mission
     start_m: [0, 0, -0.1]

@@ -190,6 +190,16 @@ TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
   EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
 }
 
+TEST(MissionFlight, Px4StyleCrashesInTheBackTransitionOfTheMissionPlannedForAStrongWind) {
+  // docs/CONTROL.md's px4-style row of vtol-mission-planned-wind8 (not in the benchmark for that):
+  // the forward transition holds, the back-transition's downwind leg at 24 m/s over the ground ends
+  // in a ground impact, far from the point.
+  const Flown f = FlyPx4("vtol-mission-planned-wind8");
+  EXPECT_EQ(f.result.simulation.status, SimStatus::kGroundImpact);
+  EXPECT_LT(f.Leg(Type::kTransition).altitude_loss_m, 1.0);
+  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 10.0);
+}
+
 TEST(MissionFlight, Px4StyleQuadchutesWithADegradedTailAndLandsWhereItAborted) {
   // The back rotor at 60 %: the forward transition loses altitude and attitude, the quad-chute
   // aborts to hover over the point where it happened and lands there, upright and slowly.
