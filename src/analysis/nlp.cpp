@@ -6,6 +6,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpUtils.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,21 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+// ---- Ipopt's phase timers --------------------------------------------------------------------------
+// Ipopt 3.11 times every phase of every iteration (its TimedTask: ≈ 50 start/end pairs per iteration
+// of a warm-started trim), each reading the process CPU and system time with a getrusage(RUSAGE_SELF)
+// system call: a third of the default corridor's CPU time, in the system call and the kernel's sum
+// over the threads (docs/PERFORMANCE.md). 3.11 cannot switch the timers off (`timing_statistics` is
+// Ipopt ≥ 3.13). Those two clocks feed only Ipopt's timing statistics, which this adapter neither
+// prints nor returns, and the `max_cpu_time` limit. libipopt calls them through its PLT, so these
+// definitions, linked into the program with this file, replace its own for its calls too: a vDSO
+// monotonic clock (no system call) for the "CPU" time and 0 for the system time. Consequence: a
+// `max_cpu_time` given in NlpOptions::ipopt_options limits elapsed time instead of CPU time.
+namespace Ipopt {
+Number CpuTime() { return std::chrono::duration<Number>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+Number SysTime() { return 0; }
+}  // namespace Ipopt
 
 namespace tiltrotor {
 namespace {
