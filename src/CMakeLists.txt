@@ -12,6 +12,21 @@ find_library(IPOPT_LIBRARY NAMES ipopt HINTS ${IPOPT_LIBRARY_DIRS} REQUIRED)
 list(TRANSFORM IPOPT_INCLUDE_DIRS PREPEND "-isystem" OUTPUT_VARIABLE _ipopt_includes)  # joined: one token each
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/analysis/nlp.cpp PROPERTIES
   COMPILE_OPTIONS "${_ipopt_includes};${IPOPT_CFLAGS_OTHER}")
+# nlp.cpp replaces MUMPS 5.5's per-call save-size estimate (see there) only when the MUMPS that Ipopt
+# loads is 5.5.x (Debian 12: libdmumps_seq-5.5.so), the version whose routine it was checked against.
+find_file(_dmumps_header dmumps_c.h PATHS ${IPOPT_INCLUDE_DIRS} PATH_SUFFIXES mumps-seq mumps)
+set(_mumps_version "")
+if(_dmumps_header)
+  file(STRINGS "${_dmumps_header}" _mumps_version REGEX "^#define MUMPS_VERSION \"")
+  string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _mumps_version "${_mumps_version}")
+endif()
+if(_mumps_version MATCHES "^5\\.5\\.")
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/analysis/nlp.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               TILTROTOR_MUMPS_SKIP_SAVE_SIZE)
+  message(STATUS "MUMPS ${_mumps_version}: its per-call save-size estimate is skipped (analysis/nlp.cpp)")
+else()
+  message(STATUS "MUMPS '${_mumps_version}' (${_dmumps_header}): not 5.5.x, its save-size estimate is kept")
+endif()
 # The build's identity (io/provenance.cpp; BuildId() is campaign.json's "build", so sweep-merge refuses
 # shards of two builds): version, compiler, build type, -march=native or not, and the git commit at configure time.
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD OUTPUT_VARIABLE _git_commit

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -20,9 +21,9 @@
 #include <vector>
 
 // ---- Ipopt's phase timers --------------------------------------------------------------------------
-// Ipopt 3.11 times every phase of every iteration (its TimedTask: ≈ 50 start/end pairs per iteration
-// of a warm-started trim), each reading the process CPU and system time with a getrusage(RUSAGE_SELF)
-// system call: a third of the default corridor's CPU time, in the system call and the kernel's sum
+// Ipopt 3.11 times every phase of every iteration (its TimedTask, nested, several per iteration), each
+// start and end reading the process CPU and system time with a getrusage(RUSAGE_SELF) system call
+// each: a third of the default corridor's CPU time, in the system call and the kernel's sum
 // over the threads (docs/PERFORMANCE.md). 3.11 cannot switch the timers off (`timing_statistics` is
 // Ipopt ≥ 3.13). Those two clocks feed only Ipopt's timing statistics, which this adapter neither
 // prints nor returns, and the `max_cpu_time` limit. libipopt calls them through its PLT, so these
@@ -33,6 +34,23 @@ namespace Ipopt {
 Number CpuTime() { return std::chrono::duration<Number>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 Number SysTime() { return 0; }
 }  // namespace Ipopt
+
+// ---- MUMPS's save-size estimate --------------------------------------------------------------------
+// MUMPS 5.5 ends every call (analysis, factorisation, solve) by computing the size a saved instance
+// (JOB = 7) would have: DMUMPS_COMPUTE_MEMORY_SAVE walks the instance's 221 components through Fortran
+// string SELECT CASEs, ≈ 35 µs per call, a quarter of the default corridor's CPU time once the timers
+// above are gone (≈ 19 000 MUMPS calls; docs/PERFORMANCE.md). Its only outputs are those two sizes (in
+// RINFO(7:8), RINFOG(17:18), KEEP8(55:58)), which JOB = 7 recomputes; Ipopt never saves an instance nor
+// reads them. MUMPS calls this module procedure through its PLT, so this definition replaces it and
+// reports 0 bytes. CMake enables it only for the MUMPS version it was checked against (5.5's
+// dmumps_save_restore.F: the instance and two INTEGER(8) by reference), see src/CMakeLists.txt.
+#if defined(TILTROTOR_MUMPS_SKIP_SAVE_SIZE)
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void* /*id*/, std::int64_t* total_file_size,
+                                                                     std::int64_t* total_struc_size) {
+  *total_file_size = 0;
+  *total_struc_size = 0;
+}
+#endif
 
 namespace tiltrotor {
 namespace {
