@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE TILTROTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(tiltrotor_tests ${TILTROTOR_TEST_SOURCES})
-target_link_libraries(tiltrotor_tests PRIVATE tiltrotor tiltrotor_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(tiltrotor_tests PRIVATE tiltrotor tiltrotor_warnings GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
 target_compile_definitions(tiltrotor_tests PRIVATE
   TILTROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TILTROTOR_CLI="$<TARGET_FILE:tiltrotor_cli>")
 # Per test; scripts/sanitize.sh raises it (at ASan speed the controller benchmark takes ~15 min).

@@ -2,13 +2,14 @@
 // NlpSolver (Ipopt): textbook problems with known solutions — Hock–Schittkowski 71, an
 // equality-constrained quadratic against its closed-form KKT solution, Rosenbrock with a binding
 // bound (and its multiplier) — every failure status, warm starts, reuse of the Ipopt application,
-// threads, silence on stdout and every input check.
+// threads, silence on stdout, the overhead replacements of nlp.cpp and every input check.
 //
 // Tolerances: unless a test says otherwise the solver runs with tol = 1e-10 and Ipopt's stopping
 // test then bounds the unscaled dual residual by dual_tolerance (1e-6) and the constraint
 // violation by constraint_tolerance (1e-9). HS71's published solution has 8 significant digits
 // (rounding ≤ 5e-8); its solution is a regular KKT point, so x and f are compared to 1e-6. The
 // closed-form problems are compared to 1e-8 (their KKT matrices have condition numbers < 1e2).
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -483,6 +484,29 @@ TEST(NlpOutput, SilentByDefaultAndNeverOnStdout) {
     EXPECT_NE(err.find("EXIT: Optimal Solution Found"), std::string::npos) << err;
     EXPECT_EQ(err.find("Ipopt is released as open source"), std::string::npos) << "banner printed";
   }
+}
+
+/// The library file that the process-wide symbol lookup binds `name` to (libipopt's and MUMPS's own
+/// calls of it bind the same way), or "" if none defines it.
+std::string BoundIn(const char* name) {
+  Dl_info info{};
+  void* f = dlsym(RTLD_DEFAULT, name);
+  return f && dladdr(f, &info) && info.dli_fname ? info.dli_fname : "";
+}
+
+TEST(NlpOverheads, IpoptAndMumpsCallTheProgramsReplacements) {
+  // nlp.cpp replaces Ipopt's getrusage clocks and MUMPS 5.5's per-call save-size estimate (the
+  // corridor's main overheads); libipopt and MUMPS call them through their PLTs, so the replacements
+  // work only while the program exports them ahead of the libraries (a hidden-visibility or
+  // --exclude-libs link would silently bring the overheads back).
+  for (const char* name : {"_ZN5Ipopt7CpuTimeEv", "_ZN5Ipopt7SysTimeEv"}) {
+    const std::string where = BoundIn(name);
+    EXPECT_NE(where, "") << name;
+    EXPECT_EQ(where.find("libipopt"), std::string::npos) << name << " binds to " << where;
+  }
+  // Replaced only for MUMPS 5.5.x (Debian 12's libdmumps_seq-5.5.so; src/CMakeLists.txt).
+  const std::string mumps = BoundIn("__dmumps_save_restore_MOD_dmumps_compute_memory_save");
+  EXPECT_EQ(mumps.find("-5.5."), std::string::npos) << "MUMPS 5.5's own estimate is called: " << mumps;
 }
 
 TEST(NlpCallbacks, ExceptionReachesTheCallerAndTheSolverStaysUsable) {
