@@ -25,9 +25,12 @@
 //   corridor 26 × 96, warm from the neighbour              2.7 s  (1.09 ms/trim, 2.94 it./trim)
 //   corridor, secant predictor                             1.9–2.1 s (0.77–0.83 ms/trim, 1.74 it.)
 //   corridor, Ipopt's own settings                         4.8–5.1 s (1.9–2.05 ms/trim, 3.1 it.)
-// Inside Ipopt 3.11 + MUMPS 5.5 two costs that no option removes dominate (perf): Ipopt's
-// always-on CPU timing, 260 getrusage calls per 3-iteration warm solve at ≈ 2 µs each on this VM
-// (30–40 % of the solve), and MUMPS's per-call overhead (its memory-save bookkeeping, ≈ 25 %).
+// Inside Ipopt 3.11 + MUMPS 5.5 two costs that no option removes dominated these figures (perf):
+// Ipopt's always-on CPU timing, 260 getrusage calls per 3-iteration warm solve at ≈ 2 µs each on
+// this VM (30–40 % of the solve), and MUMPS's per-call overhead (its memory-save bookkeeping,
+// ≈ 25 %). src/analysis/nlp.cpp replaces both (issue 12, docs/PERFORMANCE.md "Airplane mode"); in
+// one run at a load of 5–9 (2026-12-24, median of 3, old / new binary): fixed cost of a solve
+// 323 / 144 µs, warm trim 1.05 / 0.41 ms (3 iterations), corridor with the predictor 1.90 / 0.86 s.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>

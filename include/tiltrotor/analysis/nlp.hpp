@@ -23,6 +23,12 @@
 /// that reason), so every Ipopt solve in the process holds one process-wide lock, the problem's
 /// functions included. Parallel speed-up needs processes (MPI ranks, shards). A problem function
 /// may itself solve an NLP on the same thread (the lock is recursive).
+///
+/// Overheads: a program that links this library gets, for every Ipopt solve in it, Ipopt's CPU
+/// clock replaced by a monotonic clock (no getrusage system call per timed phase; its system-time
+/// clock reads 0) and, with MUMPS 5.5, MUMPS's per-call save-size estimate skipped; together they
+/// were 55 % of the conversion corridor's time (src/analysis/nlp.cpp, docs/PERFORMANCE.md). Ipopt's
+/// timing statistics are then meaningless, and `max_cpu_time` limits elapsed time.
 #include <map>
 #include <memory>
 #include <string>
