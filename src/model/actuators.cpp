@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/model/actuators.hpp"
 
-#include <cmath>
-
 namespace tiltrotor {
 
 ActuatorDynamics::ActuatorDynamics(const ActuatorLayout& layout) : n_(layout.size()) {
@@ -10,7 +8,6 @@ ActuatorDynamics::ActuatorDynamics(const ActuatorLayout& layout) : n_(layout.siz
     const ActuatorChannel& c = layout[i];
     inv_tau_up_[i] = 1.0 / c.tau_up;
     inv_tau_down_[i] = 1.0 / c.tau_down;
-    rate_limited_[i] = std::isfinite(c.rate_max);
     rate_max_[i] = c.rate_max;
   }
 }

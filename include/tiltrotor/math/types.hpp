@@ -24,6 +24,18 @@ inline constexpr int kMaxInputs = 8;
 /// runtime size = the number of channels (5 for the thesis vehicle, 7 with elevons), stored on the
 /// stack (no allocation on the simulator's hot path).
 template <typename T> using InputVector = Eigen::Matrix<T, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxInputs, 1>;
+/// A read-only view of an actuator vector: an InputVector, or the actuator block of the simulator's
+/// integrator state, without a copy (a copy of a runtime-size vector is a memmove call, and the
+/// right-hand side of every integrator stage would pay for two; docs/PERFORMANCE.md). A Map, not a
+/// `const Eigen::Ref`: that one holds a fallback vector whose destructor alone is a call to free, and
+/// it would silently allocate a copy of an expression; a view binds only to contiguous storage.
+template <typename T> class InputView : public Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>> {
+ public:
+  template <typename Derived>
+    requires(Derived::ColsAtCompileTime == 1 && Derived::InnerStrideAtCompileTime == 1)
+  InputView(const Eigen::DenseBase<Derived>& v)  // NOLINT(google-explicit-constructor): a view converts implicitly
+      : Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>(v.derived().data(), v.size()) {}
+};
 /// A 12 × m matrix over the inputs (B, D of a linearization; m = number of channels).
 using InputMatrix12d = Eigen::Matrix<double, 12, Eigen::Dynamic, Eigen::ColMajor, 12, kMaxInputs>;
 

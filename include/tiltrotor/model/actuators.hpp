@@ -17,21 +17,24 @@ class ActuatorDynamics {
  public:
   explicit ActuatorDynamics(const ActuatorLayout& layout);
 
-  /// u̇ of the actual actuator positions `u` driven by an already saturated command `cmd`:
-  /// motors ω̇_i = (ω_cmd,i − ω_i)/τ (τ_up if ω_cmd,i > ω_i, else τ_down); servos
-  /// ẏ = clamp((y_cmd − y)/τ, ±ẏ_max).
-  template <typename T> InputVector<T> Rates(const InputVector<T>& u, const InputVector<double>& cmd) const {
-    InputVector<T> ud(n_);
+  /// u̇ of the actual actuator positions `u` driven by an already saturated command `cmd`, one law for
+  /// every channel: ẏ = clamp(e/τ, ±ẏ_max) with e = y_cmd − y and τ = τ_up if e > 0, else τ_down
+  /// (motors: ẏ_max = +inf, no clamp; servos: τ_down = τ_up). Written to `ud`, so that the simulator
+  /// computes the rates in its integrator state's derivative without a temporary vector.
+  template <typename T>
+  void Rates(const InputView<T>& u, const InputVector<double>& cmd,
+             Eigen::Ref<Eigen::Matrix<T, Eigen::Dynamic, 1>> ud) const {
     for (int i = 0; i < n_; ++i) {
       const T e = cmd[i] - u[i];
-      if (!rate_limited_[i]) {
-        ud[i] = e * (ValueOf(e) > 0 ? inv_tau_up_[i] : inv_tau_down_[i]);
-        continue;
-      }
-      const T rate = e * inv_tau_up_[i];
+      const T rate = e * (ValueOf(e) > 0 ? inv_tau_up_[i] : inv_tau_down_[i]);
       const double rv = ValueOf(rate);
       ud[i] = rv > rate_max_[i] ? T(rate_max_[i]) : rv < -rate_max_[i] ? T(-rate_max_[i]) : rate;
     }
+  }
+  /// The same rates as a new vector.
+  template <typename T> InputVector<T> Rates(const InputView<T>& u, const InputVector<double>& cmd) const {
+    InputVector<T> ud(n_);
+    Rates<T>(u, cmd, ud);
     return ud;
   }
   int size() const { return n_; }
@@ -39,7 +42,6 @@ class ActuatorDynamics {
  private:
   int n_ = 0;
   std::array<double, kMaxInputs> inv_tau_up_{}, inv_tau_down_{}, rate_max_{};
-  std::array<bool, kMaxInputs> rate_limited_{};
 };
 
 }  // namespace tiltrotor
