@@ -39,7 +39,7 @@ Model<T>::Model(const VehicleParams& vehicle, const EnvironmentParams& env)
 
 template <typename T>
 ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                                      const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
+                                      const T& z_N, const InputView<T>& u, const InputView<T>& u_dot,
                                       const Vector3<T>& wind_N) const {
   using std::cos;
   using std::sin;
@@ -86,7 +86,7 @@ ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& 
 
 template <typename T>
 BodyDerivatives<T> Model<T>::Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                                  const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
+                                  const T& z_N, const InputView<T>& u, const InputView<T>& u_dot,
                                   const Vector3<T>& wind_N) const {
   const ComponentInput<T> in = MakeInput(R_NB, v_NB_B, w_NB_B, z_N, u, u_dot, wind_N);
   Wrench<T> total;
@@ -114,7 +114,7 @@ Vector12<T> Model<T>::EulerDerivative(const Vector12<T>& x, const InputVector<T>
 }
 
 template <typename T>
-Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
+Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const InputView<T>& u, const InputView<T>& u_dot,
                                            const Vector3<T>& wind_N) const {
   const Vector4<T> q = x.template segment<4>(6);
   const Matrix3<T> R = RotationFromQuaternion(q);
@@ -143,8 +143,9 @@ std::vector<Wrench<T>> Model<T>::ComponentWrenches(const Vector12<T>& x, const I
 
 template <typename T> Vector3<T> Model<T>::RotorMomentum(const InputVector<T>& u) const {
   if (!has_gyro_) return Vector3<T>::Zero();
+  const InputVector<T> u_dot = InputVector<T>::Zero(u.size());  // stored: a view binds only to storage
   const ComponentInput<T> in = MakeInput(Matrix3<T>::Identity(), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), u,
-                                         InputVector<T>::Zero(u.size()), Vector3<T>::Zero());
+                                         u_dot, Vector3<T>::Zero());
   return RotorAngularMomentum<T>(sigma_I_r_, in.rotors);
 }
 
@@ -152,9 +153,9 @@ template <typename T>
 std::array<RotorOperatingPoint<T>, 3> Model<T>::RotorOperatingPoints(const Vector12<T>& x, const InputVector<T>& u,
                                                                      const Vector3<T>& wind_N) const {
   const Matrix3<T> R = RotationFromEuler(x[6], x[7], x[8]);
+  const InputVector<T> u_dot = InputVector<T>::Zero(u.size());  // stored: a view binds only to storage
   const ComponentInput<T> in = MakeInput(R, x.template segment<3>(StateIndex::kVel),
-                                         x.template segment<3>(StateIndex::kRate), x[2], u,
-                                         InputVector<T>::Zero(u.size()), wind_N);
+                                         x.template segment<3>(StateIndex::kRate), x[2], u, u_dot, wind_N);
   std::array<RotorOperatingPoint<T>, 3> ops;
   for (int i = 0; i < 3; ++i) {
     const RotorKinematics<T>& rk = in.rotors[i];

@@ -56,11 +56,12 @@ template <typename T> class Model {
   Vector12<T> EulerDerivative(const Vector12<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
                               const Vector3<T>& wind_N) const;
   /// The 13-state quaternion derivative used by the integrators (q̇ = ½ q ⊗ [0, Ω] + normalisation).
-  Vector13<T> QuaternionDerivative(const Vector13<T>& x, const InputVector<T>& u, const InputVector<T>& u_dot,
+  /// u and u̇ are views: the integrators pass their state's actuator block without copying it.
+  Vector13<T> QuaternionDerivative(const Vector13<T>& x, const InputView<T>& u, const InputView<T>& u_dot,
                                    const Vector3<T>& wind_N) const;
   /// V̇ and Ω̇ from the rotation, body velocities and the vehicle's NED z.
   BodyDerivatives<T> Body(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                          const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
+                          const T& z_N, const InputView<T>& u, const InputView<T>& u_dot,
                           const Vector3<T>& wind_N) const;
   /// Each enabled component's wrench at a 12-state point, in components() order (for logging, plots,
   /// `tiltrotor rhs`; the names are components()[i]->name()).
@@ -89,7 +90,7 @@ template <typename T> class Model {
 
  private:
   ComponentInput<T> MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& v_NB_B, const Vector3<T>& w_NB_B,
-                              const T& z_N, const InputVector<T>& u, const InputVector<T>& u_dot,
+                              const T& z_N, const InputView<T>& u, const InputView<T>& u_dot,
                               const Vector3<T>& wind_N) const;
 
   VehicleParams vehicle_;

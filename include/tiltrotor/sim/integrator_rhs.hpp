@@ -28,11 +28,14 @@ struct IntegratorRhs {
     return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(u, cmd);
   }
   void operator()(const IntegratorState& s, IntegratorState& ds, double t) const {
-    const InputVector<double> u = Actuators(s);
-    const InputVector<double> ud = ActuatorRate(u);
-    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), u, ud, wind.At(t));
+    // The actuator rates are computed into ds, and the model reads u and u̇ in place (views of s and
+    // ds): no runtime-size copies, which are memmove calls (docs/PERFORMANCE.md).
+    const int m = model.num_inputs();
+    const auto u = s.segment(13, m);
+    auto ud = ds.segment(13, m);
     ds.tail<kMaxInputs>().setZero();
-    ds.segment(13, ud.size()) = ud;
+    if (!ideal) model.actuators().Rates<double>(u, cmd, ud);
+    ds.head<13>() = model.QuaternionDerivative(s.head<13>(), u, ud, wind.At(t));
   }
 };
 

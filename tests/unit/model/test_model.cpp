@@ -10,6 +10,7 @@
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/actuators.hpp"
+#include "tiltrotor/sim/integrator_rhs.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -223,6 +224,21 @@ TEST(Actuators, MotorLagAsymmetricAndServoRateLimited) {
   EXPECT_EQ(s[1], v.rotors[1].omega_min);
   EXPECT_EQ(s[3], v.tilt.delta_max);
   EXPECT_EQ(s[4], v.tilt.delta_min);
+}
+
+TEST(Actuators, RatesThroughViewsOfTheIntegratorState) {
+  // The simulator's RHS reads u from its integrator state and writes u̇ into the derivative in place.
+  const ActuatorLayout layout(SpecVehicle());
+  const ActuatorDynamics dynamics(layout);
+  IntegratorState s = IntegratorState::Zero(), ds = IntegratorState::Constant(7.0);
+  s.segment(13, 5) << 500, 500, 500, 0, 0;
+  const InputVector<double> cmd = layout.Saturate((InputVector<double>(5) << 600, 400, 500, 0.01, 1.5).finished());
+  const InputView<double> u = s.segment(13, 5);
+  EXPECT_EQ(u.data(), s.data() + 13);  // a view, not a copy
+  dynamics.Rates<double>(u, cmd, ds.segment(13, 5));
+  const InputVector<double> expected = dynamics.Rates<double>(InputVector<double>(s.segment(13, 5)), cmd);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(ds[13 + i], expected[i]) << i;
+  EXPECT_EQ(ds[18], 7.0);  // only the layout's channels are written
 }
 
 }  // namespace
