@@ -8,6 +8,7 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -94,7 +95,7 @@ void Rk4StepLoop(benchmark::State& state, const Model<double>& model, const Vect
     IntegratorState s = s0;  // every step from the same point
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(t);
-    rk4.do_step(rhs, s, t, 1e-3);
+    rk4.do_step(std::ref(rhs), s, t, 1e-3);  // by reference, as the simulator (odeint copies a system passed by value)
     benchmark::DoNotOptimize(s);
   }
   state.SetItemsProcessed(state.iterations());

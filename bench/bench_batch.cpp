@@ -7,6 +7,8 @@
 // bench/vec_env.py.
 #include <benchmark/benchmark.h>
 
+#include <functional>
+
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/sim/batch.hpp"
@@ -63,7 +65,7 @@ void BM_BatchBareRk4(benchmark::State& state) {
   s.segment(13, f.cmd.size()) = f.cmd;
   double t = 0;
   for (auto _ : state) {
-    rk4.do_step(rhs, s, t, 1e-3);
+    rk4.do_step(std::ref(rhs), s, t, 1e-3);  // by reference, as the simulator (odeint copies a system passed by value)
     t += 1e-3;
     benchmark::DoNotOptimize(s);
   }

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -358,7 +359,7 @@ void BM_Rk4Step(benchmark::State& state, Variant variant) {
     SimState s = s0;  // every step starts from the same point: the timing does not drift with the state
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(t);
-    rk4.do_step(rhs, s, t, dt);
+    rk4.do_step(std::ref(rhs), s, t, dt);  // by reference, as the simulator (odeint copies a system passed by value)
     benchmark::DoNotOptimize(s);
   }
   state.SetItemsProcessed(state.iterations());

@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -317,7 +318,7 @@ class Simulation::Impl {
       if (next_out_ < out_times_.size() && out_times_[next_out_] < b - 1e-12) b = out_times_[next_out_];
       const EqualSteps steps(t, b, opt_.integrator.dt);
       for (long i = 0; i < steps.n; ++i) {
-        stepper.do_step(rhs_, s, t, steps.h);
+        stepper.do_step(std::ref(rhs_), s, t, steps.h);  // odeint copies a system passed by value
         t = steps.End(i);
         if (AfterStep(s, t)) return true;
       }
@@ -356,7 +357,7 @@ class Simulation::Impl {
     stepper.initialize(s, t, std::min(dopri_dt_, t_end - t));
     try {
       while (stepper.current_time() < t_end - 1e-12) {
-        const auto [t0, t1] = stepper.do_step(rhs_);
+        const auto [t0, t1] = stepper.do_step(std::ref(rhs_));
         if (t1 - t0 < opt_.integrator.dt_min && t1 < t_end - 1e-12) {
           result_.status = SimStatus::kStepSizeUnderflow;
           result_.reason = fmt::format("step size {:.3g} s fell below dt_min {:.3g} s at t = {:.6g} s", t1 - t0,
