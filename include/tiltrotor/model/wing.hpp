@@ -217,9 +217,12 @@ WingLoads<T> CalcWingLoads(const WingParams& p, const Vector3<T>& v_WB_B, const 
   const T M_z = (qS * b) * (p.C_n_beta * beta) + qS_xz_b_aileron * p.C_n_eta +
                 (quarter_rho_S_b_Va * b) * (p.C_n_p * roll_rate + p.C_n_r * yaw_rate);
 
-  out.wrench.F_B << F_x, F_y, F_z;
-  out.M_ac_B << M_x, M_y, M_z;
-  out.wrench.M_B = p.r_ac_B.cross(out.wrench.F_B) + out.M_ac_B;
+  // M_w from the locals, not read back from `out`: a vector load of scalars just stored there cannot
+  // take them from the store buffer and waits for the stores (docs/PERFORMANCE.md).
+  const Vector3<T> F_w(F_x, F_y, F_z), M_ac(M_x, M_y, M_z);
+  out.wrench.F_B = F_w;
+  out.M_ac_B = M_ac;
+  out.wrench.M_B = p.r_ac_B.cross(F_w) + M_ac;
   return out;
 }
 
