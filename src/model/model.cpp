@@ -116,15 +116,9 @@ Vector12<T> Model<T>::EulerDerivative(const Vector12<T>& x, const InputVector<T>
 template <typename T>
 Vector13<T> Model<T>::QuaternionDerivative(const Vector13<T>& x, const InputView<T>& u, const InputView<T>& u_dot,
                                            const Vector3<T>& wind_N) const {
-  // q = x[6..9] and v = x[3..5] are read in parts that lie within the aligned 4-wide packets in which
-  // x is written (the copy of the integrator state's first 13 elements): a vector load that spans two
-  // stores cannot take its data from the store buffer and waits for both (the whole-segment copies
-  // cost 5 % of an RK4 step, docs/PERFORMANCE.md).
-  Vector4<T> q;
-  q << x.template segment<2>(6), x.template segment<2>(8);
+  const Vector4<T> q = x.template segment<4>(6);
   const Matrix3<T> R = RotationFromQuaternion(q);
-  Vector3<T> v;
-  v << x[3], x.template segment<2>(4);
+  const Vector3<T> v = x.template segment<3>(3);
   const Vector3<T> w = x.template segment<3>(10);
   const BodyDerivatives<T> d = Body(R, v, w, x[2], u, u_dot, wind_N);
   Vector13<T> xd;
