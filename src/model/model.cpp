@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiltrotor/model/model.hpp"
 
+#include <new>
+
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/components/rotor_gyroscopic.hpp"
 
@@ -49,7 +51,10 @@ ComponentInput<T> Model<T>::MakeInput(const Matrix3<T>& R_NB, const Vector3<T>& 
   in.v_NB_B = v_NB_B;
   in.w_NB_B = w_NB_B;
   in.v_WB_B = v_NB_B - R_NB.transpose() * wind_N;
-  if (needs_air_) in.air = env_.constant_atmosphere ? air0_ : IsaAtmosphere<T>(env_.origin_altitude - z_N);
+  // Constructed in place (the ISA writes into in.air): assigned, its result went through a temporary
+  // whose one-by-one stores the copy read back as a vector, waiting for them to retire.
+  if (needs_air_)
+    ::new (&in.air) AirData<T>(env_.constant_atmosphere ? air0_ : IsaAtmosphere<T>(env_.origin_altitude - z_N));
   for (int j = 0; j < 2; ++j) {  // front rotors tilt about −y_B: n = [sδ, 0, −cδ], ṅ = δ̇ [cδ, 0, sδ]
     const int k = layout_.tilt(j);
     const T s = sin(u[k]), c = cos(u[k]);
