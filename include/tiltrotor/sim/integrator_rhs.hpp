@@ -23,9 +23,8 @@ struct IntegratorRhs {
   /// The actual actuator positions of an integrator state.
   InputVector<double> Actuators(const IntegratorState& s) const { return s.segment(13, model.num_inputs()); }
   /// u̇ of the actuators (zero with ideal actuators).
-  InputVector<double> ActuatorRate(const IntegratorState& s) const { return ActuatorRate(Actuators(s)); }
-  InputVector<double> ActuatorRate(const InputVector<double>& u) const {
-    return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(u, cmd);
+  InputVector<double> ActuatorRate(const IntegratorState& s) const {
+    return ideal ? InputVector<double>::Zero(cmd.size()) : model.actuators().Rates<double>(Actuators(s), cmd);
   }
   void operator()(const IntegratorState& s, IntegratorState& ds, double t) const {
     // The actuator rates are computed into ds, and the model reads u and u̇ in place (views of s and

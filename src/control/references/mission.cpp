@@ -230,6 +230,12 @@ void ApproachAlong(Path& path, const Eigen::Vector3d& p, double psi, const Eigen
            psi_line);
 }
 
+/// The cubic Hermite interpolant at u ∈ [0, 1] of a step of length h from (s0, ṡ0) to (s1, ṡ1).
+double Hermite(double s0, double v0, double s1, double v1, double h, double u) {
+  return (1 + 2 * u) * (1 - u) * (1 - u) * s0 + u * (1 - u) * (1 - u) * h * v0 + u * u * (3 - 2 * u) * s1 +
+         u * u * (u - 1) * h * v1;
+}
+
 /// The along-track motion s(τ) of a forward-flight leg: its speed through the air along the track
 /// follows a speed plan V(τ), and the wind the mission is planned for adds its component along the
 /// track, W(χ) = w_N cos χ + w_E sin χ (a tailwind > 0): ṡ = V(τ) + W(χ(s)). In still air that is the
@@ -257,15 +263,6 @@ class TrackMotion {
     if (!still())
       table_ = Integrate(path, std::numeric_limits<double>::infinity(), air_.Duration(), air_.At(air_.Duration())[1]);
   }
-  /// In wind, the least ground speed ṡ over τ ∈ [from, to], at the integration's nodes.
-  double MinGroundSpeed(double from, double to) const {
-    double m = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < table_.v.size(); ++k) {
-      const double tau = static_cast<double>(k) * kStep;
-      if (tau >= from && tau <= to) m = std::min(m, table_.v[k]);
-    }
-    return m;
-  }
   double Duration() const { return air_.Duration(); }
   /// [s, ṡ, s̈, s⃛] at τ (held at the ends as SpeedPlan::At).
   Eigen::Vector4d At(double tau, const Path& path) const {
@@ -273,10 +270,8 @@ class TrackMotion {
     tau = std::clamp(tau, 0.0, table_.T);
     const std::size_t n = table_.s.size();
     const std::size_t k = std::min(static_cast<std::size_t>(tau / kStep), n - 2);
-    const double h = kStep, u = (tau - static_cast<double>(k) * h) / h;
-    const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
-                 h11 = u * u * (u - 1);
-    const double s = h00 * table_.s[k] + h10 * h * table_.v[k] + h01 * table_.s[k + 1] + h11 * h * table_.v[k + 1];
+    const double s = Hermite(table_.s[k], table_.v[k], table_.s[k + 1], table_.v[k + 1], kStep,
+                             (tau - static_cast<double>(k) * kStep) / kStep);
     const Eigen::Vector4d a = air_.At(tau);
     double local = 0;
     const Segment& g = path.Find(s, &local);
@@ -317,9 +312,7 @@ class TrackMotion {
         const double v0 = t.v.back();
         for (int i = 0; i < 60; ++i) {
           const double u = 0.5 * (lo + hi);
-          const double x = (1 + 2 * u) * (1 - u) * (1 - u) * s + u * (1 - u) * (1 - u) * h * v0 +
-                           u * u * (3 - 2 * u) * s1 + u * u * (u - 1) * h * v1;
-          (x < target ? lo : hi) = u;
+          (Hermite(s, v0, s1, v1, h, u) < target ? lo : hi) = u;
         }
         t.T = tau + 0.5 * (lo + hi) * h;
         t.reached = true;
@@ -561,7 +554,7 @@ class Builder {
         const double v_max = std::max(speed_, v1) + wind_.norm();
         const double R = v_max * v_max / (g_ * std::tan(leg.bank_max));
         TrackMotion track(wind_);
-        double headway_until = 0;  ///< the ground speed must stay > 0 until then (the stop's start)
+        // HoldTime integrates from the leg's start: NaN if the ground speed reaches 0 before the hold ends.
         const auto no_headway = [&](const char* field) {
           return fail(field, fmt::format("the planned wind, {:.3g} m/s, is as strong as the airspeed {:.3g} m/s: the "
                                          "vehicle would stop over the ground; fly faster or another track",
@@ -591,7 +584,6 @@ class Builder {
                                                "the leg's {:.4g} m of path",
                                                speed_, v1, leg.accel, L.path.Length()));
           track.Add(hold, v1, v1);
-          headway_until = track.Duration();
         } else {
           if (leg.waypoints.size() > 1) throw fail("to", "a back-transition stops over one point at most");
           if (leg.approach_heading && leg.waypoints.empty())
@@ -637,11 +629,9 @@ class Builder {
           const double hold = track.HoldTime(v1, std::max(rest, 0.0), L.path);
           if (std::isnan(hold)) throw no_headway("to");
           track.Add(hold, v1, v1);
-          headway_until = track.Duration();
           track.Add(RampTime(v_ground, leg.accel), v1, v1 - v_ground);
         }
         track.Finish(L.path);
-        if (!track.still() && !(track.MinGroundSpeed(0, headway_until) > 0)) throw no_headway(cruise ? "airspeed" : "to");
         L.track = std::move(track);
         L.track_heading = true;
         duration = L.track->Duration();

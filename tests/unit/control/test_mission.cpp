@@ -281,11 +281,14 @@ TEST(Mission, MistakesAreRefusedNamingTheLegAndField) {
   // is that of 16 + 6 m/s. A point 40 m along the tangent from the right-turn circle: the final straight
   // (40 m, east: no wind along it) is shorter than the 160-m stop from 16 m/s, the whole track is not.
   const double R = 22.0 * 22.0 / (kG * std::tan(30 * kDeg));
+  MissionLeg crawl = cruise;  // slowing to 5 m/s through the air into the 6 m/s headwind
+  crawl.airspeed = 5;
   MissionLeg stop_in_turn = back;
   stop_in_turn.waypoints = {{62.5 + R, R + 40}};
   const std::vector<std::pair<MissionStart, Case>> windy{
       {gale, {{takeoff, slow}, "legs[1].airspeed", "leaves no speed over the ground"}},
       {gale, {{takeoff, transition, stop_in_turn}, "legs[2].to", "must lie on the final straight"}},
+      {gale, {{takeoff, transition, crawl, back}, "legs[2].airspeed", "would stop over the ground"}},
   };
   for (const auto& [start, c] : windy) {
     try {
