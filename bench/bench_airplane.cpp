@@ -194,12 +194,13 @@ void BM_VtolMission120s(benchmark::State& state) {
   std::unique_ptr<Controller> designed = MakeController(sc.control->controller.type, setup, sc.control->controller.options);
   SimulationOptions o = sc.options;
   o.input_rate = sc.control->controller.rate;
+  const ActuatorLayout layout(sc.vehicle);  // the land detector, as `simulate` has it
   for (auto _ : state) {
     std::unique_ptr<Controller> c = with_design ? MakeController(sc.control->controller.type, setup,
                                                                  sc.control->controller.options)
                                                 : nullptr;
     Controller& controller = with_design ? *c : *designed;
-    ClosedLoop loop(controller, *sc.control->reference, sc.control->sensor);
+    ClosedLoop loop(controller, *sc.control->reference, sc.control->sensor, nullptr, &layout);
     const SimulationResult r = Simulate(model, sc.initial, loop, calm, o);
     if (r.status != SimStatus::kCompleted) state.SkipWithError(r.reason.c_str());
     benchmark::DoNotOptimize(r);

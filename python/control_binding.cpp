@@ -25,7 +25,7 @@ using namespace pybind11::literals;
 namespace tiltrotor::python {
 namespace {
 
-constexpr std::array<const char*, 4> kPhaseNames{"hover", "forward_transition", "forward", "back_transition"};
+constexpr std::array<const char*, 5> kPhaseNames{"hover", "forward_transition", "forward", "back_transition", "land"};
 
 Eigen::Vector3d Vector3(const py::handle& v, const char* key) {
   const Eigen::VectorXd x = v.cast<Eigen::VectorXd>();

@@ -117,10 +117,11 @@ int RunSimulate(const SimulateArgs& a) {
         for (const LegMetrics& l : mission->legs) energy += l.energy_J;
         std::cout << fmt::format(
             "mission: transitions lose {:.3g} m (forward) and {:.3g} m (back), least stall margin {:.3g} deg; landed "
-            "{:.3g} m from the point at {:.3g} m/s; shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
+            "{:.3g} m from the point at {:.3g} m/s, {}; shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
             mission->MaxAltitudeLoss(Leg::kTransition), mission->MaxAltitudeLoss(Leg::kBackTransition),
             mission->MinForwardFlightStallMargin(), mission->landing_error_m, mission->touchdown_speed_m_s,
-            energy / 1000, mission->EnergyPerKm(Leg::kCruise) / 1000);
+            c->disarm_time ? fmt::format("disarmed at {:.4g} s", *c->disarm_time) : "not disarmed", energy / 1000,
+            mission->EnergyPerKm(Leg::kCruise) / 1000);
       }
     }
     std::cout << fmt::format("wrote {}/trajectory.csv ({} samples), trajectory.mat and summary.json\n", a.output_dir,

@@ -12,6 +12,7 @@ options:
   trims: auto                   # the corridor's least-power trims for a vehicle with a wing, level trims otherwise
   speed_step_m_s: 2
   stall_margin_deg: 8           # the trims keep alpha 8 deg below the stall where the wing matters (corridor: 3)
+  trim_surface_margin_deg: 15   # ... and the elevons 15 deg inside their +-30 deg: least power puts them on a stop below 10 m/s, where the feedback then has one side only
   max_position_error_m: [1, 1, 0.25]
   max_velocity_error_m_s: [1, 1, 0.25]
   max_attitude_error_deg: [10, 2, 20]

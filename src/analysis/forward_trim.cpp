@@ -13,6 +13,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "tiltrotor/analysis/nlp.hpp"
 #include "tiltrotor/math/atmosphere.hpp"
@@ -25,6 +26,14 @@ namespace {
 
 /// The dynamic rows of the 12-state derivative that a trim drives to zero: V̇ and Ω̇.
 constexpr std::array<int, 6> kDynamicRows{3, 4, 5, 9, 10, 11};
+
+/// The range a trim may use of channel c: its range, a control surface's less rules.surface_margin
+/// at either end (at most to its middle).
+std::pair<double, double> TrimRange(const ActuatorChannel& c, const TrimRules& rules) {
+  if (c.kind != ActuatorKind::kSurface) return {c.min, c.max};
+  const double mid = 0.5 * (c.min + c.max);
+  return {std::min(c.min + rules.surface_margin, mid), std::max(c.max - rules.surface_margin, mid)};
+}
 
 double Density(const Model<double>& model, const Eigen::Vector3d& p_NB_N) {
   const EnvironmentParams& env = model.environment();
@@ -80,6 +89,8 @@ void TrimRules::Validate() const {
   positive("theta_max", theta_max);
   positive("phi_max", phi_max);
   positive("wing_weight_fraction", wing_weight_fraction);
+  if (!(std::isfinite(surface_margin) && surface_margin >= 0))
+    throw std::invalid_argument(fmt::format("trim rules: surface_margin = {} must be >= 0", surface_margin));
   if (!(std::isfinite(stall_margin) && stall_margin >= 0))
     throw std::invalid_argument(fmt::format("trim rules: stall_margin = {} must be >= 0", stall_margin));
 }
@@ -170,8 +181,9 @@ struct ForwardTrimSolver::Nlp final : NlpProblem {
     for (int i = 0; i < layout.size(); ++i) {
       const ActuatorChannel& c = layout[i];
       const bool speed = c.kind == ActuatorKind::kRotorSpeed;
-      b.x_lower[2 + i] = speed ? (c.min / c.max) * (c.min / c.max) : c.min;
-      b.x_upper[2 + i] = speed ? 1.0 : c.max;
+      const auto [lo, hi] = TrimRange(c, rules);
+      b.x_lower[2 + i] = speed ? (c.min / c.max) * (c.min / c.max) : lo;
+      b.x_upper[2 + i] = speed ? 1.0 : hi;
       if (speed && stopped[static_cast<std::size_t>(c.target)]) b.x_upper[2 + i] = b.x_lower[2 + i] = 0;
     }
     for (int k = 0; k < 6; ++k) b.g_lower[k] = b.g_upper[k] = 0;
@@ -368,11 +380,11 @@ ForwardTrim ForwardTrimSolver::Evaluate(const ForwardTrimSpec& spec, const Vecto
     const ActuatorChannel& c = layout[i];
     const double scale = c.kind == ActuatorKind::kRotorSpeed ? 1.0 : kRadToDeg;
     const char* unit = c.kind == ActuatorKind::kRotorSpeed ? "rad/s" : "deg";
-    const ActuatorMargin& m = t.margins[static_cast<std::size_t>(i)];
-    if (m.to_min < -1e-9 || m.to_max < -1e-9)
-      broken(c.name + (m.to_min < 0 ? "_min" : "_max"),
-             fmt::format("{} = {:.6g} {} outside [{:.6g}, {:.6g}] {}", c.name, u[i] * scale, unit, c.min * scale,
-                         c.max * scale, unit));
+    const auto [lo, hi] = TrimRange(c, rules);
+    if (u[i] < lo - 1e-9 || u[i] > hi + 1e-9)
+      broken(c.name + (u[i] < lo ? "_min" : "_max"),
+             fmt::format("{} = {:.6g} {} outside [{:.6g}, {:.6g}] {}", c.name, u[i] * scale, unit, lo * scale,
+                         hi * scale, unit));
   }
   if (t.theta_margin < -1e-9)
     broken("theta", fmt::format("|theta| = {:.4g} deg > {:.4g} deg", std::abs(x[7]) * kRadToDeg,

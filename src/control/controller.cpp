@@ -66,8 +66,9 @@ double PitotAirspeed(const Vector12<double>& x, const Eigen::Vector3d& w_N) {
 }
 
 ClosedLoop::ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor,
-                       const WindField* wind)
-    : controller_(controller), reference_(reference), sensor_(sensor), wind_(wind), rng_(sensor.seed) {
+                       const WindField* wind, const ActuatorLayout* layout)
+    : controller_(controller), reference_(reference), sensor_(sensor), wind_(wind), rng_(sensor.seed),
+      layout_(layout) {
   if (sensor.delay_steps < 0 || sensor.delay_steps > kMaxSensorDelaySteps)
     throw ParameterError("delay_steps",
                          fmt::format("value {} must be in [0, {}] (kMaxSensorDelaySteps)", sensor.delay_steps,
@@ -93,14 +94,30 @@ ClosedLoop::Measurement ClosedLoop::Measure(double t, const Vector12<double>& x)
   return pipeline_[measured_ < n ? 0 : measured_ % n];
 }
 
+bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSample& r) {
+  const double climb_rate = -(RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).z();
+  const bool now = r.phase == FlightPhase::kLand && r.v_N.isZero(0) && r.p_N.z() - x[2] <= kLandedHeight &&
+                   std::abs(climb_rate) <= kLandedSpeed;
+  if (now && !landed_) landed_since_ = t;
+  landed_ = now;
+  return landed_ && t - landed_since_ >= kLandedTime;
+}
+
 InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
   const Measurement y = Measure(t, x);
   const ReferenceSample r = reference_.At(t);
+  if (disarm_time_) return last_;
+  if (layout_ && started_ && Landed(t, y.x, r)) {
+    disarm_time_ = t;
+    for (int i = 0; i < 3; ++i) last_[layout_->omega(i)] = (*layout_)[layout_->omega(i)].min;
+    return last_;
+  }
   if (!started_) {
     controller_.Reset(t, y.x, r, y.airspeed);
     started_ = true;
   }
-  return controller_.Update(t, y.x, r, y.airspeed);
+  last_ = controller_.Update(t, y.x, r, y.airspeed);
+  return last_;
 }
 
 }  // namespace tiltrotor

@@ -87,7 +87,8 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   const ClosedLoopSpec& c = *scenario.control;
   const std::unique_ptr<Controller> controller =
       BuildController(c.controller, ControllerModel(scenario.Nominal(), c.mismatch), scenario.environment);
-  ClosedLoop loop(*controller, *c.reference, c.sensor, &wind);
+  const ActuatorLayout layout(scenario.vehicle);
+  ClosedLoop loop(*controller, *c.reference, c.sensor, &wind, &layout);
   SimulationOptions options = scenario.options;
   options.input_rate = c.controller.rate;
   out.simulation = Simulate(model, scenario.initial, loop, wind, options);
@@ -96,6 +97,7 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   o.reference.reserve(out.simulation.samples.size());
   for (const Sample& s : out.simulation.samples) o.reference.push_back(c.reference->At(s.t));
   o.stats = controller->stats();
+  o.disarm_time = loop.disarm_time();
   o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, model, c.metrics);
   if (const auto* mission = dynamic_cast<const MissionReference*>(c.reference.get()))
     o.mission = ComputeMissionMetrics(out.simulation, *mission, model);

@@ -187,7 +187,8 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
       }
       j["mission"] = {{"legs", legs},
                       {"landing_error_m", Finite(mm->landing_error_m)},
-                      {"touchdown_speed_m_s", Finite(mm->touchdown_speed_m_s)}};
+                      {"touchdown_speed_m_s", Finite(mm->touchdown_speed_m_s)},
+                      {"disarmed_at_s", c->disarm_time ? nlohmann::json(*c->disarm_time) : nlohmann::json(nullptr)}};
     }
   }
   return j;

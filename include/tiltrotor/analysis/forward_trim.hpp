@@ -31,6 +31,9 @@ struct TrimRules {
   double stall_margin = 0.05235987755982988;  ///< α ≤ α₀ − 3° where the wing matters [rad]
   /// The wing matters where ½ρV²S·C_L,max ≥ this fraction of the weight m g.
   double wing_weight_fraction = 0.2;
+  /// Every control surface (elevon) stays this far inside its range [rad]; 0: the range itself (the
+  /// spec's rule). A controller designed at the trims keeps that much of the surface for itself.
+  double surface_margin = 0;
   void Validate() const;
 };
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -114,13 +115,28 @@ struct SensorParams {
 /// (velocity in B) and the wind w_N at the vehicle [m/s].
 double PitotAirspeed(const Vector12<double>& x, const Eigen::Vector3d& w_N);
 
+/// The land detector's thresholds (after PX4's land detector, on whose "landed" the autopilot
+/// disarms): in a land leg whose reference has come to rest, the measured altitude at most
+/// kLandedHeight above the reference's and the measured vertical speed at most kLandedSpeed, for
+/// kLandedTime without a break.
+inline constexpr double kLandedHeight = 0.1;  ///< [m]
+inline constexpr double kLandedSpeed = 0.1;   ///< [m/s]
+inline constexpr double kLandedTime = 1.0;    ///< [s]
+
 /// The closed loop as a CommandSource: measurement → controller → command, at the input rate.
+/// With the vehicle's actuator layout it has a land detector: once a mission's land leg has come to
+/// rest (FlightPhase::kLand, zero reference velocity) and the measurement says landed (kLandedHeight,
+/// kLandedSpeed, kLandedTime), it disarms: every rotor's speed command goes to the low end of its
+/// range and the servos hold their last command, to the end of the run (docs/CONTROL.md).
 class ClosedLoop final : public CommandSource {
  public:
-  /// `wind` (the plant's, for the airspeed; null: calm air) must outlive the loop.
+  /// `wind` (the plant's, for the airspeed; null: calm air) must outlive the loop; so must `layout`
+  /// (the vehicle's channels; null: no land detector).
   ClosedLoop(Controller& controller, const Reference& reference, const SensorParams& sensor = {},
-             const WindField* wind = nullptr);
+             const WindField* wind = nullptr, const ActuatorLayout* layout = nullptr);
   InputVector<double> Command(double t, const Vector12<double>& x) override;
+  /// When the land detector disarmed the loop [s]; none while armed.
+  std::optional<double> disarm_time() const { return disarm_time_; }
 
  private:
   struct Measurement {
@@ -136,6 +152,14 @@ class ClosedLoop final : public CommandSource {
   std::vector<Measurement> pipeline_;  ///< ring of the last delay_steps + 1 measurements
   long measured_ = 0;                        ///< measurements taken so far
   bool started_ = false;
+  /// The land detector: true once the measurement x has said landed (in r's land leg at rest) for
+  /// kLandedTime without a break.
+  bool Landed(double t, const Vector12<double>& x, const ReferenceSample& r);
+  const ActuatorLayout* layout_;
+  bool landed_ = false;      ///< the last measurement said landed ...
+  double landed_since_ = 0;  ///< ... without a break since this time [s]
+  std::optional<double> disarm_time_;
+  InputVector<double> last_;  ///< the last command while armed
 };
 
 }  // namespace tiltrotor

@@ -19,11 +19,13 @@
 
 namespace tiltrotor {
 
-/// What a reference asks the vehicle to fly, for controllers that switch modes (px4-style), as a
-/// mission item tells an autopilot: a mission's legs set it (take-off, hover, landing: kHover;
-/// transition: kForwardTransition; cruise: kForward; back-transition: kBackTransition); every other
-/// reference is flown as a multicopter (kHover).
-enum class FlightPhase { kHover, kForwardTransition, kForward, kBackTransition };
+/// What a reference asks the vehicle to fly, for controllers that switch modes (px4-style) and the
+/// closed loop's land detector, as a mission item tells an autopilot: a mission's legs set it
+/// (take-off, hover: kHover; transition: kForwardTransition; cruise: kForward; back-transition:
+/// kBackTransition; landing: kLand); every other reference is flown as a multicopter (kHover).
+enum class FlightPhase { kHover, kForwardTransition, kForward, kBackTransition, kLand };
+/// Flown as a multicopter: hover and landing.
+inline bool IsMulticopterPhase(FlightPhase phase) { return phase == FlightPhase::kHover || phase == FlightPhase::kLand; }
 
 /// One sample of a reference trajectory (SI, NED).
 struct ReferenceSample {

@@ -98,6 +98,7 @@ struct ClosedLoopOutcome {
   ControllerStats stats;
   FlightMetrics metrics;
   std::optional<MissionMetrics> mission;  ///< for a mission reference (control/mission_metrics.hpp)
+  std::optional<double> disarm_time;      ///< when the land detector disarmed the loop [s] (ClosedLoop)
 };
 
 struct ScenarioResult {

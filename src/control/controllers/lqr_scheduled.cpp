@@ -94,6 +94,10 @@ ControllerType LqrScheduledType() {
             // The min-power trims' stall margin (their α ≤ α₀ − margin where the wing matters): more than
             // the corridor's 3° leaves room for the pitch a deceleration adds.
             const double stall_margin = options.Number("stall_margin_deg", 3.0, 0.0, 30.0) * kDegToRad;
+            // ... and keep the control surfaces this far inside their ranges: the least power would
+            // otherwise put the elevons on a stop at low speed (where they buy a little lift for
+            // nothing), leaving the feedback one side of them.
+            const double surface_margin = options.Number("trim_surface_margin_deg", 0.0, 0.0, 90.0) * kDegToRad;
             if (trims == "auto") trims = setup.vehicle.wing && setup.vehicle.components.On("wing") ? "min-power" : "level";
             // Integral action on the position and the heading (as lqi's): `on` removes the steady
             // errors of a wind the trims do not know (a crosswind, a tailwind in hover).
@@ -119,6 +123,7 @@ ControllerType LqrScheduledType() {
                   spec.mode = ForwardTrimMode::kMinPower;
                   spec.airspeed = k * step;
                   spec.rules.stall_margin = stall_margin;
+                  spec.rules.surface_margin = surface_margin;
                   ForwardTrim trim = corridor->Solve(spec, previous ? &*previous : nullptr);
                   if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)
                   previous = std::move(trim);

@@ -178,10 +178,10 @@ class Px4Style final : public Controller {
         break;
       case Mode::kFw:
         if (AttitudeLost(x) || -r.p_N.z() - altitude > p_.fw_alt_err) Quadchute(t, x);
-        else if (r.phase == FlightPhase::kBackTransition || r.phase == FlightPhase::kHover) Switch(t, Mode::kBack);
+        else if (r.phase == FlightPhase::kBackTransition || IsMulticopterPhase(r.phase)) Switch(t, Mode::kBack);
         break;
       case Mode::kBack:
-        if (r.phase == FlightPhase::kHover) Switch(t, Mode::kMc);
+        if (IsMulticopterPhase(r.phase)) Switch(t, Mode::kMc);
         break;
       case Mode::kQuadchute: break;  // until the end: hover, then land, where it aborted
     }

@@ -725,6 +725,7 @@ FlightPhase PhaseOf(MissionLeg::Type type) {
     case MissionLeg::Type::kTransition: return FlightPhase::kForwardTransition;
     case MissionLeg::Type::kCruise: return FlightPhase::kForward;
     case MissionLeg::Type::kBackTransition: return FlightPhase::kBackTransition;
+    case MissionLeg::Type::kLand: return FlightPhase::kLand;
     default: return FlightPhase::kHover;
   }
 }

@@ -275,6 +275,33 @@ TEST_F(VtolTrims, W8MinPowerTrims) {
   }
 }
 
+// Not a spec value: the rule TrimRules::surface_margin (lqr-corridor's trims, docs/control-lqr.md).
+// At 4 m/s the least power puts both elevons on their +30° stop (W-8 above); with a 15° margin
+// the same trim keeps them at +15°, still feasible and every other rule met, for a little more power.
+TEST_F(VtolTrims, TheSurfaceMarginKeepsTheElevonsOffTheirStops) {
+  ForwardTrimSpec s;
+  s.mode = ForwardTrimMode::kMinPower;
+  s.airspeed = 4;
+  s.rules.surface_margin = 15 * kDeg;
+  const ForwardTrim t = solver_->Solve(s);
+  ASSERT_TRUE(t.feasible) << (t.violations.empty() ? "" : t.violations.front());
+  const ActuatorLayout& L = model_->layout();
+  for (const int k : {kElevonLeft, kElevonRight}) {
+    EXPECT_NEAR(t.u[L.surface(k)] / kDeg, 15, 1e-3) << "on the margin's edge: least power still wants more";
+  }
+  EXPECT_GT(t.shaft_power, 98.6925476);  // W-8's power at 4 m/s, elevons at +30°
+  EXPECT_LT(t.shaft_power, 98.6925476 * 1.05);
+  // The same trim judged by the default rules is feasible too; judged with a 20° margin it breaks
+  // both elevons' upper limits, by name.
+  s.rules.surface_margin = 0;
+  EXPECT_TRUE(solver_->Evaluate(s, t.x, t.u).feasible);
+  s.rules.surface_margin = 20 * kDeg;
+  const ForwardTrim judged = solver_->Evaluate(s, t.x, t.u);
+  EXPECT_FALSE(judged.feasible);
+  EXPECT_EQ(std::count(judged.broken_rules.begin(), judged.broken_rules.end(), "eta_l_max"), 1);
+  EXPECT_EQ(std::count(judged.broken_rules.begin(), judged.broken_rules.end(), "eta_r_max"), 1);
+}
+
 // ---------------------------------------------------------------- C_L,max and §7's consequences
 TEST_F(VtolTrims, MaxLiftCoefficientAndTheWingRuleThreshold) {
   ExpectRel(solver_->lift_coefficient_max(), kClMaxSpec, 1e-9, "C_L,max");

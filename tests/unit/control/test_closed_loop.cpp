@@ -4,6 +4,10 @@
 // sensor's delay and noise must reach the controller as configured, and so must the pitot's airspeed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "../test_support.hpp"
 #include "tiltrotor/control/allocation.hpp"
 #include "tiltrotor/control/controller.hpp"
@@ -139,6 +143,64 @@ TEST(ClosedLoop, ThePitotAirspeedIsTheBodyXAirVelocityWithWindNoiseAndDelay) {
   for (std::size_t k = 0; k < 10; ++k) sum2 += std::pow(ctrl.airspeeds[k] - 6 - ctrl.seen[k][3], 2);
   EXPECT_GT(std::sqrt(sum2 / 10), 0.05);  // σ = 0.5 on top of the true 8 m/s
   EXPECT_THROW(ClosedLoop(ctrl, ref, SensorParams{.airspeed_noise_std = -1}), ParameterError);
+}
+
+/// A reference in a land leg at rest (or in a hover) at 8 cm, for the land detector.
+class LandedReference final : public Reference {
+ public:
+  explicit LandedReference(FlightPhase phase) : phase_(phase) {}
+  ReferenceSample At(double) const override {
+    ReferenceSample r;
+    r.p_N = Eigen::Vector3d(0, 0, -0.08);
+    r.phase = phase_;
+    return r;
+  }
+
+ private:
+  FlightPhase phase_;
+};
+
+// The land detector: on the gear (10 cm, at rest) in a land leg whose reference has come to rest, the
+// loop disarms after kLandedTime — every rotor command at its range's low end, the servos held — and
+// stays disarmed; a vertical speed above kLandedSpeed restarts the clock; a hover, or a loop without
+// the vehicle's layout, never disarms.
+TEST(ClosedLoop, TheLandDetectorDisarmsOnTheGroundInALandLegAfterItsTime) {
+  const VehicleParams v = test::SpecVehicle();
+  const ActuatorLayout layout(v);
+  Vector12<double> on_gear = Vector12<double>::Zero();
+  on_gear[2] = -0.1;
+  Vector12<double> sinking = on_gear;
+  sinking[5] = 1.5 * kLandedSpeed;  // body z down, level: a descent
+  const auto run = [&](FlightPhase phase, const ActuatorLayout* l, double sink_until) {
+    AltitudeHold ctrl(v);
+    const LandedReference ref(phase);
+    ClosedLoop loop(ctrl, ref, {}, nullptr, l);
+    std::vector<InputVector<double>> u;
+    for (int k = 0; k <= 300; ++k) {  // 3 s at 100 Hz
+      const double t = 0.01 * k;
+      u.push_back(loop.Command(t, t < sink_until ? sinking : on_gear));
+    }
+    return std::pair(loop.disarm_time(), u);
+  };
+  const auto [t_disarm, u] = run(FlightPhase::kLand, &layout, 0.0);
+  ASSERT_TRUE(t_disarm.has_value());
+  // Landed from the second command (the first resets the controller), disarmed kLandedTime later
+  // (to within the command period: the times are sums of 0.01).
+  EXPECT_GE(*t_disarm, 0.01 + kLandedTime - 1e-9);
+  EXPECT_LE(*t_disarm, 0.02 + kLandedTime + 1e-9);
+  const std::size_t k_disarm = static_cast<std::size_t>(std::lround(*t_disarm / 0.01));
+  for (std::size_t k = k_disarm; k < u.size(); ++k) {
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(u[k][layout.omega(i)], layout[layout.omega(i)].min) << k;
+    for (int j = 0; j < 2; ++j) EXPECT_EQ(u[k][layout.tilt(j)], u[k_disarm - 1][layout.tilt(j)]) << k;
+  }
+  EXPECT_GT(u[k_disarm - 1][layout.omega(0)], 100.0);  // armed until then: the hover's thrust
+  // Sinking until 1 s: the clock starts when it stops.
+  const auto [t_late, u_late] = run(FlightPhase::kLand, &layout, 1.0);
+  ASSERT_TRUE(t_late.has_value());
+  EXPECT_GE(*t_late, 1.0 + kLandedTime - 1e-9);
+  EXPECT_LE(*t_late, 1.01 + kLandedTime + 1e-9);
+  EXPECT_FALSE(run(FlightPhase::kHover, &layout, 0.0).first.has_value());
+  EXPECT_FALSE(run(FlightPhase::kLand, nullptr, 0.0).first.has_value());
 }
 
 }  // namespace
