@@ -340,6 +340,12 @@ TrimGuess ForwardTrimSolver::AirplaneGuess(const ForwardTrimSpec& spec) const {
   return g;
 }
 
+double ForwardTrimSolver::WingCapacity(double airspeed, const Eigen::Vector3d& p_NB_N) const {
+  const VehicleParams& veh = model_.vehicle();
+  return 0.5 * Density(model_, p_NB_N) * airspeed * airspeed * veh.wing->area * cl_max_ /
+         (veh.mass * model_.environment().gravity);
+}
+
 ForwardTrim ForwardTrimSolver::Evaluate(const ForwardTrimSpec& spec, const Vector12<double>& x,
                                         const InputVector<double>& u) const {
   const VehicleParams& veh = model_.vehicle();
@@ -365,9 +371,7 @@ ForwardTrim ForwardTrimSolver::Evaluate(const ForwardTrimSpec& spec, const Vecto
   t.margins = ActuatorMargins(layout, u);
   t.theta_margin = rules.theta_max - std::abs(x[7]);
   t.phi_margin = rules.phi_max - std::abs(x[6]);
-  const double rho = Density(model_, spec.p_NB_N);
-  const double weight = veh.mass * model_.environment().gravity;
-  t.wing_matters = 0.5 * rho * t.airspeed * t.airspeed * veh.wing->area * cl_max_ >= rules.wing_weight_fraction * weight;
+  t.wing_matters = WingCapacity(t.airspeed, spec.p_NB_N) >= rules.wing_weight_fraction;
   t.stall_margin = veh.wing->stall_angle - rules.stall_margin - t.alpha;
   t.converged = t.residual <= rules.residual_max;
   const auto broken = [&t](std::string rule, std::string message) {
@@ -487,9 +491,7 @@ ForwardTrim ForwardTrimSolver::SolveByIpopt(const ForwardTrimSpec& spec, const F
   const ActuatorLayout& layout = model_.layout();
   if (!nlp_) nlp_ = std::make_unique<Nlp>(model_, ad_);
   const VehicleParams& veh = model_.vehicle();
-  const double rho = Density(model_, spec.p_NB_N);
-  const bool wing_matters = 0.5 * rho * spec.airspeed * spec.airspeed * veh.wing->area * cl_max_ >=
-                            spec.rules.wing_weight_fraction * veh.mass * model_.environment().gravity;
+  const bool wing_matters = WingCapacity(spec.airspeed, spec.p_NB_N) >= spec.rules.wing_weight_fraction;
   nlp_->Configure(spec, wing_matters, veh.wing->stall_angle - spec.rules.stall_margin);
   Eigen::VectorXd z0;
   std::optional<NlpMultipliers> warm_mult;

@@ -105,6 +105,10 @@ class ForwardTrimSolver {
   /// C_L,max of the wing (VTOL_SPEC §5) and the angle where it occurs [rad].
   double lift_coefficient_max() const { return cl_max_; }
   double alpha_at_lift_max() const { return alpha_cl_max_; }
+  /// The share of the weight the wing can carry at airspeed V [m/s] at the position p_NB_N (its
+  /// altitude sets the ISA density): ½ρV²S C_L,max / (m g), 1 at the wing's stall speed. The wing
+  /// matters where it reaches TrimRules::wing_weight_fraction.
+  double WingCapacity(double airspeed, const Eigen::Vector3d& p_NB_N) const;
 
  private:
   struct Nlp;

@@ -2,7 +2,8 @@
 // lqr-scheduled: CARE gains on a grid of forward-flight trims (level or the corridor's min-power
 // ones), from hover to the fastest trimmable speed, interpolated linearly in the reference's airspeed
 // (its ground speed less the measured wind) (K, u*, and the trim attitude of x*), optionally with
-// integral action. Precomputed in the factory. docs/control-lqr.md.
+// integral action, and optionally with the heading of the air velocity where the wing matters
+// (`heading: air`, a crab in a crosswind). Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/lqr.hpp"
+#include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 
 #include "controllers.hpp"
@@ -28,9 +30,19 @@ struct GridPoint {
   InputVector<double> u;
   double phi, theta;
   ReferenceFeedForward ff;
+  /// How far the heading reference turns from the reference's toward the air velocity's, in [0, 1]
+  /// (0: hover, and always with `heading: reference`).
+  double air_heading;
 };
 
 class LqrScheduled final : public Controller {
+  /// The grid points either side of the scheduling speed and its fraction of the way between them.
+  struct Bracket {
+    const GridPoint* lo;
+    const GridPoint* hi;
+    double s;
+  };
+
  public:
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
   LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit, double filter_gain,
@@ -41,21 +53,45 @@ class LqrScheduled final : public Controller {
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {
     wind_ = 0;
+    wind_N_.setZero();
     xi_.Reset();
   }
-  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r) override {
-    // Scheduling variable: the reference's speed through the air, clamped to the grid: its horizontal
-    // speed along its heading less the wind along the body x axis, measured as the ground velocity's
-    // x_B component less the pitot's airspeed and low-pass filtered (turbulence, noise), so that the
-    // trims follow the air in wind and the reference, without lag, in calm air.
+  InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r_ref) override {
+    ReferenceSample r = r_ref;
+    // The measured wind, low-pass filtered (turbulence, noise): along the body x axis, the ground
+    // velocity's x_B component less the pitot's airspeed; horizontally (for `heading: air`), the
+    // horizontal ground velocity less the air velocity of a flight without sideslip, the pitot's
+    // airspeed along the heading. Without sideslip that is the wind; with it, the estimate's air
+    // velocity lies along the nose, and the heading it asks for is the present one, so that the
+    // wing's weathervane stability (C_nβ) turns the nose into the air without the feedback resisting.
     wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
-    const double V = std::clamp(r.v_N.x() * std::cos(r.psi) + r.v_N.y() * std::sin(r.psi) - wind_,
-                                grid_.front().speed, grid_.back().speed);
-    std::size_t i = 0;
-    while (i + 2 < grid_.size() && grid_[i + 1].speed < V) ++i;
-    const GridPoint& a = grid_[i];
-    const GridPoint& b = grid_[std::min(i + 1, grid_.size() - 1)];
-    const double s = b.speed > a.speed ? (V - a.speed) / (b.speed - a.speed) : 0.0;
+    const Eigen::Vector2d v_N = (RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).head<2>();
+    wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
+    // Scheduling variable: the reference's speed through the air, clamped to the grid: its horizontal
+    // speed along its heading less the wind along x_B, so that the trims follow the air in wind and
+    // the reference, without lag, in calm air.
+    const auto locate = [this, &r] {
+      const double V = std::clamp(r.v_N.x() * std::cos(r.psi) + r.v_N.y() * std::sin(r.psi) - wind_,
+                                  grid_.front().speed, grid_.back().speed);
+      std::size_t i = 0;
+      while (i + 2 < grid_.size() && grid_[i + 1].speed < V) ++i;
+      const GridPoint& lo = grid_[i];
+      const GridPoint& hi = grid_[std::min(i + 1, grid_.size() - 1)];
+      return Bracket{&lo, &hi, hi.speed > lo.speed ? (V - lo.speed) / (hi.speed - lo.speed) : 0.0};
+    };
+    Bracket at = locate();
+    const double k = (1 - at.s) * at.lo->air_heading + at.s * at.hi->air_heading;
+    if (k > 0) {
+      // Where the wing matters the heading turns toward that of the air velocity the reference asks
+      // for (its ground velocity less the wind): a crab into a crosswind, the wing and the rotors
+      // flying without sideslip, as the design's trims do.
+      const Eigen::Vector2d air = r.v_N.head<2>() - wind_N_;
+      if (air.norm() > 0) r.psi += k * WrapAngle(std::atan2(air.y(), air.x()) - r.psi);
+      at = locate();
+    }
+    const GridPoint& a = *at.lo;
+    const GridPoint& b = *at.hi;
+    const double s = at.s;
     const IntegralGain K = (1 - s) * a.K + s * b.K;
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
     const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
@@ -64,9 +100,17 @@ class LqrScheduled final : public Controller {
     ff.du = (1 - s) * fa.du + s * fb.du;
     const Vector12<double> e = ff.Error(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
                                         position_limit_);
-    const InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi_.value();
+    // The heading's integral acts where the heading is the reference's (weight 1 − k): it holds the
+    // yaw moment a hover needs (a crosswind on the wing, the rotors' torques), which on the wing the
+    // weathervane gives, and that hover's value returns with the next hover instead of biasing the
+    // cruise into a sideslip.
+    Eigen::Vector4d xi = xi_.value();
+    xi[3] *= 1 - k;
+    const InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi;
     const InputVector<double> u = Saturate(layout_, u_raw);
-    xi_.Step(period_, e, x, r, position_limit_, u != u_raw);
+    Vector12<double> e_integrated = e;
+    e_integrated[8] *= 1 - k;
+    xi_.Step(period_, e_integrated, x, r, position_limit_, u != u_raw);
     return u;
   }
   ActuatorLayout layout_;
@@ -74,6 +118,7 @@ class LqrScheduled final : public Controller {
   double position_limit_;
   double filter_gain_, period_;
   double wind_ = 0;      ///< the filtered wind along x_B [m/s]
+  Eigen::Vector2d wind_N_ = Eigen::Vector2d::Zero();  ///< the filtered horizontal wind (north, east) [m/s]
   ErrorIntegrator xi_;   ///< stays zero without integral action
 };
 
@@ -103,20 +148,26 @@ ControllerType LqrScheduledType() {
             // errors of a wind the trims do not know (a crosswind, a tailwind in hover).
             const bool integral = options.Choice("integral", {"off", "on"}, "off") == "on";
             const Eigen::Vector4d limits = integral ? ReadIntegralLimits(options) : Eigen::Vector4d::Zero();
+            // The heading: `reference` (the reference's) or `air`: toward that of the air velocity the
+            // reference asks for (a crab in a crosswind), by how much of the weight the wing can carry
+            // at the trim's speed, ½ρV²S C_L,max / m g: none where it does not matter (TrimRules'
+            // wing_weight_fraction, 20 %), all of it from the stall speed up (100 %); min-power trims only.
+            const bool air_heading = options.Choice("heading", {"reference", "air"}, "reference") == "air";
             std::vector<GridPoint> grid;
-            const auto add = [&](double V, const DesignPoint& p) {
+            const auto add = [&](double V, const DesignPoint& p, double heading_weight) {
               IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
               if (integral) K = IntegralDesign(p, w, limits);
               else K.leftCols<12>() = Care(p.A, p.B, w.Q, w.R, w.N).K;
-              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R)});
+              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R), heading_weight});
             };
-            add(0.0, HoverDesignPoint(setup, ControllerOptions{}));
+            add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0);
             std::optional<Model<double>> model;  // the corridor's solver refers to it
             std::optional<ForwardTrimSolver> corridor;
             std::optional<ForwardTrim> previous;
             if (trims == "min-power") corridor.emplace(model.emplace(setup.vehicle, setup.environment));
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {
               DesignPoint p;
+              double heading_weight = 0;
               try {
                 if (corridor) {
                   ForwardTrimSpec spec;
@@ -128,13 +179,18 @@ ControllerType LqrScheduledType() {
                   if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)
                   previous = std::move(trim);
                   p = LinearizedDesignPoint(setup, previous->x, previous->u);
+                  if (air_heading) {
+                    const double f = spec.rules.wing_weight_fraction;
+                    heading_weight =
+                        std::clamp((corridor->WingCapacity(spec.airspeed, spec.p_NB_N) - f) / (1 - f), 0.0, 1.0);
+                  }
                 } else {
                   p = ForwardFlightDesignPoint(setup, k * step);
                 }
               } catch (const TrimError&) {
                 break;  // beyond the fastest trimmable speed (a limit is hit)
               }
-              add(k * step, p);
+              add(k * step, p, heading_weight);
             }
             const double dt = 1.0 / setup.rate;
             return std::make_unique<LqrScheduled>(setup.vehicle, std::move(grid), w.position_error_limit, dt / (tau + dt),

@@ -103,6 +103,26 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, MissionInWind,
                          ::testing::Values("vtol-mission-tailwind5", "vtol-mission-crosswind5", "vtol-mission-gust",
                                            "vtol-mission-headwind12"));
 
+TEST(MissionFlight, LqrCorridorCrabsIntoTheCrosswindWithoutSideslip) {
+  // 5 m/s from the west across the cruise's first leg (north at 16 m/s over the ground): on the wing
+  // the heading is the air velocity's, atan2(−5, 16) = −17.35° (a crab), so the wing flies without
+  // sideslip and the two front rotors at one speed; with the track's heading (`heading: reference`)
+  // the weathervane and the feedback fought, at 11° of heading with the rotors at 960 and 627 rad/s.
+  const Flown f = Fly("vtol-mission-crosswind5");
+  const LegMetrics& cruise = f.Leg(Type::kCruise);
+  const ActuatorLayout layout(f.scenario.vehicle);
+  const double crab = std::atan2(-5.0, 16.0);
+  int checked = 0;
+  for (const Sample& s : f.result.simulation.samples) {
+    if (s.t < cruise.t_start + 2 || s.t > cruise.t_start + 8) continue;  // the straight north leg
+    EXPECT_NEAR(s.x[8], crab, 0.5 * M_PI / 180) << s.t;
+    const double w_l = s.u_actual[layout.omega(kLeft)], w_r = s.u_actual[layout.omega(kRight)];
+    EXPECT_LT(std::abs(w_l - w_r), 0.01 * w_l) << s.t;
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+}
+
 TEST(MissionFlight, LqrCorridorFliesAMissionPlannedForAStrongWindAndLandsIntoIt) {
   // 8 m/s from the north, planned for it (airspeeds along the track, the approach into the wind):
   // the whole acceptance for the flight and the landing. On its gear the land detector stops the
@@ -138,7 +158,7 @@ TEST(MissionFlight, TheSameWindUnplannedEndsDownwindAndMissesThePoint) {
 
 TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind): it lands
-  // on the point, but the forward transition loses 2.4 m (the acceptance's 1.0 m is not met) and the
+  // on the point, but the forward transition loses 2.3 m (the acceptance's 1.0 m is not met) and the
   // back-transition, downwind, ends with the wing in reversed flow (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
   ExpectMissionFlown(f, 2.5);
