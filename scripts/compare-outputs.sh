@@ -5,14 +5,18 @@
 # trajectory.mat and summary.json; the CSV and the summary (without wall_time_s, the only field that
 # measures the machine) must be identical, and the MAT-file's data too (its 128-byte header holds the
 # creation time). Also `evaluate` (every controller on every scenario) and a 20-run campaign.
-# Exit 0 if everything is identical, 1 otherwise (the differing files are listed).
+# The provenance's command line (summary.json's provenance.command_line and the "Written by" line of
+# the Markdown reports) names the binary and the output directory, which differ by construction, so
+# it is left out of the comparison. Exit 0 if everything else is identical, 1 otherwise (the differing
+# files are listed).
 set -uo pipefail
 old=${1:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
 new=${2:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
 work=${3:-$(mktemp -d)}
 mkdir -p "$work"
 status=0
-strip_wall() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("wall_time_s",None); print(json.dumps(d,sort_keys=True))' "$1"; }
+strip_wall() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("wall_time_s",None); d.get("provenance",{}).pop("command_line",None); print(json.dumps(d,sort_keys=True))' "$1"; }
+same_md() { cmp -s <(grep -v '^Written by ' "$1") <(grep -v '^Written by ' "$2"); }
 same_mat() { cmp -s <(tail -c +129 "$1") <(tail -c +129 "$2"); }
 check_dir() {  # $1 old dir, $2 new dir, $3 label
   local f
@@ -33,13 +37,12 @@ for sc in configs/scenarios/*.yaml; do
 done
 "$old" evaluate -o "$work/old-evaluate" -q >/dev/null 2>&1
 "$new" evaluate -o "$work/new-evaluate" -q >/dev/null 2>&1
-for f in evaluation.csv evaluation.md; do
-  cmp -s "$work/old-evaluate/$f" "$work/new-evaluate/$f" || { echo "DIFFER: evaluate/$f"; status=1; }
-done
+cmp -s "$work/old-evaluate/evaluation.csv" "$work/new-evaluate/evaluation.csv" || { echo "DIFFER: evaluate/evaluation.csv"; status=1; }
+same_md "$work/old-evaluate/evaluation.md" "$work/new-evaluate/evaluation.md" || { echo "DIFFER: evaluate/evaluation.md"; status=1; }
 "$old" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/old-sweep" -q >/dev/null 2>&1
 "$new" sweep configs/campaigns/lqr-hover-robustness.yaml --runs 20 -o "$work/new-sweep" -q >/dev/null 2>&1
-for f in runs.csv aggregate.md; do  # aggregate.json holds only what aggregate.md shows, and timings
-  cmp -s "$work/old-sweep/$f" "$work/new-sweep/$f" || { echo "DIFFER: sweep/$f"; status=1; }
-done
+# aggregate.json holds only what aggregate.md shows, and timings
+cmp -s "$work/old-sweep/runs.csv" "$work/new-sweep/runs.csv" || { echo "DIFFER: sweep/runs.csv"; status=1; }
+same_md "$work/old-sweep/aggregate.md" "$work/new-sweep/aggregate.md" || { echo "DIFFER: sweep/aggregate.md"; status=1; }
 [ $status -eq 0 ] && echo "identical: $(ls configs/scenarios/*.yaml | wc -l) scenarios, evaluate, a 20-run campaign (outputs in $work)"
 exit $status
