@@ -47,15 +47,17 @@ template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
     for (int j = 0; j < 3; ++j) {
       const T uj = va[j];
       F[j] -= half_rho * cd_area_[j] * abs(uj) * uj;  // form drag on plane j
+      // Skin friction −k t_j, k = ½ρ S_wet,j C_f |t_j|, on the components i ≠ j of v_a (those of t_j),
+      // subtracted on every path with k = 0 where there is none (F_i − 0·v_i is F_i exactly):
+      // subtracted only where k > 0, F lived on the stack, its elements stored one by one and read
+      // back as vectors, which the stores cannot forward (docs/PERFORMANCE.md).
+      T k = T(0);
       if (p_.wetted_area[j] > 0) {
         const T t2 = va2 - uj * uj;  // |t_j|²: the flow tangential to plane j
-        if (ValueOf(t2) > 0) {
-          const T t_norm = sqrt(t2);
-          const T k = half_rho * p_.wetted_area[j] * SkinFrictionTimesSpeed<T>(t_norm, nu_L);
-          for (int i = 0; i < 3; ++i)
-            if (i != j) F[i] -= k * va[i];
-        }
+        if (ValueOf(t2) > 0) k = half_rho * p_.wetted_area[j] * SkinFrictionTimesSpeed<T>(sqrt(t2), nu_L);
       }
+      for (int i = 0; i < 3; ++i)
+        if (i != j) F[i] -= k * va[i];
     }
     w->F_B += F;
     w->M_B += r_cp_.cross(F);  // all planes act at r_cp
