@@ -5,17 +5,17 @@
 # trajectory.mat and summary.json; the CSV and the summary (without wall_time_s, the only field that
 # measures the machine) must be identical, and the MAT-file's data too (its 128-byte header holds the
 # creation time). Also `evaluate` (every controller on every scenario) and a 20-run campaign.
-# The provenance's command line (summary.json's provenance.command_line and the "Written by" line of
-# the Markdown reports) names the binary and the output directory, which differ by construction, so
-# it is left out of the comparison. Exit 0 if everything else is identical, 1 otherwise (the differing
-# files are listed).
+# The provenance's command line and build (summary.json's provenance.command_line and
+# provenance.tiltrotor, the "Written by" line of the Markdown reports) name the binary, its commit and
+# the output directory, which differ by construction, so they are left out of the comparison. Exit 0
+# if everything else is identical, 1 otherwise (the differing files are listed).
 set -uo pipefail
 old=${1:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
 new=${2:?usage: compare-outputs.sh OLD_CLI NEW_CLI [WORKDIR]}
 work=${3:-$(mktemp -d)}
 mkdir -p "$work"
 status=0
-strip_wall() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("wall_time_s",None); d.get("provenance",{}).pop("command_line",None); print(json.dumps(d,sort_keys=True))' "$1"; }
+strip_wall() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("wall_time_s",None); [d.get("provenance",{}).pop(k,None) for k in ("command_line","tiltrotor")]; print(json.dumps(d,sort_keys=True))' "$1"; }
 same_md() { cmp -s <(grep -v '^Written by ' "$1") <(grep -v '^Written by ' "$2"); }
 same_mat() { cmp -s <(tail -c +129 "$1") <(tail -c +129 "$2"); }
 check_dir() {  # $1 old dir, $2 new dir, $3 label
