@@ -48,9 +48,9 @@ template <typename T> class AeroDrag final : public ForceMomentComponent<T> {
       const T uj = va[j];
       F[j] -= half_rho * cd_area_[j] * abs(uj) * uj;  // form drag on plane j
       // Skin friction −k t_j, k = ½ρ S_wet,j C_f |t_j|, on the components i ≠ j of v_a (those of t_j),
-      // subtracted on every path with k = 0 where there is none (F_i − 0·v_i is F_i exactly):
-      // subtracted only where k > 0, F lived on the stack, its elements stored one by one and read
-      // back as vectors, which the stores cannot forward (docs/PERFORMANCE.md).
+      // subtracted on every path with k = 0 where there is none (F_i − 0·v_i is F_i exactly). When it
+      // was subtracted only where k > 0, GCC kept F on the stack, stored its elements one by one and
+      // read them back as vectors, which the stores cannot forward (docs/PERFORMANCE.md).
       T k = T(0);
       if (p_.wetted_area[j] > 0) {
         const T t2 = va2 - uj * uj;  // |t_j|²: the flow tangential to plane j
