@@ -123,4 +123,30 @@ double MissionMetrics::EnergyPerKm(MissionLeg::Type type) const {
   return distance >= kMinEnergyPerKmDistance ? 1000 * energy / distance : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+using Leg = MissionLeg::Type;
+constexpr MissionSummaryField kSummaryFields[] = {
+    {"transition_loss_m", "the largest altitude loss of the forward transitions [m]",
+     [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kTransition); }},
+    {"back_transition_loss_m", "the largest altitude loss of the back-transitions [m]",
+     [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kBackTransition); }},
+    {"stall_margin_deg", "the least stall margin of the forward-flight legs [deg]",
+     [](const MissionMetrics& m) { return m.MinForwardFlightStallMargin(); }},
+    {"landing_error_m", "horizontal distance from the final position to the landing point [m]",
+     [](const MissionMetrics& m) { return m.landing_error_m; }},
+    {"touchdown_speed_m_s", "descent speed at the last touchdown [m/s]",
+     [](const MissionMetrics& m) { return m.touchdown_speed_m_s; }},
+    {"cruise_energy_per_km_J", "shaft energy per km of ground track in the cruise legs [J/km]",
+     [](const MissionMetrics& m) { return m.EnergyPerKm(Leg::kCruise); }},
+};
+}  // namespace
+
+std::span<const MissionSummaryField> MissionSummaryFields() { return kSummaryFields; }
+
+const MissionSummaryField* FindMissionSummaryField(std::string_view name) {
+  for (const MissionSummaryField& f : kSummaryFields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 }  // namespace tiltrotor

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 
+#include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/mat.hpp"
 #include "tiltrotor/io/output.hpp"
@@ -39,29 +40,6 @@ struct NumberColumn {
   std::string_view name;
   std::function<double(const EvaluationRow&)> value;
 };
-double Mission(const EvaluationRow& r, double (*f)(const MissionMetrics&)) {
-  return r.mission ? f(*r.mission) : std::numeric_limits<double>::quiet_NaN();
-}
-using Leg = MissionLeg::Type;
-/// The mission's columns (NaN without a mission reference).
-const std::vector<NumberColumn>& MissionColumns() {
-  static const std::vector<NumberColumn> columns{
-      {"transition_loss_m",
-       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kTransition); }); }},
-      {"back_transition_loss_m",
-       [](const EvaluationRow& r) {
-         return Mission(r, [](const MissionMetrics& m) { return m.MaxAltitudeLoss(Leg::kBackTransition); });
-       }},
-      {"stall_margin_deg",
-       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.MinForwardFlightStallMargin(); }); }},
-      {"landing_error_m", [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.landing_error_m; }); }},
-      {"touchdown_speed_m_s",
-       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.touchdown_speed_m_s; }); }},
-      {"cruise_energy_per_km_J",
-       [](const EvaluationRow& r) { return Mission(r, [](const MissionMetrics& m) { return m.EnergyPerKm(Leg::kCruise); }); }},
-  };
-  return columns;
-}
 
 const std::vector<NumberColumn>& NumberColumns() {
   static const std::vector<NumberColumn> columns = [] {
@@ -74,7 +52,11 @@ const std::vector<NumberColumn>& NumberColumns() {
       if (!f) throw std::logic_error(fmt::format("evaluation: no flight metric '{}'", name));
       c.push_back({f->name, [member = f->member](const EvaluationRow& r) { return r.metrics.*member; }});
     }
-    c.insert(c.end(), MissionColumns().begin(), MissionColumns().end());
+    // The mission's (MissionSummaryFields; NaN without a mission reference).
+    for (const MissionSummaryField& f : MissionSummaryFields())
+      c.push_back({f.name, [value = f.value](const EvaluationRow& r) {
+                     return r.mission ? value(*r.mission) : std::numeric_limits<double>::quiet_NaN();
+                   }});
     return c;
   }();
   return columns;

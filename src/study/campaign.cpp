@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
@@ -119,13 +120,15 @@ const std::vector<ParameterPath>& Paths() {
   return paths;
 }
 
-/// The campaign metrics: the run's own two, `stable`, then every FlightMetrics number (FlightMetricFields).
+/// The campaign metrics: the run's own two, `stable`, then every FlightMetrics number
+/// (FlightMetricFields), then a mission's (MissionSummaryFields; NaN without a mission reference).
 const std::vector<MetricInfo>& Metrics() {
   static const std::vector<MetricInfo> metrics = [] {
     std::vector<MetricInfo> m{{"t_final_s", false, false, "time the run ended [s]"},
                               {"final_distance_m", false, false, "distance between the initial and the final position [m]"},
                               {"stable", true, true, "FlightMetrics::stable (1/0)"}};
     for (const FlightMetricField& f : FlightMetricFields()) m.push_back({f.name, true, false, f.description});
+    for (const MissionSummaryField& f : MissionSummaryFields()) m.push_back({f.name, true, false, f.description});
     return m;
   }();
   return metrics;
@@ -183,6 +186,8 @@ double MetricValue(const std::string& name, const Scenario& s, const ScenarioRes
   const FlightMetrics& m = r.closed_loop->metrics;
   if (name == "stable") return m.stable ? 1.0 : 0.0;
   if (const FlightMetricField* f = FindFlightMetric(name)) return m.*(f->member);
+  if (const MissionSummaryField* f = FindMissionSummaryField(name))
+    return r.closed_loop->mission ? f->value(*r.closed_loop->mission) : kNaN;
   throw std::logic_error("unknown metric " + name);
 }
 

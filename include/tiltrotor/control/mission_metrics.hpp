@@ -5,6 +5,8 @@
 /// span, the altitude lost below the leg's entry altitude, peak pitch and angle of attack, the stall
 /// margin, the shaft energy and the distance flown; per mission the landing position error and the
 /// touchdown speed. From the logged samples (the output rate).
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "tiltrotor/control/references/mission.hpp"
@@ -50,6 +52,19 @@ struct MissionMetrics {
   /// Energy per ground distance over the legs of this type [J/km] (NaN below kMinEnergyPerKmDistance).
   double EnergyPerKm(MissionLeg::Type type) const;
 };
+
+/// One number that sums a mission up in a table's row (evaluation.csv, a campaign's runs.csv): its
+/// name (the column), what it is, and how it is read from the mission's metrics.
+struct MissionSummaryField {
+  std::string_view name;
+  std::string_view description;
+  double (*value)(const MissionMetrics&);
+};
+/// transition_loss_m, back_transition_loss_m, stall_margin_deg, landing_error_m,
+/// touchdown_speed_m_s, cruise_energy_per_km_J (NaN where MissionMetrics has none).
+std::span<const MissionSummaryField> MissionSummaryFields();
+/// The row of `name`, or null.
+const MissionSummaryField* FindMissionSummaryField(std::string_view name);
 
 /// The mission's metrics from a run of `plant` that flew `mission`.
 MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,

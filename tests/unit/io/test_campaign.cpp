@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Campaign files: validation before any run, seeds, sampling, CSV round trip, aggregate statistics.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/model/rotor.hpp"
@@ -288,6 +291,47 @@ TEST(Campaign, ShippedLqrHoverCampaignRuns) {
   EXPECT_EQ(CsvRowLine(MakeHeader(c), a), CsvRowLine(MakeHeader(c), b));
   EXPECT_TRUE(std::isnan(a.metrics[1]));
   EXPECT_EQ(a.metrics[0], 1.0) << "stable";
+}
+
+}  // namespace
+}  // namespace tiltrotor
+
+namespace tiltrotor {
+namespace {
+
+// The turbulent mission over turbulence seeds (docs/CONTROL.md): a campaign's mission metrics are
+// those of the run's own mission (MissionMetrics of its ScenarioResult, to the bit), each run flies
+// its own turbulence, and a campaign without a mission has NaN there.
+TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
+  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-turbulence-seeds.yaml");
+  EXPECT_EQ(c.runs, 20);
+  EXPECT_TRUE(c.parameters.empty());
+  ASSERT_TRUE(c.base.control);
+  EXPECT_EQ(c.base.control->controller.name, "lqr-corridor");
+  const auto column = [&](std::string_view name) {
+    const auto it = std::find(c.metrics.begin(), c.metrics.end(), name);
+    EXPECT_NE(it, c.metrics.end()) << name;
+    return static_cast<std::size_t>(it - c.metrics.begin());
+  };
+  std::vector<double> losses;
+  for (long i : {0L, 1L}) {
+    ScenarioResult result;
+    const RunRecord r = RunCampaignIndex(c, i, &result);
+    ASSERT_TRUE(result.closed_loop && result.closed_loop->mission) << r.reason;
+    const MissionMetrics& m = *result.closed_loop->mission;
+    for (const MissionSummaryField& f : MissionSummaryFields()) {
+      const double want = f.value(m), got = r.metrics[column(f.name)];
+      if (std::isnan(want)) EXPECT_TRUE(std::isnan(got)) << f.name;
+      else EXPECT_EQ(got, want) << f.name;
+    }
+    losses.push_back(r.metrics[column("transition_loss_m")]);
+  }
+  EXPECT_NE(losses[0], losses[1]);  // two turbulence seeds, two flights
+  const Campaign hover = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/lqr-hover-robustness.yaml");
+  EXPECT_EQ(FindCampaignMetric("landing_error_m")->closed_loop, true);
+  Campaign with_mission_column = hover;
+  with_mission_column.metrics.push_back("landing_error_m");
+  EXPECT_TRUE(std::isnan(RunCampaignIndex(with_mission_column, 0).metrics.back()));
 }
 
 }  // namespace
