@@ -95,9 +95,9 @@ ClosedLoop::Measurement ClosedLoop::Measure(double t, const Vector12<double>& x)
 }
 
 bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSample& r) {
-  const double climb_rate = -(RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).z();
+  // The climb rate (a rotation) only where it can matter: at rest in a land leg, near the ground.
   const bool now = r.phase == FlightPhase::kLand && r.v_N.isZero(0) && r.p_N.z() - x[2] <= kLandedHeight &&
-                   std::abs(climb_rate) <= kLandedSpeed;
+                   std::abs((RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).z()) <= kLandedSpeed;
   if (now && !landed_) landed_since_ = t;
   landed_ = now;
   return landed_ && t - landed_since_ >= kLandedTime;

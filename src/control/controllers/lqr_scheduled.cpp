@@ -48,6 +48,7 @@ class LqrScheduled final : public Controller {
   LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit, double filter_gain,
                double period)
       : Controller("lqr-scheduled"), layout_(vehicle), grid_(std::move(grid)),
+        air_heading_(std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.air_heading > 0; })),
         position_limit_(position_limit), filter_gain_(filter_gain), period_(period) {}
 
  private:
@@ -65,8 +66,10 @@ class LqrScheduled final : public Controller {
     // velocity lies along the nose, and the heading it asks for is the present one, so that the
     // wing's weathervane stability (C_nβ) turns the nose into the air without the feedback resisting.
     wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
-    const Eigen::Vector2d v_N = (RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).head<2>();
-    wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
+    if (air_heading_) {
+      const Eigen::Vector2d v_N = (RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).head<2>();
+      wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
+    }
     // Scheduling variable: the reference's speed through the air, clamped to the grid: its horizontal
     // speed along its heading less the wind along x_B, so that the trims follow the air in wind and
     // the reference, without lag, in calm air.
@@ -115,6 +118,7 @@ class LqrScheduled final : public Controller {
   }
   ActuatorLayout layout_;
   std::vector<GridPoint> grid_;
+  bool air_heading_;  ///< some grid point turns the heading toward the air's (else wind_N_ is not needed)
   double position_limit_;
   double filter_gain_, period_;
   double wind_ = 0;      ///< the filtered wind along x_B [m/s]
