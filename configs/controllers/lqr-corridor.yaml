@@ -19,3 +19,4 @@ options:
   integral: on                  # with lqi's default integral weights (max_position_integral_m_s [2, 2, 1])
   wind_filter_s: 0.5            # the measured wind's filter (lqr-scheduled: 2 s): in a turn its lag errs the airspeed by tau |wind| turn rate (2 s: 2 m/s in a 6 m/s wind at the 15-deg-bank turn's 9 deg/s)
   heading: air                  # where the wing carries the weight, the heading of the air velocity: a crab into a crosswind, without sideslip (the trims have none)
+  weathervane_gain_1_s: 0.2      # in the hover (the reference at rest, the wing carrying nothing) turn into the wind the rotors lean against, 0.2 rad/s per rad of heading

@@ -165,4 +165,9 @@ void ErrorIntegrator::Step(double period, const Vector12<double>& e, const Vecto
   xi_[3] += period * e[8];
 }
 
+void ErrorIntegrator::TurnHeading(double dpsi) {
+  const double c = std::cos(dpsi), s = std::sin(dpsi);
+  xi_.head<2>() = Eigen::Vector2d(c * xi_[0] + s * xi_[1], -s * xi_[0] + c * xi_[1]);
+}
+
 }  // namespace tiltrotor::controllers

@@ -99,6 +99,9 @@ class ErrorIntegrator {
   /// One control period of the StateError e at the measured state x and reference r.
   void Step(double period, const Vector12<double>& e, const Vector12<double>& x, const ReferenceSample& r,
             double position_limit, bool saturated);
+  /// The heading the position errors are taken in turned by dpsi [rad]: the horizontal integrals turn
+  /// with it the other way, so that what they have learnt stays the same vector in N.
+  void TurnHeading(double dpsi);
 
  private:
   Eigen::Vector4d xi_ = Eigen::Vector4d::Zero();

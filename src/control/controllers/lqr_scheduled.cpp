@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/analysis/trim.hpp"
 #include "tiltrotor/control/lqr.hpp"
+#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 
@@ -35,6 +37,88 @@ struct GridPoint {
   double air_heading;
 };
 
+/// Weathervaning in the hover (after PX4's and ArduPilot's weathervane for VTOL hover): the heading
+/// reference turns toward the wind, as the rotors' horizontal force reveals it. Held in a wind, the
+/// rotors push against what the air does to the vehicle, so that force less the mass times the
+/// reference's acceleration points into the wind, whatever the heading and without air data (a
+/// forward pitot reads nothing in a tailwind or a crosswind). A wing in a tailwind is a weathervane
+/// the wrong way round, which the hover's yaw authority (differential tilt) cannot hold in a few m/s.
+class Weathervane {
+ public:
+  struct Params {
+    double gain;            ///< the offset's rate per radian of heading error [1/s]
+    double rate_max;        ///< [rad/s]
+    double force_min;       ///< the force, as a fraction of the weight, below which it does not turn [-]
+    double filter_s;        ///< the force's low-pass time constant [s]
+    double speed;           ///< the reference's horizontal speed from which it does not turn [m/s]
+  };
+  Weathervane(const ControllerSetup& setup, const Params& p, double period)
+      : p_(p), layout_(setup.vehicle), mass_(setup.vehicle.mass), period_(period),
+        weight_(setup.vehicle.mass * setup.environment.gravity), filter_gain_(period / (p.filter_s + period)) {
+    // The static thrust law T = k_T ω² (a propeller's at the origin's air density): the direction of
+    // a hover's force, which the inflow barely changes.
+    const double rho = IsaAtmosphere(setup.environment.origin_altitude).density;
+    for (std::size_t i = 0; i < k_T_.size(); ++i) {
+      const RotorParams& rotor = setup.vehicle.rotors[i];
+      k_T_[i] = rotor.propeller ? rotor.propeller->StaticThrustCoefficient(rho) : rotor.k_T;
+    }
+  }
+  void Reset() {
+    force_N_.setZero();
+    offset_ = 0;
+    u_.reset();
+  }
+  /// The heading offset to add to the reference's [rad].
+  double offset() const { return offset_; }
+  /// Advance by one period at the measured state x and reference r, turning by `share` ∈ [0, 1] of the
+  /// way (the hover's: 0 where the wing carries the weight); returns the offset's rate [rad/s].
+  double Update(const Vector12<double>& x, const ReferenceSample& r, double share) {
+    if (u_) {
+      // The rotors' force in B: the front ones along n = [sin δ, 0, −cos δ], the back one along −z_B.
+      const InputVector<double>& u = *u_;
+      Eigen::Vector3d F_B(0, 0, -k_T_[kBack] * u[layout_.omega(kBack)] * u[layout_.omega(kBack)]);
+      for (int j = 0; j < 2; ++j) {
+        const double w = u[layout_.omega(j)], T = k_T_[static_cast<std::size_t>(j)] * w * w, delta = u[layout_.tilt(j)];
+        F_B += T * Eigen::Vector3d(std::sin(delta), 0, -std::cos(delta));
+      }
+      const Eigen::Vector2d F_N = (RotationFromEuler(x[6], x[7], x[8]) * F_B).head<2>() - mass_ * r.a_N.head<2>();
+      force_N_ += filter_gain_ * (F_N - force_N_);
+    }
+    // At rest (the reference's horizontal speed 0, none from `speed` on: PX4's "not while moving") the
+    // offset turns toward the force's heading, by the share of the turn: none below force_min of the
+    // weight, all of it from twice that. Moving, it returns to the reference's heading.
+    const double rest = std::clamp(1 - r.v_N.head<2>().norm() / p_.speed, 0.0, 1.0);
+    const double f = force_N_.norm() / weight_;
+    const double h = rest * share * std::clamp((f - p_.force_min) / p_.force_min, 0.0, 1.0);
+    const double into = h > 0 ? WrapAngle(std::atan2(force_N_.y(), force_N_.x()) - r.psi - offset_) : 0.0;
+    const double rate = std::clamp(p_.gain * (h * into - (1 - rest) * offset_), -p_.rate_max, p_.rate_max);
+    offset_ += rate * period_;
+    return rate;
+  }
+  /// The command sent this period (the rotors' force of the next Update).
+  void Commanded(const InputVector<double>& u) { u_ = u; }
+
+ private:
+  Params p_;
+  ActuatorLayout layout_;
+  std::array<double, 3> k_T_{};  ///< left, right, back [N s²]
+  double mass_, period_, weight_, filter_gain_;
+  std::optional<InputVector<double>> u_;
+  Eigen::Vector2d force_N_ = Eigen::Vector2d::Zero();  ///< filtered horizontal rotor force less m a_ref [N]
+  double offset_ = 0;
+};
+
+/// The weathervane's options (`weathervane_gain_1_s` 0, the default: none).
+std::optional<Weathervane::Params> ReadWeathervane(const ControllerOptions& options) {
+  const double gain = options.Number("weathervane_gain_1_s", 0.0, 0.0, 100.0);
+  const double rate = options.Number("weathervane_rate_deg_s", 30.0, 0.1, 360.0) * kDegToRad;
+  const double force = options.Number("weathervane_min_force", 0.03, 0.001, 1.0);
+  const double filter = options.Number("weathervane_filter_s", 1.0, 0.0, 600.0);
+  const double speed = options.Number("weathervane_speed_m_s", 2.0, 0.1, 100.0);
+  if (gain == 0) return std::nullopt;
+  return Weathervane::Params{gain, rate, force, filter, speed};
+}
+
 class LqrScheduled final : public Controller {
   /// The grid points either side of the scheduling speed and its fraction of the way between them.
   struct Bracket {
@@ -45,17 +129,20 @@ class LqrScheduled final : public Controller {
 
  public:
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
-  LqrScheduled(const VehicleParams& vehicle, std::vector<GridPoint> grid, double position_limit, double filter_gain,
-               double period)
-      : Controller("lqr-scheduled"), layout_(vehicle), grid_(std::move(grid)),
+  LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, double position_limit, double filter_gain,
+               double period, const std::optional<Weathervane::Params>& vane)
+      : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
         air_heading_(std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.air_heading > 0; })),
-        position_limit_(position_limit), filter_gain_(filter_gain), period_(period) {}
+        position_limit_(position_limit), filter_gain_(filter_gain), period_(period) {
+    if (vane) vane_.emplace(setup, *vane, period);
+  }
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {
     wind_ = 0;
     wind_N_.setZero();
     xi_.Reset();
+    if (vane_) vane_->Reset();
   }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r_ref) override {
     ReferenceSample r = r_ref;
@@ -84,6 +171,15 @@ class LqrScheduled final : public Controller {
     };
     Bracket at = locate();
     const double k = (1 - at.s) * at.lo->air_heading + at.s * at.hi->air_heading;
+    if (vane_) {
+      // In the hover (by the complementary share of the wing's, 1 − k) the heading turns into the wind
+      // that the rotors' horizontal force says there is.
+      const double offset_rate = vane_->Update(x, r, 1 - k);
+      r.psi += vane_->offset();
+      r.psi_rate += offset_rate;
+      xi_.TurnHeading(offset_rate * period_);
+      at = locate();
+    }
     if (k > 0) {
       // Where the wing matters the heading turns toward that of the air velocity the reference asks
       // for (its ground velocity less the wind): a crab into a crosswind, the wing and the rotors
@@ -114,6 +210,7 @@ class LqrScheduled final : public Controller {
     Vector12<double> e_integrated = e;
     e_integrated[8] *= 1 - k;
     xi_.Step(period_, e_integrated, x, r, position_limit_, u != u_raw);
+    if (vane_) vane_->Commanded(u);
     return u;
   }
   ActuatorLayout layout_;
@@ -124,6 +221,7 @@ class LqrScheduled final : public Controller {
   double wind_ = 0;      ///< the filtered wind along x_B [m/s]
   Eigen::Vector2d wind_N_ = Eigen::Vector2d::Zero();  ///< the filtered horizontal wind (north, east) [m/s]
   ErrorIntegrator xi_;   ///< stays zero without integral action
+  std::optional<Weathervane> vane_;  ///< `weathervane_gain_1_s` > 0
 };
 
 }  // namespace
@@ -197,8 +295,8 @@ ControllerType LqrScheduledType() {
               add(k * step, p, heading_weight);
             }
             const double dt = 1.0 / setup.rate;
-            return std::make_unique<LqrScheduled>(setup.vehicle, std::move(grid), w.position_error_limit, dt / (tau + dt),
-                                                  dt);
+            return std::make_unique<LqrScheduled>(setup, std::move(grid), w.position_error_limit, dt / (tau + dt), dt,
+                                                  ReadWeathervane(options));
           }};
 }
 

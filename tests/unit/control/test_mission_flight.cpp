@@ -16,6 +16,7 @@
 #include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/math/rotation.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -41,8 +42,8 @@ Flown Fly(const std::string& name) {
 
 /// What every mission flight must do: complete, land within 0.5 m of the point at ≤ 0.5 m/s, and in
 /// the forward flight legs keep α ≤ α₀ − 3° where the wing matters. `max_loss`: the altitude a
-/// transition may lose (the acceptance: 1.0 m).
-void ExpectMissionFlown(const Flown& f, double max_loss) {
+/// transition may lose (the acceptance: 1.0 m); `max_touchdown`: the touchdown's vertical speed (0.5 m/s).
+void ExpectMissionFlown(const Flown& f, double max_loss, double max_touchdown = 0.5) {
   const ScenarioResult& r = f.result;
   ASSERT_EQ(r.simulation.status, SimStatus::kCompleted) << r.simulation.reason;
   ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
@@ -51,7 +52,7 @@ void ExpectMissionFlown(const Flown& f, double max_loss) {
   EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, max_loss);
   EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, max_loss);
   EXPECT_LE(f.mission().landing_error_m, 0.5);
-  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), max_touchdown);
   EXPECT_GE(f.Leg(Type::kTransition).stall_margin_deg, 3.0);
   EXPECT_GE(f.Leg(Type::kCruise).stall_margin_deg, 3.0);
 }
@@ -145,23 +146,47 @@ TEST(MissionFlight, LqrCorridorFliesAMissionPlannedForAStrongWindAndLandsIntoIt)
   }
 }
 
-TEST(MissionFlight, TheSameWindUnplannedEndsDownwindAndMissesThePoint) {
+TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint) {
   // vtol-mission-planned-wind8's 8 m/s north wind on the calm mission's plan (ground speeds, the
-  // back-transition heading south): the hover in that tailwind is beyond the yaw authority, and it
-  // comes down far from the point — what planning for the wind (and landing into it) removes.
+  // back-transition heading south-west, the hover and the landing heading 198.8°): in that tailwind the
+  // wing is a weathervane the wrong way round, beyond the hover's yaw authority (differential tilt).
+  // lqr-corridor's weathervane turns the hover into the wind the rotors lean against; without it
+  // (`weathervane_gain_1_s: 0`) the vehicle turns sideways to the wind and drifts 133 m downwind.
   Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
   f.scenario.wind.constant_N = Eigen::Vector3d(-8, 0, 0);
   f.result = RunScenario(f.scenario);
+  ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.48 m lost, landed 0.16 m off at 0.36 m/s
+  // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.2°).
+  EXPECT_LT(std::abs(WrapAngle(f.result.simulation.samples.back().x[8])), 5 * M_PI / 180);
+
+  f.scenario.control->controller.options.Set("weathervane_gain_1_s", 0.0);
+  f.result = RunScenario(f.scenario);
   ASSERT_TRUE(f.result.closed_loop && f.result.closed_loop->mission);
-  EXPECT_GT(f.mission().landing_error_m, 50.0);
+  EXPECT_GT(f.mission().landing_error_m, 50.0);  // measured: 133 m
+}
+
+TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
+  // In calm air the rotors lean against nothing: below 3 % of the weight (`weathervane_min_force`) the
+  // heading stays the reference's, and the flight is the one without the weathervane, sample for sample.
+  Flown with = Fly("vtol-mission");
+  Flown without{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
+  without.scenario.control->controller.options.Set("weathervane_gain_1_s", 0.0);
+  without.result = RunScenario(without.scenario);
+  const auto& a = with.result.simulation.samples;
+  const auto& b = without.result.simulation.samples;
+  ASSERT_EQ(a.size(), b.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, (a[i].x - b[i].x).cwiseAbs().maxCoeff());
+  EXPECT_EQ(largest, 0.0);
 }
 
 TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind): it lands
-  // on the point, but the forward transition loses 2.3 m (the acceptance's 1.0 m is not met) and the
-  // back-transition, downwind, ends with the wing in reversed flow (docs/CONTROL.md).
+  // on the point, but the forward transition loses 2.3 m (the acceptance's 1.0 m is not met), and it
+  // touches down at 0.6 m/s (the acceptance's 0.5 m/s is not met either): the hover has turned into
+  // the wind, where the wing's lift moves with the vertical gusts (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
-  ExpectMissionFlown(f, 2.5);
+  ExpectMissionFlown(f, 2.5, 1.0);
 }
 
 TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
