@@ -113,7 +113,7 @@ std::optional<Weathervane::Params> ReadWeathervane(const ControllerOptions& opti
   const double gain = options.Number("weathervane_gain_1_s", 0.0, 0.0, 100.0);
   const double rate = options.Number("weathervane_rate_deg_s", 30.0, 0.1, 360.0) * kDegToRad;
   const double force = options.Number("weathervane_min_force", 0.03, 0.001, 1.0);
-  const double filter = options.Number("weathervane_filter_s", 1.0, 0.0, 600.0);
+  const double filter = options.Number("weathervane_filter_s", 3.0, 0.0, 600.0);
   const double speed = options.Number("weathervane_speed_m_s", 2.0, 0.1, 100.0);
   if (gain == 0) return std::nullopt;
   return Weathervane::Params{gain, rate, force, filter, speed};

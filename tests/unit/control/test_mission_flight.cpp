@@ -191,7 +191,7 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
 
 TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
   // The back rotor at 60 % (the controller does not know): it flies the whole mission and lands on
-  // the point, but the back-transition loses 1.9 m and comes within 1.4° of the stall (docs/CONTROL.md).
+  // the point, but the back-transition loses 2.2 m and comes within 1.5° of the stall (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-degraded-tail");
   ExpectMissionFlown(f, 2.5);
 }
