@@ -111,6 +111,9 @@ int RunSimulate(const SimulateArgs& a) {
                                c->controller, m.stable ? "stable" : "NOT stable: " + m.unstable_reason,
                                m.rms_position_error_m, m.max_position_error_m,
                                std::isfinite(m.settle_time_s) ? fmt::format("{:.3g} s", m.settle_time_s) : "never");
+      if (c->reference_delay > 0)
+        std::cout << fmt::format("the controller held the reference back by {:.3g} s (its reference governor)\n",
+                                 c->reference_delay);
       if (const auto& mission = c->mission) {
         using Leg = MissionLeg::Type;
         double energy = 0;

@@ -20,3 +20,4 @@ options:
   wind_filter_s: 0.5            # the measured wind's filter (lqr-scheduled: 2 s): in a turn its lag errs the airspeed by tau |wind| turn rate (2 s: 2 m/s in a 6 m/s wind at the 15-deg-bank turn's 9 deg/s)
   heading: air                  # where the wing carries the weight, the heading of the air velocity: a crab into a crosswind, without sideslip (the trims have none)
   weathervane_gain_1_s: 0.2      # in the hover (the reference at rest, the wing carrying nothing) turn into the wind the rotors lean against, 0.2 rad/s per rad of heading
+  governor_airspeed_fraction: 0.9  # where the reference asks for more than 90 % of the fastest trim's airspeed (a headwind on a ground-speed plan), its clock slows: the cruise flies an airspeed

@@ -8,7 +8,7 @@
 name: vtol-mission-headwind6-turbulence
 description: "the VTOL mission in a 6 m/s north wind (a headwind in the transition) with moderate Dryden turbulence"
 vehicle: ../vehicles/tt1-vtol.yaml
-duration_s: 165
+duration_s: 175
 initial_state: {z: -0.1}        # on the gear (its points are 10 cm below the CoM)
 control:
   controller: ../controllers/lqr-corridor.yaml

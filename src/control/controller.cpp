@@ -15,6 +15,7 @@ namespace tiltrotor {
 void Controller::Reset(double t0, const Vector12<double>& x0, const ReferenceSample& r0, double airspeed) {
   stats_ = {};
   airspeed_ = airspeed;
+  reference_rate_ = 1;
   DoReset(t0, x0, r0);
 }
 
@@ -27,6 +28,56 @@ InputVector<double> Controller::Update(double t, const Vector12<double>& x, cons
     throw std::runtime_error(fmt::format("controller '{}' produced a non-finite command [{}] at t = {:.6g} s", name_,
                                          fmt::join(u, ", "), t));
   return u;
+}
+
+void Controller::SetReferenceRate(double rate) {
+  reference_rate_ = std::clamp(rate, kMinReferenceRate, 1.0);
+}
+
+void ReferenceClock::Start(double t0) { segments_.assign(1, Segment{t0, 0, 1, 0}); }
+
+const ReferenceClock::Segment& ReferenceClock::At(double t) const {
+  const auto after = std::upper_bound(segments_.begin(), segments_.end(), t,
+                                      [](double x, const Segment& s) { return x < s.t; });
+  return after == segments_.begin() ? segments_.front() : *(after - 1);
+}
+
+void ReferenceClock::SetRate(double t, double rate) {
+  const Segment& last = segments_.back();
+  if (rate == last.rate && last.rate_dot == 0) return;
+  const double delay = last.delay + (1 - last.rate) * (t - last.t);
+  const double rate_dot = t > last.t ? (rate - last.rate) / (t - last.t) : 0.0;
+  if (t == last.t) segments_.pop_back();
+  segments_.push_back(Segment{t, delay, rate, rate_dot});
+}
+
+double ReferenceClock::Tau(double t) const {
+  const Segment& s = At(t);
+  if (t < s.t) return t;  // before the start
+  return t - (s.delay + (1 - s.rate) * (t - s.t));
+}
+
+double ReferenceClock::Rate(double t) const { return At(t).rate; }
+
+double ReferenceClock::FlightTime(double tau) const {
+  // τ is increasing (rate ≥ kMinReferenceRate > 0): the last segment that starts at or before tau.
+  const auto after = std::upper_bound(segments_.begin(), segments_.end(), tau,
+                                      [](double x, const Segment& s) { return x < s.t - s.delay; });
+  if (after == segments_.begin()) return tau;
+  const Segment& s = *(after - 1);
+  return s.t + (tau - (s.t - s.delay)) / s.rate;
+}
+
+ReferenceSample ReferenceClock::Sample(const Reference& reference, double t) const {
+  const Segment& s = At(t);
+  ReferenceSample r = reference.At(Tau(t));
+  if (s.rate == 1 && s.rate_dot == 0) return r;
+  const double l = s.rate, ld = s.rate_dot;
+  r.j_N = l * l * l * r.j_N + 3 * l * ld * r.a_N;
+  r.a_N = l * l * r.a_N + ld * r.v_N;
+  r.v_N *= l;
+  r.psi_rate *= l;
+  return r;
 }
 
 void Controller::RecordSaturation(bool saturated, double amount) {
@@ -105,7 +156,8 @@ bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSamp
 
 InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
   const Measurement y = Measure(t, x);
-  const ReferenceSample r = reference_.At(t);
+  if (!started_) clock_.Start(t);
+  const ReferenceSample r = clock_.Sample(reference_, t);
   if (disarm_time_) return last_;
   if (layout_ && started_ && Landed(t, y.x, r)) {
     disarm_time_ = t;
@@ -117,6 +169,7 @@ InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
     started_ = true;
   }
   last_ = controller_.Update(t, y.x, r, y.airspeed);
+  clock_.SetRate(t, controller_.reference_rate());
   return last_;
 }
 

@@ -95,12 +95,13 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   ClosedLoopOutcome& o = out.closed_loop.emplace();
   o.controller = c.controller.name;
   o.reference.reserve(out.simulation.samples.size());
-  for (const Sample& s : out.simulation.samples) o.reference.push_back(c.reference->At(s.t));
+  for (const Sample& s : out.simulation.samples) o.reference.push_back(loop.clock().Sample(*c.reference, s.t));
   o.stats = controller->stats();
   o.disarm_time = loop.disarm_time();
+  if (!out.simulation.samples.empty()) o.reference_delay = loop.clock().Delay(out.simulation.samples.back().t);
   o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, model, c.metrics);
   if (const auto* mission = dynamic_cast<const MissionReference*>(c.reference.get()))
-    o.mission = ComputeMissionMetrics(out.simulation, *mission, model);
+    o.mission = ComputeMissionMetrics(out.simulation, *mission, model, &loop.clock());
   return out;
 }
 

@@ -162,7 +162,9 @@ nlohmann::json ScenarioSummary(const ScenarioResult& result) {
         {"stable", m.stable}, {"stable_criterion", m.stable_criterion}, {"unstable_reason", m.unstable_reason}};
     for (const FlightMetricField& f : FlightMetricFields()) metrics[std::string(f.name)] = Finite(m.*(f.member));
     j["metrics"] = metrics;
-    j["controller_stats"] = {{"updates", c->stats.updates}, {"saturated_updates", c->stats.saturated_updates}};
+    j["controller_stats"] = {{"updates", c->stats.updates},
+                             {"saturated_updates", c->stats.saturated_updates},
+                             {"reference_delay_s", c->reference_delay}};
     if (!c->stats.modes.empty()) {
       nlohmann::json modes = nlohmann::json::array();
       for (const ModeChange& change : c->stats.modes) modes.push_back({{"t_s", change.t}, {"mode", change.mode}});

@@ -59,12 +59,19 @@ class Controller {
   /// (rad/s, rad). Throws std::runtime_error if the controller produced a non-finite command.
   InputVector<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r, double airspeed);
   const ControllerStats& stats() const { return stats_; }
+  /// The rate at which the closed loop is to advance the reference's clock from this update on, in
+  /// [kMinReferenceRate, 1]: 1 (the default) follows the reference in time; less slows it, a reference
+  /// governor (lqr-scheduled's airspeed limit). Reset sets it to 1.
+  double reference_rate() const { return reference_rate_; }
 
  protected:
   /// For derived classes: the airspeed measured with the state of this Reset or Update [m/s].
   double airspeed() const { return airspeed_; }
   /// For derived classes: record one allocation outcome.
   void RecordSaturation(bool saturated, double amount);
+  /// For derived classes that govern the reference's clock: the rate from this update on (clamped to
+  /// [kMinReferenceRate, 1]).
+  void SetReferenceRate(double rate);
   /// For derived classes with modes: from time t on the controller flies in `mode`.
   void RecordMode(double t, std::string mode) { stats_.modes.push_back({t, std::move(mode)}); }
   /// For derived classes that compute the command directly (e.g. u = u* − K Δx): clamp it to the
@@ -77,6 +84,42 @@ class Controller {
   std::string name_;
   ControllerStats stats_;
   double airspeed_ = 0;
+  double reference_rate_ = 1;
+};
+
+/// The slowest a controller may run the reference's clock (Controller::SetReferenceRate).
+inline constexpr double kMinReferenceRate = 0.1;
+
+/// The reference's clock of a closed loop: the reference time τ(t) at which the controller is given
+/// the reference at flight time t, with dτ/dt the rate the controller asked for (piecewise constant
+/// between control updates, τ continuous). τ = t while the rate is 1; a slower rate holds the
+/// reference back (a reference governor), and the sample the controller is given is that of the
+/// reference flown on this clock: r(τ(t)) with its derivatives by the chain rule (v λ, a λ² + v λ̇,
+/// j λ³ + 3 a λ λ̇, ψ̇ λ, with λ = dτ/dt and λ̇ its change over the last control period).
+class ReferenceClock {
+ public:
+  /// From flight time t0 on, τ = t at rate 1.
+  void Start(double t0);
+  /// From flight time t (≥ the last change) on, dτ/dt = rate.
+  void SetRate(double t, double rate);
+  double Tau(double t) const;
+  double Rate(double t) const;
+  /// The earliest flight time at which τ reaches `tau` (before the start: tau itself).
+  double FlightTime(double tau) const;
+  /// t − τ(t): how far the reference has been held back by flight time t [s].
+  double Delay(double t) const { return t - Tau(t); }
+  /// The reference flown on this clock at flight time t.
+  ReferenceSample Sample(const Reference& reference, double t) const;
+
+ private:
+  struct Segment {
+    double t;         ///< from this flight time on [s]
+    double delay;     ///< t − τ at t [s]
+    double rate;      ///< dτ/dt
+    double rate_dot;  ///< the rate's change per second at its last change [1/s]
+  };
+  const Segment& At(double t) const;
+  std::vector<Segment> segments_{Segment{0, 0, 1, 0}};
 };
 
 /// A controller type: builds a controller from its setup and its options (configs/controllers/*.yaml).
@@ -137,6 +180,8 @@ class ClosedLoop final : public CommandSource {
   InputVector<double> Command(double t, const Vector12<double>& x) override;
   /// When the land detector disarmed the loop [s]; none while armed.
   std::optional<double> disarm_time() const { return disarm_time_; }
+  /// The reference's clock as the controller ran it (identity unless it governed the reference).
+  const ReferenceClock& clock() const { return clock_; }
 
  private:
   struct Measurement {
@@ -160,6 +205,7 @@ class ClosedLoop final : public CommandSource {
   double landed_since_ = 0;  ///< ... without a break since this time [s]
   std::optional<double> disarm_time_;
   InputVector<double> last_;  ///< the last command while armed
+  ReferenceClock clock_;
 };
 
 }  // namespace tiltrotor

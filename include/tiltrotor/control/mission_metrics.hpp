@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/model/model.hpp"
 #include "tiltrotor/sim/simulator.hpp"
@@ -17,7 +18,7 @@ namespace tiltrotor {
 
 struct LegMetrics {
   MissionLeg::Type type = MissionLeg::Type::kHover;
-  double t_start = 0, t_end = 0;    ///< the reference's span of the leg [s]
+  double t_start = 0, t_end = 0;    ///< the flight times at which the leg's reference starts and ends [s]
   double entry_altitude_m = 0;      ///< the vehicle's altitude at the leg's start
   double altitude_loss_m = 0;       ///< max(entry altitude − altitude) over the leg, ≥ 0
   double max_pitch_deg = 0;         ///< max |θ|
@@ -66,8 +67,10 @@ std::span<const MissionSummaryField> MissionSummaryFields();
 /// The row of `name`, or null.
 const MissionSummaryField* FindMissionSummaryField(std::string_view name);
 
-/// The mission's metrics from a run of `plant` that flew `mission`.
+/// The mission's metrics from a run of `plant` that flew `mission` on the reference clock `clock`
+/// (the closed loop's; null: the reference in time): a sample belongs to the leg its reference time
+/// lies in, and a leg's times are the flight times at which its reference starts and ends.
 MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,
-                                     const Model<double>& plant);
+                                     const Model<double>& plant, const ReferenceClock* clock = nullptr);
 
 }  // namespace tiltrotor

@@ -91,9 +91,17 @@ class Weathervane {
     const double f = force_N_.norm() / weight_;
     const double h = rest * share * std::clamp((f - p_.force_min) / p_.force_min, 0.0, 1.0);
     const double into = h > 0 ? WrapAngle(std::atan2(force_N_.y(), force_N_.x()) - r.psi - offset_) : 0.0;
+    // With a rotor at its top speed the force is not the one the controller asked for, and says
+    // nothing of the wind (a climb in a downdraft): the offset holds, as the integrals do.
+    if (u_ && RotorAtTop(*u_)) return 0;
     const double rate = std::clamp(p_.gain * (h * into - (1 - rest) * offset_), -p_.rate_max, p_.rate_max);
     offset_ += rate * period_;
     return rate;
+  }
+  bool RotorAtTop(const InputVector<double>& u) const {
+    for (int i = 0; i < 3; ++i)
+      if (u[layout_.omega(i)] >= layout_[layout_.omega(i)].max) return true;
+    return false;
   }
   /// The command sent this period (the rotors' force of the next Update).
   void Commanded(const InputVector<double>& u) { u_ = u; }
@@ -107,6 +115,16 @@ class Weathervane {
   Eigen::Vector2d force_N_ = Eigen::Vector2d::Zero();  ///< filtered horizontal rotor force less m a_ref [N]
   double offset_ = 0;
 };
+
+/// The airspeed governor's options: `governor_airspeed_fraction` of the grid's fastest trim (0, the
+/// default: none) and its rate filter's time constant.
+struct Governor {
+  double fraction;
+  double filter_s;
+};
+Governor ReadGovernor(const ControllerOptions& options) {
+  return {options.Number("governor_airspeed_fraction", 0.0, 0.0, 1.0), options.Number("governor_filter_s", 2.0, 0.0, 600.0)};
+}
 
 /// The weathervane's options (`weathervane_gain_1_s` 0, the default: none).
 std::optional<Weathervane::Params> ReadWeathervane(const ControllerOptions& options) {
@@ -130,10 +148,11 @@ class LqrScheduled final : public Controller {
  public:
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
   LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, double position_limit, double filter_gain,
-               double period, const std::optional<Weathervane::Params>& vane)
+               double period, const std::optional<Weathervane::Params>& vane, const Governor& governor)
       : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
         air_heading_(std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.air_heading > 0; })),
-        position_limit_(position_limit), filter_gain_(filter_gain), period_(period) {
+        position_limit_(position_limit), filter_gain_(filter_gain), period_(period),
+        governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)) {
     if (vane) vane_.emplace(setup, *vane, period);
   }
 
@@ -156,6 +175,15 @@ class LqrScheduled final : public Controller {
     if (air_heading_) {
       const Eigen::Vector2d v_N = (RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).head<2>();
       wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
+    }
+    // The airspeed governor: where the reference's speed through the air (its ground speed along its
+    // heading, on its own clock, less the wind along x_B) would pass governor_speed_, the reference's
+    // clock slows to the rate that keeps it there, through a first-order filter.
+    if (governor_speed_ > 0) {
+      const double rate = reference_rate();
+      const double along = (r_ref.v_N.x() * std::cos(r_ref.psi) + r_ref.v_N.y() * std::sin(r_ref.psi)) / rate;
+      const double target = along > 0 ? std::clamp((governor_speed_ + wind_) / along, kMinReferenceRate, 1.0) : 1.0;
+      SetReferenceRate(rate + governor_gain_ * (target - rate));
     }
     // Scheduling variable: the reference's speed through the air, clamped to the grid: its horizontal
     // speed along its heading less the wind along x_B, so that the trims follow the air in wind and
@@ -222,6 +250,8 @@ class LqrScheduled final : public Controller {
   Eigen::Vector2d wind_N_ = Eigen::Vector2d::Zero();  ///< the filtered horizontal wind (north, east) [m/s]
   ErrorIntegrator xi_;   ///< stays zero without integral action
   std::optional<Weathervane> vane_;  ///< `weathervane_gain_1_s` > 0
+  double governor_speed_;  ///< the airspeed the governor holds the reference to [m/s] (0: none)
+  double governor_gain_;   ///< its rate filter's gain per update
 };
 
 }  // namespace
@@ -296,7 +326,7 @@ ControllerType LqrScheduledType() {
             }
             const double dt = 1.0 / setup.rate;
             return std::make_unique<LqrScheduled>(setup, std::move(grid), w.position_error_limit, dt / (tau + dt), dt,
-                                                  ReadWeathervane(options));
+                                                  ReadWeathervane(options), ReadGovernor(options));
           }};
 }
 

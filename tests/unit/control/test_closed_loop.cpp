@@ -205,3 +205,112 @@ TEST(ClosedLoop, TheLandDetectorDisarmsOnTheGroundInALandLegAfterItsTime) {
 
 }  // namespace
 }  // namespace tiltrotor
+
+namespace tiltrotor {
+namespace {
+
+/// p(τ) = [τ³/6, sin τ, 0], ψ = 0.3 τ: every derivative known in closed form.
+class CubicReference final : public Reference {
+ public:
+  ReferenceSample At(double tau) const override {
+    ReferenceSample r;
+    r.p_N = Eigen::Vector3d(tau * tau * tau / 6, std::sin(tau), 0);
+    r.v_N = Eigen::Vector3d(tau * tau / 2, std::cos(tau), 0);
+    r.a_N = Eigen::Vector3d(tau, -std::sin(tau), 0);
+    r.j_N = Eigen::Vector3d(1, -std::cos(tau), 0);
+    r.psi = 0.3 * tau;
+    r.psi_rate = 0.3;
+    return r;
+  }
+};
+
+// The reference clock: the identity to the bit while the rate is 1; a piecewise-constant rate holds
+// τ back by ∫(1 − λ) dt and FlightTime inverts it; with a rate that varies smoothly, the sample's
+// velocity, acceleration and heading rate are the flight-time derivatives of its position, velocity
+// and heading (central differences, to their O(h²) and the rate's O(period) steps).
+TEST(ReferenceClock, IsTheIdentityAtRateOneAndTheChainRuleOtherwise) {
+  const CubicReference ref;
+  ReferenceClock identity;
+  identity.Start(0);
+  for (double t : {0.0, 0.37, 12.5, 1e3}) {
+    EXPECT_EQ(identity.Tau(t), t);
+    EXPECT_EQ(identity.FlightTime(t), t);
+    EXPECT_EQ(identity.Delay(t), 0.0);
+    const ReferenceSample a = identity.Sample(ref, t), b = ref.At(t);
+    EXPECT_EQ(a.p_N, b.p_N);
+    EXPECT_EQ(a.v_N, b.v_N);
+    EXPECT_EQ(a.a_N, b.a_N);
+    EXPECT_EQ(a.psi_rate, b.psi_rate);
+  }
+
+  ReferenceClock steps;
+  steps.Start(0);
+  steps.SetRate(1, 0.5);
+  steps.SetRate(3, 1);
+  EXPECT_DOUBLE_EQ(steps.Tau(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(steps.Tau(2), 1.5);
+  EXPECT_DOUBLE_EQ(steps.Tau(4), 3);
+  EXPECT_DOUBLE_EQ(steps.Delay(4), 1);
+  EXPECT_DOUBLE_EQ(steps.FlightTime(1.5), 2);
+  EXPECT_DOUBLE_EQ(steps.FlightTime(3), 4);
+  EXPECT_DOUBLE_EQ(steps.Rate(2), 0.5);
+  // At half the rate the velocity is half the reference's at τ.
+  EXPECT_DOUBLE_EQ(steps.Sample(ref, 2).v_N.x(), 0.5 * ref.At(1.5).v_N.x());
+
+  // λ(t) = 0.7 + 0.2 cos t set every 1 ms (a control period), as a governor would.
+  ReferenceClock smooth;
+  smooth.Start(0);
+  const double period = 1e-3;
+  for (int k = 0; k <= 6000; ++k) smooth.SetRate(k * period, 0.7 + 0.2 * std::cos(k * period));
+  const double h = 0.05;
+  for (double t : {1.0, 2.5, 4.0, 5.5}) {
+    const ReferenceSample s = smooth.Sample(ref, t), before = smooth.Sample(ref, t - h), after = smooth.Sample(ref, t + h);
+    const Eigen::Vector3d v = (after.p_N - before.p_N) / (2 * h), a = (after.v_N - before.v_N) / (2 * h);
+    EXPECT_LT((s.v_N - v).norm(), 2e-3) << t;
+    EXPECT_LT((s.a_N - a).norm(), 5e-3) << t;
+    EXPECT_NEAR(s.psi_rate, (after.psi - before.psi) / (2 * h), 1e-3) << t;
+    EXPECT_NEAR(smooth.FlightTime(smooth.Tau(t)), t, 1e-12) << t;
+  }
+}
+
+/// Asks for half the reference's pace from its first update on (and for less than the floor later).
+class HalfPace final : public Controller {
+ public:
+  HalfPace() : Controller("half-pace") {}
+  std::vector<double> x_seen;
+
+ private:
+  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { x_seen.clear(); }
+  InputVector<double> DoUpdate(double t, const Vector12<double>&, const ReferenceSample& r) override {
+    x_seen.push_back(r.p_N.x());
+    SetReferenceRate(t < 2 ? 0.5 : 0.0);
+    return InputVector<double>::Zero(5);
+  }
+};
+
+// The closed loop gives the controller the reference on the clock the controller asks for: at half
+// pace the position a τ-ramp reaches at flight time t is that of t/2; the floor kMinReferenceRate
+// holds after that; the loop's clock() reports the delay.
+TEST(ClosedLoop, GivesTheControllerTheReferenceOnTheClockItAsksFor) {
+  class Ramp final : public Reference {
+   public:
+    ReferenceSample At(double tau) const override {
+      ReferenceSample r;
+      r.p_N.x() = tau;
+      r.v_N.x() = 1;
+      return r;
+    }
+  } ramp;
+  HalfPace ctrl;
+  ClosedLoop loop(ctrl, ramp);
+  for (int k = 0; k <= 400; ++k) loop.Command(0.01 * k, Vector12<double>::Zero());
+  ASSERT_EQ(ctrl.x_seen.size(), 401u);
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[100], 0.5);   // t = 1 s: τ = 0.5 s
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[200], 1.0);   // t = 2 s: τ = 1 s
+  // From t = 2 s it asks for 0: the floor, kMinReferenceRate (a controller cannot stop the clock).
+  EXPECT_NEAR(ctrl.x_seen[400], 1.0 + kMinReferenceRate * 2.0, 1e-9);
+  EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (1.0 + kMinReferenceRate * 2.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace tiltrotor

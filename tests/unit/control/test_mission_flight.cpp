@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../test_support.hpp"
+#include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
@@ -155,9 +156,27 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
   f.scenario.wind.constant_N = Eigen::Vector3d(-8, 0, 0);
   f.result = RunScenario(f.scenario);
-  ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.48 m lost, landed 0.16 m off at 0.36 m/s
+  ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.47 m lost, landed 0.18 m off at 0.36 m/s
   // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.2°).
   EXPECT_LT(std::abs(WrapAngle(f.result.simulation.samples.back().x[8])), 5 * M_PI / 180);
+  // The plan's 16 m/s over the ground into the wind is 24 m/s through the air, the fastest trim: the
+  // airspeed governor slows the reference's clock to hold 90 % of it, 21.6 m/s (measured: at most
+  // 22.5 m/s in the transition and the cruise, 3.2 s behind the plan; 24.0 m/s without it).
+  const auto max_airspeed = [](const Flown& flown) {
+    double v = 0;
+    for (const Sample& s : flown.result.simulation.samples)
+      if (s.t >= flown.Leg(Type::kTransition).t_start && s.t <= flown.Leg(Type::kCruise).t_end)
+        v = std::max(v, PitotAirspeed(s.x, s.wind_N));
+    return v;
+  };
+  EXPECT_LT(max_airspeed(f), 23.0);
+  EXPECT_GT(f.result.closed_loop->reference_delay, 1.0);
+  Flown ungoverned = f;
+  ungoverned.scenario.control->controller.options.Set("governor_airspeed_fraction", 0.0);
+  ungoverned.result = RunScenario(ungoverned.scenario);
+  ASSERT_TRUE(ungoverned.result.closed_loop && ungoverned.result.closed_loop->mission);
+  EXPECT_GT(max_airspeed(ungoverned), 23.8);
+  EXPECT_EQ(ungoverned.result.closed_loop->reference_delay, 0.0);
 
   f.scenario.control->controller.options.Set("weathervane_gain_1_s", 0.0);
   f.result = RunScenario(f.scenario);
@@ -181,12 +200,20 @@ TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
 }
 
 TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
-  // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind): it lands
-  // on the point, but the forward transition loses 2.3 m (the acceptance's 1.0 m is not met), and it
-  // touches down at 0.6 m/s (the acceptance's 0.5 m/s is not met either): the hover has turned into
-  // the wind, where the wing's lift moves with the vertical gusts (docs/CONTROL.md).
+  // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind; this seed):
+  // it completes and lands on the point, softly, with the airspeed governor holding the reference back
+  // in the headwind's gusts, but the back-transition loses more than the acceptance's 1.0 m, and gusts
+  // at low airspeed take α past the stall in both transitions (margins −0.6° and −7.7°; docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
-  ExpectMissionFlown(f, 2.5, 1.0);
+  const ScenarioResult& r = f.result;
+  ASSERT_EQ(r.simulation.status, SimStatus::kCompleted) << r.simulation.reason;
+  ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
+  EXPECT_TRUE(r.closed_loop->metrics.stable) << r.closed_loop->metrics.unstable_reason;
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 0.80 m
+  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 2.5);  // measured: 1.65 m
+  EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.13 m
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.09 m/s
+  EXPECT_GT(r.closed_loop->reference_delay, 1.0);                // measured: 3.0 s
 }
 
 TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
