@@ -101,6 +101,7 @@ class PyController {
   }
   const ControllerConfig& config() const { return config_; }
   const ActuatorLayout& layout() const { return layout_; }
+  double reference_rate() const { return controller_->reference_rate(); }
 
  private:
   ControllerConfig config_;
@@ -181,6 +182,10 @@ it explicitly. Bad options raise ConfigError at their key in the file.)doc")
       .def_property_readonly("dt", [](const PyController& c) { return 1.0 / c.config().rate; }, "1/rate_hz [s]")
       .def_property_readonly("action_names", [](const PyController& c) { return c.layout().names(); },
                              "the actuator channels of update()'s command (rad/s, rad)")
+      .def_property_readonly("reference_rate", &PyController::reference_rate,
+                             "the rate dτ/dt at which the caller is to advance the reference's clock from this update on, "
+                             "in [0.1, 1]: 1 unless the controller governs the reference (lqr-corridor's airspeed "
+                             "governor; simulate() does it with the closed loop's ReferenceClock, docs/CONTROL.md)")
       .def_property_readonly("stats", &PyController::Stats,
                              "{updates, saturated_updates, max_saturation, modes: [(t, mode), ...]}")
       .def("__repr__", [](const PyController& c) {

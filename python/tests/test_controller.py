@@ -65,6 +65,27 @@ def test_first_command_at_the_hover_trim_is_the_trim():
     np.testing.assert_array_equal(ctrl.update(0.0, x, [0, 0, -10]), u)
 
 
+def test_lqr_corridors_governor_asks_for_the_rate_that_holds_its_airspeed():
+    # A reference 30 m/s along the heading in calm air (the pitot reads the 20 m/s flown): more than
+    # the governor's 90 % of the fastest trim (24 m/s on tt1-vtol), so the controller asks for the
+    # clock rate λ with λ · 30 = 21.6 m/s, through its 2-s filter; the caller passes the reference as
+    # flown on that clock (velocity × λ), as simulate()'s closed loop does.
+    v = tiltrotor.load_vehicle(SOURCE_DIR / "configs" / "vehicles" / "tt1-vtol.yaml")
+    ctrl = tiltrotor.Controller(SOURCE_DIR / "configs" / "controllers" / "lqr-corridor.yaml", v, rate_hz=500)
+    x = np.zeros(12)
+    x[2], x[3] = -20.0, 20.0
+    rates = []
+    for k in range(10000):  # 20 s, ten filter time constants
+        lam = ctrl.reference_rate
+        ctrl.update(k / 500, x, {"position": [20.0 * k / 500, 0, -20], "velocity": [30.0 * lam, 0, 0], "yaw": 0.0},
+                    20.0)
+        rates.append(ctrl.reference_rate)
+    assert rates[0] < 1.0 and all(b <= a + 1e-12 for a, b in zip(rates, rates[1:]))
+    assert rates[-1] == pytest.approx(0.9 * 24 / 30, abs=1e-3)
+    ctrl.reset(0.0, x, {"position": [0, 0, -20]})
+    assert ctrl.reference_rate == 1.0
+
+
 def test_bad_input_is_refused_with_its_reason(tmp_path):
     v = tiltrotor.load_vehicle(TT1)
     lqr = SOURCE_DIR / "configs" / "controllers" / "lqr.yaml"
