@@ -3,7 +3,9 @@
 // ones), from hover to the fastest trimmable speed, interpolated linearly in the reference's airspeed
 // (its ground speed less the measured wind) (K, u*, and the trim attitude of x*), optionally with
 // integral action, and optionally with the heading of the air velocity where the wing matters
-// (`heading: air`, a crab in a crosswind). Precomputed in the factory. docs/control-lqr.md.
+// (`heading: air`, a crab in a crosswind), a weathervane in the hover (`weathervane_gain_1_s`) and an
+// airspeed governor on the reference's clock (`governor_airspeed_fraction`). Precomputed in the
+// factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -98,15 +100,15 @@ class Weathervane {
     offset_ += rate * period_;
     return rate;
   }
+  /// The command sent this period (the rotors' force of the next Update).
+  void Commanded(const InputVector<double>& u) { u_ = u; }
+
+ private:
   bool RotorAtTop(const InputVector<double>& u) const {
     for (int i = 0; i < 3; ++i)
       if (u[layout_.omega(i)] >= layout_[layout_.omega(i)].max) return true;
     return false;
   }
-  /// The command sent this period (the rotors' force of the next Update).
-  void Commanded(const InputVector<double>& u) { u_ = u; }
-
- private:
   Params p_;
   ActuatorLayout layout_;
   std::array<double, 3> k_T_{};  ///< left, right, back [N s²]
