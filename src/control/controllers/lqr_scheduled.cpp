@@ -72,9 +72,9 @@ class Weathervane {
   }
   /// The heading offset to add to the reference's [rad].
   double offset() const { return offset_; }
-  /// Advance by one period at the measured state x and reference r, turning by `share` ∈ [0, 1] of the
-  /// way (the hover's: 0 where the wing carries the weight); returns the offset's rate [rad/s].
-  double Update(const Vector12<double>& x, const ReferenceSample& r, double share) {
+  /// Advance by one period at the measured attitude R_NB and reference r, turning by `share` ∈ [0, 1]
+  /// of the way (the hover's: 0 where the wing carries the weight); returns the offset's rate [rad/s].
+  double Update(const Eigen::Matrix3d& R_NB, const ReferenceSample& r, double share) {
     if (u_) {
       // The rotors' force in B: the front ones along n = [sin δ, 0, −cos δ], the back one along −z_B.
       const InputVector<double>& u = *u_;
@@ -83,7 +83,7 @@ class Weathervane {
         const double w = u[layout_.omega(j)], T = k_T_[static_cast<std::size_t>(j)] * w * w, delta = u[layout_.tilt(j)];
         F_B += T * Eigen::Vector3d(std::sin(delta), 0, -std::cos(delta));
       }
-      const Eigen::Vector2d F_N = (RotationFromEuler(x[6], x[7], x[8]) * F_B).head<2>() - mass_ * r.a_N.head<2>();
+      const Eigen::Vector2d F_N = (R_NB * F_B).head<2>() - mass_ * r.a_N.head<2>();
       force_N_ += filter_gain_ * (F_N - force_N_);
     }
     // At rest (the reference's horizontal speed 0, none from `speed` on: PX4's "not while moving") the
@@ -174,8 +174,9 @@ class LqrScheduled final : public Controller {
     // velocity lies along the nose, and the heading it asks for is the present one, so that the
     // wing's weathervane stability (C_nβ) turns the nose into the air without the feedback resisting.
     wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
+    const Eigen::Matrix3d R_NB = air_heading_ || vane_ ? RotationFromEuler(x[6], x[7], x[8]) : Eigen::Matrix3d();
     if (air_heading_) {
-      const Eigen::Vector2d v_N = (RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).head<2>();
+      const Eigen::Vector2d v_N = (R_NB * x.segment<3>(3)).head<2>();
       wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
     }
     // The airspeed governor: where the reference's speed through the air (its ground speed along its
@@ -204,7 +205,7 @@ class LqrScheduled final : public Controller {
     if (vane_) {
       // In the hover (by the complementary share of the wing's, 1 − k) the heading turns into the wind
       // that the rotors' horizontal force says there is.
-      const double offset_rate = vane_->Update(x, r, 1 - k);
+      const double offset_rate = vane_->Update(R_NB, r, 1 - k);
       r.psi += vane_->offset();
       r.psi_rate += offset_rate;
       xi_.TurnHeading(offset_rate * period_);

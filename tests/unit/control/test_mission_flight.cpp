@@ -148,14 +148,13 @@ TEST(MissionFlight, LqrCorridorFliesAMissionPlannedForAStrongWindAndLandsIntoIt)
 }
 
 TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint) {
-  // vtol-mission-planned-wind8's 8 m/s north wind on the calm mission's plan (ground speeds, the
-  // back-transition heading south-west, the hover and the landing heading 198.8°): in that tailwind the
-  // wing is a weathervane the wrong way round, beyond the hover's yaw authority (differential tilt).
-  // lqr-corridor's weathervane turns the hover into the wind the rotors lean against; without it
-  // (`weathervane_gain_1_s: 0`) the vehicle turns sideways to the wind and drifts 133 m downwind.
-  Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
-  f.scenario.wind.constant_N = Eigen::Vector3d(-8, 0, 0);
-  f.result = RunScenario(f.scenario);
+  // vtol-mission-wind8-unplanned: vtol-mission-planned-wind8's 8 m/s north wind on the calm mission's
+  // plan (ground speeds, the back-transition heading south-west, the hover and the landing heading
+  // 198.8°): in that tailwind the wing is a weathervane the wrong way round, beyond the hover's yaw
+  // authority (differential tilt). lqr-corridor's weathervane turns the hover into the wind the rotors
+  // lean against; without it (`weathervane_gain_1_s: 0`) the vehicle turns sideways to the wind and
+  // drifts 133 m downwind.
+  Flown f = Fly("vtol-mission-wind8-unplanned");
   ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.47 m lost, landed 0.18 m off at 0.36 m/s
   // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.2°).
   EXPECT_LT(std::abs(WrapAngle(f.result.simulation.samples.back().x[8])), 5 * M_PI / 180);
@@ -280,15 +279,18 @@ TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
   EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);
 }
 
-TEST(MissionFlight, Px4StyleCrashesInTheBackTransitionOfTheMissionPlannedForAStrongWind) {
-  // docs/CONTROL.md's px4-style row of vtol-mission-planned-wind8 (not in the benchmark for that):
-  // the forward transition holds, the back-transition's downwind leg at 24 m/s over the ground ends
-  // in a ground impact, far from the point.
-  const Flown f = FlyPx4("vtol-mission-planned-wind8");
+// docs/CONTROL.md's px4-style rows of the two 8 m/s north-wind missions (not in the benchmark for
+// that): the forward transition holds, the back-transition (downwind at 24 m/s over the ground in the
+// planned one, into a tailwind hover in the unplanned one) ends in a ground impact, far from the point.
+class Px4StrongWind : public ::testing::TestWithParam<const char*> {};
+TEST_P(Px4StrongWind, CrashesInTheBackTransition) {
+  const Flown f = FlyPx4(GetParam());
   EXPECT_EQ(f.result.simulation.status, SimStatus::kGroundImpact);
-  EXPECT_LT(f.Leg(Type::kTransition).altitude_loss_m, 1.0);
-  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 10.0);
+  EXPECT_LT(f.Leg(Type::kTransition).altitude_loss_m, 1.0);        // measured: 0.23 m and 0.68 m
+  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 10.0);   // measured: 19.7 m and 19.1 m
 }
+INSTANTIATE_TEST_SUITE_P(MissionFlight, Px4StrongWind,
+                         ::testing::Values("vtol-mission-planned-wind8", "vtol-mission-wind8-unplanned"));
 
 TEST(MissionFlight, Px4StyleQuadchutesWithADegradedTailAndLandsWhereItAborted) {
   // The back rotor at 60 %: the forward transition loses altitude and attitude, the quad-chute
