@@ -42,8 +42,8 @@ ReferenceSample ReferenceFrom(const py::handle& r) {
     return s;
   }
   const py::dict d = py::reinterpret_borrow<py::dict>(r);
-  static const std::vector<std::string> keys{"position",   "velocity", "acceleration", "jerk",
-                                             "yaw",        "yaw_rate", "phase"};
+  static const std::vector<std::string> keys{"position", "velocity", "acceleration", "jerk",
+                                             "yaw",      "yaw_rate", "phase",        "heading_free"};
   for (const auto& [k, v] : d) {
     const std::string key = py::str(k);
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -54,6 +54,7 @@ ReferenceSample ReferenceFrom(const py::handle& r) {
     else if (key == "jerk") s.j_N = Vector3(v, "jerk");
     else if (key == "yaw") s.psi = v.cast<double>();
     else if (key == "yaw_rate") s.psi_rate = v.cast<double>();
+    else if (key == "heading_free") s.heading_free = v.cast<bool>();
     else {
       const std::string phase = py::str(v);
       const auto it = std::find(kPhaseNames.begin(), kPhaseNames.end(), phase);
@@ -150,6 +151,7 @@ py::dict ReferenceDict(const ReferenceSample& r) {
   d["yaw"] = r.psi;
   d["yaw_rate"] = r.psi_rate;
   d["phase"] = kPhaseNames[static_cast<std::size_t>(r.phase)];
+  d["heading_free"] = r.heading_free;
   return d;
 }
 

@@ -5,12 +5,13 @@
 # lqr-corridor's airspeed governor slows the reference's clock to hold 90 % of the fastest trim's
 # airspeed, and its weathervane turns the hover into the wind (docs/CONTROL.md); without either the
 # hover departs in yaw and lands 133 m downwind. vtol-mission-planned-wind8 is the same wind planned for.
-# The duration leaves room for the governor's delay (3.2 s).
+# The duration leaves room for the governor's delay (3.2 s here; 18.4 s in the 11.3 m/s north-east wind of
+# configs/campaigns/vtol-mission-steady-winds.yaml, which flies this plan).
 # `tiltrotor simulate configs/scenarios/vtol-mission-wind8-unplanned.yaml -o results/vtol-mission-wind8-unplanned`
 name: vtol-mission-wind8-unplanned
 description: "the still-air VTOL mission in an 8 m/s north wind: top speed into it, the hover in a tailwind"
 vehicle: ../vehicles/tt1-vtol.yaml
-duration_s: 175
+duration_s: 190
 initial_state: {z: -0.1}        # on the gear (its points are 10 cm below the CoM)
 control:
   controller: ../controllers/lqr-corridor.yaml

@@ -36,6 +36,10 @@ struct ReferenceSample {
   double psi = 0;       ///< heading ψ [rad], continuous (not wrapped)
   double psi_rate = 0;  ///< ψ̇ [rad/s]
   FlightPhase phase = FlightPhase::kHover;
+  /// The heading is the controller's to choose where the reference is at rest (a weathervane into the
+  /// wind, as PX4's and ArduPilot's VTOL hover do): a mission's take-off, hover, back-transition and
+  /// land legs after its last transition (docs/references.md). False elsewhere: psi is to be flown.
+  bool heading_free = false;
 };
 
 /// A reference trajectory r(t).

@@ -53,6 +53,7 @@ class Weathervane {
     double force_min;       ///< the force, as a fraction of the weight, below which it does not turn [-]
     double filter_s;        ///< the force's low-pass time constant [s]
     double speed;           ///< the reference's horizontal speed from which it does not turn [m/s]
+    double max_offset;      ///< the most it turns from a heading that is not free [rad]
   };
   Weathervane(const ControllerSetup& setup, const Params& p, double period)
       : p_(p), layout_(setup.vehicle), mass_(setup.vehicle.mass), period_(period),
@@ -86,13 +87,17 @@ class Weathervane {
       const Eigen::Vector2d F_N = (R_NB * F_B).head<2>() - mass_ * r.a_N.head<2>();
       force_N_ += filter_gain_ * (F_N - force_N_);
     }
-    // At rest (the reference's horizontal speed 0, none from `speed` on: PX4's "not while moving") the
-    // offset turns toward the force's heading, by the share of the turn: none below force_min of the
-    // weight, all of it from twice that. Moving, it returns to the reference's heading.
+    // At rest (the reference's horizontal speed 0, none from `speed` on: PX4's "not while moving")
+    // the offset turns toward the force's heading, by the share of the turn: none below force_min of
+    // the weight, all of it from twice that; where the reference does not leave the heading free
+    // (ReferenceSample::heading_free: before a mission's transition, which leaves on the reference's
+    // heading; a setpoint) by at most max_offset from the reference's. Moving, it returns to it.
     const double rest = std::clamp(1 - r.v_N.head<2>().norm() / p_.speed, 0.0, 1.0);
     const double f = force_N_.norm() / weight_;
     const double h = rest * share * std::clamp((f - p_.force_min) / p_.force_min, 0.0, 1.0);
-    const double into = h > 0 ? WrapAngle(std::atan2(force_N_.y(), force_N_.x()) - r.psi - offset_) : 0.0;
+    const double wanted = h > 0 ? WrapAngle(std::atan2(force_N_.y(), force_N_.x()) - r.psi) : 0.0;
+    const double into = r.heading_free ? WrapAngle(wanted - offset_)
+                                       : std::clamp(wanted, -p_.max_offset, p_.max_offset) - offset_;
     // With a rotor at its top speed the force is not the one the controller asked for, and says
     // nothing of the wind (a climb in a downdraft): the offset holds, as the integrals do.
     if (u_ && RotorAtTop(*u_)) return 0;
@@ -135,8 +140,9 @@ std::optional<Weathervane::Params> ReadWeathervane(const ControllerOptions& opti
   const double force = options.Number("weathervane_min_force", 0.03, 0.001, 1.0);
   const double filter = options.Number("weathervane_filter_s", 3.0, 0.0, 600.0);
   const double speed = options.Number("weathervane_speed_m_s", 2.0, 0.1, 100.0);
+  const double max_offset = options.Number("weathervane_max_offset_deg", 90.0, 0.0, 180.0) * kDegToRad;
   if (gain == 0) return std::nullopt;
-  return Weathervane::Params{gain, rate, force, filter, speed};
+  return Weathervane::Params{gain, rate, force, filter, speed, max_offset};
 }
 
 class LqrScheduled final : public Controller {

@@ -736,6 +736,12 @@ ReferenceSample MissionReference::At(double t) const {
   const auto at = [&](const LegMotion& L, double time) {
     ReferenceSample r = impl_->Evaluate(L, time);
     r.phase = PhaseOf(L.type);
+    // The heading is free in the multicopter legs and the back-transition after the last transition:
+    // before a transition it is the one the transition leaves on (PX4 aligns its take-off with it).
+    using T = MissionLeg::Type;
+    const bool transition_after = std::any_of(&L + 1, legs.data() + legs.size(),
+                                              [](const LegMotion& later) { return later.type == T::kTransition; });
+    r.heading_free = !transition_after && L.type != T::kTransition && L.type != T::kCruise;
     return r;
   };
   if (t <= legs.front().t0) return at(legs.front(), legs.front().t0);
