@@ -157,6 +157,29 @@ INSTANTIATE_TEST_SUITE_P(StillAirAndPlannedWind, MissionDerivatives, ::testing::
 /// Planned for a wind, the legs' speeds are airspeeds along the track: the ground speed is the airspeed
 /// plus the wind's component along the track, in the straight lines and all along the turns; the
 /// transition ends at that ground speed; the stop point is still reached, at rest.
+// The heading is the controller's to choose (a weathervane at rest) in the legs after the last
+// transition that are not forward flight; before a transition it is the one the transition leaves on.
+// Without a transition every leg leaves it free.
+TEST(Mission, TheHeadingIsFreeAfterTheLastTransition) {
+  const MissionReference m(Start(), FullMission());
+  const auto& spans = m.spans();
+  const std::vector<bool> free = {false, false, false, false, false, true, true};  // the legs' order
+  ASSERT_EQ(spans.size(), free.size());
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    for (double f : {0.0, 0.5, 0.999})
+      EXPECT_EQ(m.At(spans[i].t_start + f * (spans[i].t_end - spans[i].t_start)).heading_free, free[i])
+          << ToString(spans[i].type) << " at " << f;
+  }
+  EXPECT_TRUE(m.At(m.EndTime() + 10).heading_free);  // held after the end: the land leg's
+  MissionLeg takeoff = Leg(Type::kTakeoff);
+  takeoff.altitude = 10;
+  MissionLeg hover = Leg(Type::kHover);
+  hover.duration = 5;
+  const MissionReference multicopter(Start(), {takeoff, hover, Leg(Type::kLand)});
+  for (const MissionReference::Span& span : multicopter.spans())
+    EXPECT_TRUE(multicopter.At(0.5 * (span.t_start + span.t_end)).heading_free) << ToString(span.type);
+}
+
 TEST(Mission, InAPlannedWindTheSpeedsAreAirspeedsAlongTheTrack) {
   const MissionStart start = WindyStart();
   const MissionReference m(start, FullMission());

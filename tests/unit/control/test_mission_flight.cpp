@@ -183,6 +183,20 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   EXPECT_GT(f.mission().landing_error_m, 50.0);  // measured: 133 m
 }
 
+TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
+  // 8 m/s from the south on the still-air plan: the take-off and its hover, heading north for the
+  // transition, are in a tailwind. The mission leaves the heading free only after its last transition
+  // (heading_free), so before it the weathervane turns at most 90° (weathervane_max_offset_deg) and
+  // the transition leaves within reach of its heading (measured: 0.61 m lost, landed 0.04 m off).
+  // With the heading free there too (before heading_free), the transition began with a 180° turn,
+  // rolled to 74° and lost 7.5 m.
+  Flown f = Fly("vtol-mission-wind8-unplanned");
+  f.scenario.wind.constant_N = Eigen::Vector3d(8, 0, 0);
+  f.result = RunScenario(f.scenario);
+  ExpectMissionFlown(f, 1.0);
+  EXPECT_LT(f.result.closed_loop->metrics.max_attitude_deg, 45.0);  // measured: 34°
+}
+
 TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
   // In calm air the rotors lean against nothing: below 3 % of the weight (`weathervane_min_force`) the
   // heading stays the reference's, and the flight is the one without the weathervane, sample for sample.
@@ -202,13 +216,13 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind; this seed):
   // it completes and lands on the point, softly, with the airspeed governor holding the reference back
   // in the headwind's gusts, but the back-transition loses more than the acceptance's 1.0 m, and gusts
-  // at low airspeed take α past the stall in both transitions (margins −0.6° and −7.7°; docs/CONTROL.md).
+  // at low airspeed take α past the stall in both transitions (margins −3.4° and −8.0°; docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
   const ScenarioResult& r = f.result;
   ASSERT_EQ(r.simulation.status, SimStatus::kCompleted) << r.simulation.reason;
   ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
   EXPECT_TRUE(r.closed_loop->metrics.stable) << r.closed_loop->metrics.unstable_reason;
-  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 0.80 m
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 1.03 m
   EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 2.5);  // measured: 1.65 m
   EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.13 m
   EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.09 m/s

@@ -334,5 +334,25 @@ TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
   EXPECT_TRUE(std::isnan(RunCampaignIndex(with_mission_column, 0).metrics.back()));
 }
 
+// The still-air mission in the 25 steady winds of vtol-mission-steady-winds.yaml (docs/CONTROL.md): a
+// 5 × 5 grid of the wind's north and east components, calm at its centre; lqr-corridor meets the
+// acceptance in most of them (measured: 19; the margin allows one marginal case to flip with another
+// compiler's floating-point contraction), in calm air and in 8 m/s from the north (the weathervane and
+// the governor), and not at take-off in 11.3 m/s from the south-west (a ground impact).
+TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
+  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-steady-winds.yaml");
+  ASSERT_EQ(c.runs, 25);
+  int passed = 0;
+  for (long i = 0; i < c.runs; ++i) {
+    const RunRecord r = RunCampaignIndex(c, i);
+    ASSERT_EQ(r.parameters.size(), 2u);
+    passed += r.pass;
+    if (r.parameters[0] == 0 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "calm";
+    if (r.parameters[0] == -8 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "8 m/s from the north";
+    if (r.parameters[0] == 8 && r.parameters[1] == 8) EXPECT_EQ(r.status, "ground_impact");
+  }
+  EXPECT_GE(passed, 18);
+}
+
 }  // namespace
 }  // namespace tiltrotor
