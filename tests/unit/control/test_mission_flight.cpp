@@ -156,7 +156,7 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   // drifts 133 m downwind.
   Flown f = Fly("vtol-mission-wind8-unplanned");
   ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.47 m lost, landed 0.18 m off at 0.36 m/s
-  // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.2°).
+  // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.3°).
   EXPECT_LT(std::abs(WrapAngle(f.result.simulation.samples.back().x[8])), 5 * M_PI / 180);
   // The plan's 16 m/s over the ground into the wind is 24 m/s through the air, the fastest trim: the
   // airspeed governor slows the reference's clock to hold 90 % of it, 21.6 m/s (measured: at most
