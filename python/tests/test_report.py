@@ -511,6 +511,11 @@ def test_mission_page_has_the_leg_timeline(tmp_path):
     transition = next(x for x in r["timeline"] if x["leg"] == "transition")
     loss = next(l for l in legs if l["type"] == "transition")["altitude_loss_m"]
     assert f"lost {loss:.2f} m" in transition["title"], transition
+    # The summary table names when the land detector disarmed; no governor row in calm air (no delay).
+    rows = {row[0]: row[1] for row in r["summaryRows"] if len(row) == 2}
+    assert rows["disarmed at"].startswith(f'{summary["mission"]["disarmed_at_s"]:.4g}'), rows
+    assert summary["controller_stats"]["reference_delay_s"] == 0
+    assert "reference held back (its governor)" not in rows
 
 
 def test_px4_style_page_has_its_modes_under_the_legs(tmp_path):

@@ -106,12 +106,16 @@ function buildSummary(container, run) {
     row('command variation', num(x.command_variation_per_s, 3, '/s'));
     row('energy', num(x.energy_J, 4, 'J'));
     if (run.controller_stats) row('controller updates (saturated)', `${run.controller_stats.updates} (${run.controller_stats.saturated_updates})`);
+    if (run.controller_stats && run.controller_stats.reference_delay_s > 0) {
+      row('reference held back (its governor)', num(run.controller_stats.reference_delay_s, 3, 's'));
+    }
   }
   if (run.mission) {
     const x = run.mission;
     section('Mission');
     row('landing error', num(x.landing_error_m, 3, 'm'));
     row('touchdown speed', num(x.touchdown_speed_m_s, 3, 'm/s'));
+    if (x.disarmed_at_s !== null && x.disarmed_at_s !== undefined) row('disarmed at', num(x.disarmed_at_s, 4, 's'));
     for (const leg of x.legs || []) {
       if (leg.type === 'transition' || leg.type === 'back-transition') {
         row(`${leg.type}: altitude lost`, num(leg.altitude_loss_m, 3, 'm'));

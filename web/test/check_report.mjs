@@ -52,6 +52,9 @@ try {
   // The mission's leg timeline, if any: each leg's name, its left edge and width (CSS), its tooltip.
   out.timeline = await page.evaluate(() => [...document.querySelectorAll('.timeline .leg')].map((l) => ({
     leg: l.dataset.leg, left: l.style.left, width: l.style.width, title: l.title })));
+  // The summary table's rows: [name, value] (a section heading alone).
+  out.summaryRows = await page.evaluate(() => [...document.querySelectorAll('#summary table.metrics tr')].map(
+    (tr) => [...tr.children].map((td) => td.textContent)));
   out.modes = await page.evaluate(() => [...document.querySelectorAll('.timeline .mode')].map((l) => ({
     mode: l.dataset.mode, left: l.style.left, width: l.style.width })));
   await page.waitForTimeout(1500);
