@@ -518,6 +518,21 @@ def test_mission_page_has_the_leg_timeline(tmp_path):
     assert "reference held back (its governor)" not in rows
 
 
+def test_governed_mission_page_says_how_far_the_reference_was_held_back(tmp_path):
+    """lqr-corridor's airspeed governor on the still-air plan in an 8 m/s north wind: the summary table
+    has summary.json's reference_delay_s (3.2 s), and the legs on the timeline are at their flight times."""
+    d = simulate_and_report(SOURCE_DIR / "configs" / "scenarios" / "vtol-mission-wind8-unplanned.yaml", tmp_path / "w8")
+    summary = json.loads((d / "summary.json").read_text())
+    delay = summary["controller_stats"]["reference_delay_s"]
+    assert 1.0 < delay < 10.0, delay
+    r = open_in_chromium(d / "report.html", tmp_path)
+    rows = {row[0]: row[1] for row in r["summaryRows"] if len(row) == 2}
+    assert rows["reference held back (its governor)"].startswith(f"{delay:.3g}"), rows
+    land = next(x for x in r["timeline"] if x["leg"] == "land")
+    leg = summary["mission"]["legs"][-1]
+    assert float(land["left"].rstrip("%")) == pytest.approx(100 * leg["t_start_s"] / summary["t_final"], abs=1e-3)
+
+
 def test_px4_style_page_has_its_modes_under_the_legs(tmp_path):
     """px4-style's mode machine in the report: summary.json's mode_timeline drawn as a second strip,
     each mode from its switch to the next."""
