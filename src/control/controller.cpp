@@ -155,10 +155,10 @@ bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSamp
 }
 
 InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
+  if (disarm_time_) return last_;  // disarmed: nothing is measured or flown any more
   const Measurement y = Measure(t, x);
   if (!started_) clock_.Start(t);
   const ReferenceSample r = clock_.Sample(reference_, t);
-  if (disarm_time_) return last_;
   if (layout_ && started_ && Landed(t, y.x, r)) {
     disarm_time_ = t;
     for (int i = 0; i < 3; ++i) last_[layout_->omega(i)] = (*layout_)[layout_->omega(i)].min;

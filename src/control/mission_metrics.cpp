@@ -13,7 +13,7 @@
 namespace tiltrotor {
 
 MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,
-                                     const Model<double>& plant, const ReferenceClock* clock) {
+                                     const Model<double>& plant, const ReferenceClock& clock) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   MissionMetrics out;
   out.landing_error_m = out.touchdown_speed_m_s = kNaN;
@@ -30,14 +30,14 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
   for (const MissionReference::Span& span : mission.spans()) {
     LegMetrics L;
     L.type = span.type;
-    L.t_start = clock ? clock->FlightTime(span.t_start) : span.t_start;
-    L.t_end = clock ? clock->FlightTime(span.t_end) : span.t_end;
+    L.t_start = clock.FlightTime(span.t_start);
+    L.t_end = clock.FlightTime(span.t_end);
     L.max_alpha_deg = kNaN;
     bool entered = false;
     double power_prev = 0, t_prev = 0;
     Eigen::Vector2d p_prev = Eigen::Vector2d::Zero();
     for (const Sample& s : S) {
-      const double tau = clock ? clock->Tau(s.t) : s.t;
+      const double tau = clock.Tau(s.t);
       if (tau < span.t_start - 1e-12 || tau > span.t_end + 1e-12) continue;
       const double altitude = -s.x[2];
       const double power = ShaftPower(plant, s);

@@ -101,7 +101,7 @@ ScenarioResult RunScenario(const Scenario& scenario) {
   if (!out.simulation.samples.empty()) o.reference_delay = loop.clock().Delay(out.simulation.samples.back().t);
   o.metrics = ComputeMetrics(out.simulation, o.reference, o.stats, model, c.metrics);
   if (const auto* mission = dynamic_cast<const MissionReference*>(c.reference.get()))
-    o.mission = ComputeMissionMetrics(out.simulation, *mission, model, &loop.clock());
+    o.mission = ComputeMissionMetrics(out.simulation, *mission, model, loop.clock());
   return out;
 }
 

@@ -68,9 +68,9 @@ std::span<const MissionSummaryField> MissionSummaryFields();
 const MissionSummaryField* FindMissionSummaryField(std::string_view name);
 
 /// The mission's metrics from a run of `plant` that flew `mission` on the reference clock `clock`
-/// (the closed loop's; null: the reference in time): a sample belongs to the leg its reference time
-/// lies in, and a leg's times are the flight times at which its reference starts and ends.
+/// (the closed loop's): a sample belongs to the leg its reference time lies in, and a leg's times are
+/// the flight times at which its reference starts and ends.
 MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const MissionReference& mission,
-                                     const Model<double>& plant, const ReferenceClock* clock = nullptr);
+                                     const Model<double>& plant, const ReferenceClock& clock);
 
 }  // namespace tiltrotor

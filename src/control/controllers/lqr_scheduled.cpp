@@ -86,6 +86,9 @@ class Weathervane {
       }
       const Eigen::Vector2d F_N = (R_NB * F_B).head<2>() - mass_ * r.a_N.head<2>();
       force_N_ += filter_gain_ * (F_N - force_N_);
+      // With a rotor at its top speed the force is not the one the controller asked for, and says
+      // nothing of the wind (a climb in a downdraft): the offset holds, as the integrals do.
+      if (RotorAtTop(u)) return 0;
     }
     // At rest (the reference's horizontal speed 0, none from `speed` on: PX4's "not while moving")
     // the offset turns toward the force's heading, by the share of the turn: none below force_min of
@@ -98,9 +101,6 @@ class Weathervane {
     const double wanted = h > 0 ? WrapAngle(std::atan2(force_N_.y(), force_N_.x()) - r.psi) : 0.0;
     const double into = r.heading_free ? WrapAngle(wanted - offset_)
                                        : std::clamp(wanted, -p_.max_offset, p_.max_offset) - offset_;
-    // With a rotor at its top speed the force is not the one the controller asked for, and says
-    // nothing of the wind (a climb in a downdraft): the offset holds, as the integrals do.
-    if (u_ && RotorAtTop(*u_)) return 0;
     const double rate = std::clamp(p_.gain * (h * into - (1 - rest) * offset_), -p_.rate_max, p_.rate_max);
     offset_ += rate * period_;
     return rate;

@@ -388,6 +388,7 @@ struct LegMotion {
   double dpsi = 0;
   SpeedPlan yaw;
   bool track_heading = false;  ///< ψ follows the path's track (forward flight); else ψ0 + yaw
+  bool heading_free = false;   ///< ReferenceSample::heading_free (set once every leg is known)
 };
 
 }  // namespace
@@ -715,6 +716,11 @@ MissionReference::MissionReference(const MissionStart& start, std::vector<Missio
   Builder b(start, impl_.get());
   for (std::size_t k = 0; k < legs.size(); ++k) b.Add(legs[k], k);
   b.Finish();
+  // The heading is free in the multicopter legs and the back-transition after the last transition:
+  // before a transition it is the one the transition leaves on (PX4 aligns its take-off with it).
+  using T = MissionLeg::Type;
+  for (auto L = impl_->legs.rbegin(); L != impl_->legs.rend() && L->type != T::kTransition; ++L)
+    L->heading_free = L->type != T::kCruise;
 }
 
 MissionReference::~MissionReference() = default;
@@ -736,12 +742,7 @@ ReferenceSample MissionReference::At(double t) const {
   const auto at = [&](const LegMotion& L, double time) {
     ReferenceSample r = impl_->Evaluate(L, time);
     r.phase = PhaseOf(L.type);
-    // The heading is free in the multicopter legs and the back-transition after the last transition:
-    // before a transition it is the one the transition leaves on (PX4 aligns its take-off with it).
-    using T = MissionLeg::Type;
-    const bool transition_after = std::any_of(&L + 1, legs.data() + legs.size(),
-                                              [](const LegMotion& later) { return later.type == T::kTransition; });
-    r.heading_free = !transition_after && L.type != T::kTransition && L.type != T::kCruise;
+    r.heading_free = L.heading_free;
     return r;
   };
   if (t <= legs.front().t0) return at(legs.front(), legs.front().t0);
