@@ -118,11 +118,22 @@ int RunSimulate(const SimulateArgs& a) {
         using Leg = MissionLeg::Type;
         double energy = 0;
         for (const LegMetrics& l : mission->legs) energy += l.energy_J;
+        const std::string landing =
+            std::isnan(mission->landing_error_m)
+                ? fmt::format("did not land (at the end {:.3g} m up{})", -r.samples.back().x[2],
+                              mission->legs.back().t_end > r.samples.back().t
+                                  ? fmt::format("; the mission ends at t = {:.4g} s, after the run: raise duration_s",
+                                                mission->legs.back().t_end)
+                                  : "")
+                : fmt::format("landed {:.3g} m from the point{}", mission->landing_error_m,
+                              std::isnan(mission->touchdown_speed_m_s)
+                                  ? ""
+                                  : fmt::format(" at {:.3g} m/s", mission->touchdown_speed_m_s));
         std::cout << fmt::format(
-            "mission: transitions lose {:.3g} m (forward) and {:.3g} m (back), least stall margin {:.3g} deg; landed "
-            "{:.3g} m from the point at {:.3g} m/s, {}; shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
+            "mission: transitions lose {:.3g} m (forward) and {:.3g} m (back), least stall margin {:.3g} deg; {}, {}; "
+            "shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
             mission->MaxAltitudeLoss(Leg::kTransition), mission->MaxAltitudeLoss(Leg::kBackTransition),
-            mission->MinForwardFlightStallMargin(), mission->landing_error_m, mission->touchdown_speed_m_s,
+            mission->MinForwardFlightStallMargin(), landing,
             c->disarm_time ? fmt::format("disarmed at {:.4g} s", *c->disarm_time) : "not disarmed", energy / 1000,
             mission->EnergyPerKm(Leg::kCruise) / 1000);
       }

@@ -73,15 +73,18 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
   const auto land = std::find_if(spans.rbegin(), spans.rend(),
                                  [](const MissionReference::Span& s) { return s.type == MissionLeg::Type::kLand; });
   if (land != spans.rend() && !S.empty()) {
+    const auto contact = [&](const Sample& x) { return x.wrenches[*ground].F_B.norm() != 0; };
+    // Landed: on the ground at the end (with a ground contact component), else the land leg's reference
+    // has ended. A run that ends in the air (its duration shorter than the mission) has no landing.
+    const bool landed = ground ? contact(S.back()) : clock.Tau(S.back().t) >= land->t_end;
     const Eigen::Vector3d target = mission.At(land->t_end).p_N;
-    out.landing_error_m = (S.back().x.head<2>() - target.head<2>()).norm();
+    if (landed) out.landing_error_m = (S.back().x.head<2>() - target.head<2>()).norm();
     if (ground) {
       // The last touchdown: the first ground contact after the vehicle was last airborne, 5 cm or more
       // above where it rests at the end, in contact (a landing before the land leg, e.g. after an
       // abort, counts; the gear's millimetre settling after it does not).
-      const auto contact = [&](const Sample& x) { return x.wrenches[*ground].F_B.norm() != 0; };
       std::size_t i = S.size();
-      if (contact(S.back())) {
+      if (landed) {
         const double rest = S.back().x[2];
         std::size_t airborne = S.size();
         while (airborne > 0 && (contact(S[airborne - 1]) || S[airborne - 1].x[2] > rest - 0.05)) --airborne;

@@ -38,7 +38,8 @@ inline constexpr double kMinEnergyPerKmDistance = 10;
 struct MissionMetrics {
   std::vector<LegMetrics> legs;     ///< one per leg of the mission, in order
   /// Horizontal distance from the final position to the last landing leg's end point [m] (NaN: no
-  /// landing leg).
+  /// landing leg, or not landed at the end: in the air with a ground contact component, else before
+  /// the land leg's reference ends).
   double landing_error_m = 0;
   /// Descent speed at the last touchdown: the first ground contact after the vehicle was last 5 cm or
   /// more above where it rests at the end [m/s] (NaN: no landing leg, no ground contact component, or

@@ -100,6 +100,21 @@ TEST(VtolCli, SimulateWritesTheElevonAndWingColumns) {
   EXPECT_EQ(s["status"], "completed");
 }
 
+TEST(VtolCli, AMissionCutShortHasNoLanding) {
+  // The calm mission's land leg runs from ≈ 119 s to ≈ 159 s: at 130 s the vehicle is still ≈ 14 m up.
+  // Its final position is then over the point, which must not count as a landing (a campaign's
+  // landing_error_m ≤ 0.5 m would pass it).
+  const fs::path dir = Scratch() / "cut";
+  const CliResult r = Cli(fmt::format("simulate configs/scenarios/vtol-mission.yaml --duration 130 -o '{}'", dir.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("did not land (at the end 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the mission ends at t = 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("raise duration_s"), std::string::npos) << r.out;
+  const nlohmann::json m = nlohmann::json::parse(Slurp(dir / "summary.json"))["mission"];
+  EXPECT_TRUE(m["landing_error_m"].is_null()) << m.dump();
+  EXPECT_TRUE(m["touchdown_speed_m_s"].is_null()) << m.dump();
+}
+
 TEST(VtolCli, FiveInputOutputsKeepTheirColumns) {
   const fs::path dir = Scratch() / "sim5";
   const CliResult r = Cli(fmt::format("simulate --vehicle configs/vehicles/tt1.yaml --state 0,0,-10,0,0,0,0,0,0,0,0,0 "

@@ -180,7 +180,11 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   f.scenario.control->controller.options.Set("weathervane_gain_1_s", 0.0);
   f.result = RunScenario(f.scenario);
   ASSERT_TRUE(f.result.closed_loop && f.result.closed_loop->mission);
-  EXPECT_GT(f.mission().landing_error_m, 50.0);  // measured: 133 m
+  // It never lands: it ends skimming the ground 0.4 m up, drifting downwind, 177 m from the point.
+  EXPECT_TRUE(std::isnan(f.mission().landing_error_m));
+  const Vector12<double>& end = f.result.simulation.samples.back().x;
+  EXPECT_GT(std::hypot(end[0] - 0.0, end[1] - 300.0), 50.0);  // the landing point: (0, 300)
+  EXPECT_LT(end[2], -0.2);                                   // in the air (it rests at z = −0.1 m)
 }
 
 TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
