@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
 #include "tiltrotor/analysis/trim.hpp"
@@ -144,16 +146,42 @@ Eigen::Vector4d ReadIntegralLimits(const ControllerOptions& options) {
   return {pi[0], pi[1], pi[2], options.Number("max_yaw_integral_deg_s", 40.0, 1e-6, 1e6) * kDegToRad};
 }
 
-IntegralGain IntegralDesign(const DesignPoint& p, const LqrWeights& w, const Eigen::Vector4d& integral_limits) {
+namespace {
+/// The integrals' outputs (ErrorIntegrator): x, y, z and ψ.
+AugmentedSystem IntegralAugment(const DesignPoint& p) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 12);
   C(0, 0) = C(1, 1) = C(2, 2) = C(3, 8) = 1;
-  const AugmentedSystem a = LqiAugment(p.A, p.B, C);
+  return LqiAugment(p.A, p.B, C);
+}
+}  // namespace
+
+IntegralGain IntegralDesign(const DesignPoint& p, const LqrWeights& w, const Eigen::Vector4d& integral_limits) {
+  const AugmentedSystem a = IntegralAugment(p);
   const Eigen::Index m = p.B.cols();
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(16, 16), N = Eigen::MatrixXd::Zero(16, m);
   Q.topLeftCorner(12, 12) = w.Q;
   for (int i = 0; i < 4; ++i) Q(12 + i, 12 + i) = 1 / (integral_limits[i] * integral_limits[i]);
   N.topRows(12) = w.N;
   return IntegralGain(Care(a.A, a.B, Q, w.R, N).K);
+}
+
+double LaggedClosedLoopDamping(const DesignPoint& p, const IntegralGain& K, const ActuatorLayout& layout) {
+  const AugmentedSystem a = K.rightCols<4>().isZero() ? AugmentedSystem{p.A, p.B} : IntegralAugment(p);
+  const Eigen::Index n = a.A.rows(), m = a.B.cols();
+  // z = (Δx, ξ, Δa): ż = [A B; −T⁻¹K −T⁻¹] z, T the lags (an ideal channel: 0.1 ms, which is one).
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
+  M.topLeftCorner(n, n) = a.A;
+  M.topRightCorner(n, m) = a.B;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const ActuatorChannel& c = layout[static_cast<int>(i)];
+    const double tau = std::max({c.tau_up, c.tau_down, 1e-4});
+    M.block(n + i, 0, 1, n) = -K.row(i).leftCols(n) / tau;
+    M(n + i, n + i) = -1 / tau;
+  }
+  double least = 1;
+  for (const std::complex<double>& l : Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues())
+    if (std::abs(l) > 1) least = std::min(least, -l.real() / std::abs(l));
+  return least;
 }
 
 void ErrorIntegrator::Step(double period, const Vector12<double>& e, const Vector12<double>& x,

@@ -89,6 +89,13 @@ using IntegralGain = Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::ColMajor, 
 /// The four integral maxima (SI) from the options.
 Eigen::Vector4d ReadIntegralLimits(const ControllerOptions& options);
 IntegralGain IntegralDesign(const DesignPoint& p, const LqrWeights& w, const Eigen::Vector4d& integral_limits);
+/// The least damping ratio −Re λ / |λ| of the closed loop's eigenvalues faster than 1 rad/s when
+/// u = u* − K (Δx, ξ) reaches the plant through the actuators' first-order lags (each channel's slower
+/// time constant, ActuatorChannel::tau_up / tau_down; a channel without one as 0.1 ms): the design
+/// model has no actuators, and a gain well damped without them can be poorly damped, or unstable,
+/// with them. Negative: unstable. K has 12 columns (state feedback) or 16 (with the integrals of
+/// IntegralDesign). 1 if no eigenvalue is faster than 1 rad/s.
+double LaggedClosedLoopDamping(const DesignPoint& p, const IntegralGain& K, const ActuatorLayout& layout);
 /// The four integrals ξ of the position and heading errors, with conditional-integration anti-windup:
 /// they hold while the command is saturated; the horizontal (vertical) ones also while that
 /// position error is clipped to position_limit.

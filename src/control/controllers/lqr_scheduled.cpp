@@ -294,12 +294,37 @@ ControllerType LqrScheduledType() {
             // at the trim's speed, ½ρV²S C_L,max / m g: none where it does not matter (TrimRules'
             // wing_weight_fraction, 20 %), all of it from the stall speed up (100 %); min-power trims only.
             const bool air_heading = options.Choice("heading", {"reference", "air"}, "reference") == "air";
+            // The least damping of each design's closed loop with the actuators' lags
+            // (LaggedClosedLoopDamping): the design model has none, and as the speed grows the
+            // elevons' authority grows with the dynamic pressure while their servo lag stays, so that
+            // on tt1-vtol a mode at 4-7 Hz lost its damping (0.08 at 16 m/s, 0.001 at 22, unstable at
+            // 24; the cruise above 21.5 m/s diverged). Below it the surfaces' weights in R double, and
+            // the point is designed again, while that helps (at most 10 times).
+            const double min_damping = options.Number("min_lagged_damping", 0.2, 0.0, 0.99);
+            const ActuatorLayout layout(setup.vehicle);
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p, double heading_weight) {
-              IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
-              if (integral) K = IntegralDesign(p, w, limits);
-              else K.leftCols<12>() = Care(p.A, p.B, w.Q, w.R, w.N).K;
-              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, w.Q, w.R), heading_weight});
+              LqrWeights wp = w;
+              const auto design = [&] {
+                IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
+                if (integral) K = IntegralDesign(p, wp, limits);
+                else K.leftCols<12>() = Care(p.A, p.B, wp.Q, wp.R, wp.N).K;
+                return K;
+              };
+              IntegralGain K = design();
+              double damping = LaggedClosedLoopDamping(p, K, layout);
+              for (int i = 0; i < 10 && damping < min_damping && layout.num_surfaces() > 0; ++i) {
+                for (int k = 0; k < layout.num_surfaces(); ++k) wp.R(layout.surface(k), layout.surface(k)) *= 2;
+                const IntegralGain K_detuned = design();
+                const double detuned = LaggedClosedLoopDamping(p, K_detuned, layout);
+                if (detuned <= damping + 1e-3) {  // the surfaces are not what lacks damping: keep the last
+                  for (int k = 0; k < layout.num_surfaces(); ++k) wp.R(layout.surface(k), layout.surface(k)) /= 2;
+                  break;
+                }
+                K = K_detuned;
+                damping = detuned;
+              }
+              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, wp.Q, wp.R), heading_weight});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0);
             std::optional<Model<double>> model;  // the corridor's solver refers to it

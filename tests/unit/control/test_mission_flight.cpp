@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -185,6 +187,36 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   const Vector12<double>& end = f.result.simulation.samples.back().x;
   EXPECT_GT(std::hypot(end[0] - 0.0, end[1] - 300.0), 50.0);  // the landing point: (0, 300)
   EXPECT_LT(end[2], -0.2);                                   // in the air (it rests at z = −0.1 m)
+}
+
+TEST(MissionFlight, LqrCorridorCruisesAtTheTopOfItsScheduleWithTheServoLags) {
+  // A cruise at 22 m/s (tt1-vtol's fastest trim is 24 m/s): designed without the actuators, the
+  // schedule's gains there drove a 6-Hz elevon-servo mode (the 50-ms servo lag, the rate limit) that
+  // grew from t ≈ 45 s and ended in a ground impact; min_lagged_damping (0.2, the default) redesigns
+  // such points with heavier elevon weights until the loop with the lags is damped.
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "vtol-cruise-22.yaml";
+  {
+    std::ofstream out(file);
+    out << "name: vtol-cruise-22\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
+        << "\nduration_s: 200\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
+        << test::SourcePath("configs/controllers/lqr-corridor.yaml")
+        << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
+           "      - {type: takeoff, altitude_m: 20}\n"
+           "      - {type: transition, airspeed_m_s: 22, heading_deg: 0}\n"
+           "      - {type: cruise, waypoints_m: [[800, 0]]}\n"
+           "      - {type: back-transition}\n"
+           "      - {type: land, altitude_m: 0.08}\n"
+           "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\ntermination: {ground_altitude_m: 0}\n";
+  }
+  Flown f{LoadScenario(file.string()), {}};
+  f.result = RunScenario(f.scenario);
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);     // measured: 0.27 m
+  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);  // measured: 0.17 m
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  f.scenario.control->controller.options.Set("min_lagged_damping", 0.0);
+  f.result = RunScenario(f.scenario);
+  EXPECT_EQ(f.result.simulation.status, SimStatus::kGroundImpact);  // measured: at t = 62.6 s
 }
 
 TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
