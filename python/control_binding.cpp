@@ -186,8 +186,8 @@ it explicitly. Bad options raise ConfigError at their key in the file.)doc")
                              "the actuator channels of update()'s command (rad/s, rad)")
       .def_property_readonly("reference_rate", &PyController::reference_rate,
                              "the rate dτ/dt at which the caller is to advance the reference's clock from this update on, "
-                             "in [0.1, 1]: 1 unless the controller governs the reference (lqr-corridor's airspeed "
-                             "governor; simulate() does it with the closed loop's ReferenceClock, docs/CONTROL.md)")
+                             "in [0.1, 10]: 1 unless the controller governs the reference (lqr-corridor's airspeed governor, "
+                             "below 1; px4-style's path follower with p1: px4, above); simulate() does it with the closed loop's ReferenceClock, docs/CONTROL.md)")
       .def_property_readonly("stats", &PyController::Stats,
                              "{updates, saturated_updates, max_saturation, modes: [(t, mode), ...]}")
       .def("__repr__", [](const PyController& c) {

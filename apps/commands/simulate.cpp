@@ -114,6 +114,9 @@ int RunSimulate(const SimulateArgs& a) {
       if (c->reference_delay > 0)
         std::cout << fmt::format("the controller held the reference back by {:.3g} s (its reference governor)\n",
                                  c->reference_delay);
+      else if (c->reference_delay < 0)
+        std::cout << fmt::format("the controller ran the reference ahead by {:.3g} s (its path follower)\n",
+                                 -c->reference_delay);
       if (const auto& mission = c->mission) {
         using Leg = MissionLeg::Type;
         double energy = 0;

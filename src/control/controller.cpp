@@ -31,7 +31,7 @@ InputVector<double> Controller::Update(double t, const Vector12<double>& x, cons
 }
 
 void Controller::SetReferenceRate(double rate) {
-  reference_rate_ = std::clamp(rate, kMinReferenceRate, 1.0);
+  reference_rate_ = std::clamp(rate, kMinReferenceRate, kMaxReferenceRate);
 }
 
 void ReferenceClock::Start(double t0) { segments_.assign(1, Segment{t0, 0, 1, 0}); }

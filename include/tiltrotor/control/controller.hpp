@@ -60,8 +60,9 @@ class Controller {
   InputVector<double> Update(double t, const Vector12<double>& x, const ReferenceSample& r, double airspeed);
   const ControllerStats& stats() const { return stats_; }
   /// The rate at which the closed loop is to advance the reference's clock from this update on, in
-  /// [kMinReferenceRate, 1]: 1 (the default) follows the reference in time; less slows it, a reference
-  /// governor (lqr-scheduled's airspeed limit). Reset sets it to 1.
+  /// [kMinReferenceRate, kMaxReferenceRate]: 1 (the default) follows the reference in time; less slows
+  /// it, a reference governor (lqr-scheduled's airspeed limit); more runs it ahead, a path follower's
+  /// virtual target keeping up with a vehicle faster than the plan (px4-style). Reset sets it to 1.
   double reference_rate() const { return reference_rate_; }
 
  protected:
@@ -70,7 +71,7 @@ class Controller {
   /// For derived classes: record one allocation outcome.
   void RecordSaturation(bool saturated, double amount);
   /// For derived classes that govern the reference's clock: the rate from this update on (clamped to
-  /// [kMinReferenceRate, 1]).
+  /// [kMinReferenceRate, kMaxReferenceRate]).
   void SetReferenceRate(double rate);
   /// For derived classes with modes: from time t on the controller flies in `mode`.
   void RecordMode(double t, std::string mode) { stats_.modes.push_back({t, std::move(mode)}); }
@@ -89,11 +90,16 @@ class Controller {
 
 /// The slowest a controller may run the reference's clock (Controller::SetReferenceRate).
 inline constexpr double kMinReferenceRate = 0.1;
+/// The fastest: τ ten times as fast as the flight time, for a path follower whose vehicle accelerates faster than
+/// the plan (px4-style's front transition: the tilt alone accelerates it at several m/s² where the
+/// mission's speed plan starts from rest at 1.5 m/s² at most).
+inline constexpr double kMaxReferenceRate = 10;
 
 /// The reference's clock of a closed loop: the reference time τ(t) at which the controller is given
 /// the reference at flight time t, with dτ/dt the rate the controller asked for (piecewise constant
 /// between control updates, τ continuous). τ = t while the rate is 1; a slower rate holds the
-/// reference back (a reference governor), and the sample the controller is given is that of the
+/// reference back (a reference governor), a faster one runs it ahead (a path follower's virtual
+/// target), and the sample the controller is given is that of the
 /// reference flown on this clock: r(τ(t)) with its derivatives by the chain rule (v λ, a λ² + v λ̇,
 /// j λ³ + 3 a λ λ̇, ψ̇ λ, with λ = dτ/dt and λ̇ its change over the last control period).
 class ReferenceClock {
@@ -106,7 +112,7 @@ class ReferenceClock {
   double Rate(double t) const;
   /// The earliest flight time at which τ reaches `tau` (before the start: tau itself).
   double FlightTime(double tau) const;
-  /// t − τ(t): how far the reference has been held back by flight time t [s].
+  /// t − τ(t): how far the reference has been held back by flight time t [s] (negative: run ahead).
   double Delay(double t) const { return t - Tau(t); }
   /// The reference flown on this clock at flight time t.
   ReferenceSample Sample(const Reference& reference, double t) const;

@@ -99,7 +99,8 @@ struct ClosedLoopOutcome {
   FlightMetrics metrics;
   std::optional<MissionMetrics> mission;  ///< for a mission reference (control/mission_metrics.hpp)
   std::optional<double> disarm_time;      ///< when the land detector disarmed the loop [s] (ClosedLoop)
-  /// How far the controller held the reference back by the end of the run [s] (ReferenceClock; 0: never).
+  /// How far the controller held the reference back by the end of the run [s] (ReferenceClock; 0: never;
+  /// negative: it ran the reference ahead, a path follower).
   double reference_delay = 0;
 };
 

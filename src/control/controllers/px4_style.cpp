@@ -8,10 +8,17 @@
 // attitude loops on the elevons (pitch, roll) and differential thrust (yaw), designed from the
 // linearization at the airplane trim. In the front transition the tilt follows PX4's schedule (to
 // vt_tilt_trans over vt_f_trans_dur, then to the airplane tilt over vt_trans_p2_dur once the airspeed
-// reaches vt_arsp_trans), the MC law holds altitude and attitude, and the elevons blend from MC to FW
-// between vt_arsp_blend and vt_arsp_trans. Quad-chute: a transition longer than vt_trans_timeout, an
-// altitude loss beyond vt_qc_alt_loss, FW more than vt_fw_alt_err below the reference, or a roll or
-// pitch beyond vt_fw_qc_r / vt_fw_qc_p aborts to hover over the point and lands there.
+// reaches vt_arsp_trans), and the elevons blend from MC to FW between vt_arsp_blend and
+// vt_arsp_trans. `p1: plan` (the default): the MC law flies the mission's timed plan through P1 and
+// P2, and FW keeps to it. `p1: px4`, PX4's: the tilt alone accelerates the vehicle, the MC law holding
+// the altitude, the heading and a level attitude (the roll is the FW guidance's) with no horizontal
+// position to chase, and from the front transition to the back transition it follows the mission's
+// path, not its timed plan: it runs the reference's clock so that the reference point keeps up with
+// the vehicle along the track (a virtual target, the path parameter's rate chosen by the controller:
+// Skjetne, Fossen and Kokotović's maneuvering problem), FW flying the plan's speed at that point. Quad-chute: a transition longer
+// than vt_trans_timeout, an altitude loss beyond vt_qc_alt_loss, FW more than vt_fw_alt_err below the
+// reference, or a roll or pitch beyond vt_fw_qc_r / vt_fw_qc_p aborts to hover over the point and
+// lands there.
 // docs/control-px4-style.md.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -59,6 +66,7 @@ struct Px4Params {
   double pitch_limit = 20 * kDegToRad;  ///< FW_P_LIM_MAX / MIN
   double att_bandwidth = 4;      ///< the attitude loops' natural frequency [rad/s]
   double yaw_damping = 2;        ///< the yaw-rate loop's gain [1/s]
+  bool px4_p1 = false;           ///< `p1: px4`: PX4's front transition and path following (else `plan`)
 };
 
 enum class Mode { kMc, kFrontP1, kFrontP2, kFw, kBack, kQuadchute };
@@ -89,7 +97,8 @@ class Px4Style final : public Controller {
   Px4Style(const VehicleParams& vehicle, std::unique_ptr<Controller> mc, const InputVector<double>& hover_u,
            const FwDesign& fw, const Px4Params& p, double period, double gravity)
       : Controller("px4-style"), layout_(vehicle), mc_(std::move(mc)), hover_u_(hover_u), fw_(fw), p_(p),
-        period_(period), g_(gravity), airspeed_gain_(period / (period + kAirspeedTau)) {}
+        period_(period), g_(gravity), airspeed_gain_(period / (period + kAirspeedTau)),
+        rate_gain_(period / (period + kRateTau)) {}
 
  private:
   void DoReset(double t, const Vector12<double>& x, const ReferenceSample& r) override {
@@ -102,6 +111,7 @@ class Px4Style final : public Controller {
     ground_z_ = x[2];
     allowed_z_ = std::numeric_limits<double>::infinity();
     last_u_ = hover_u_;
+    lateral_accel_.setZero();
   }
 
   InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) override {
@@ -110,7 +120,29 @@ class Px4Style final : public Controller {
     airspeed_rate_ += airspeed_gain_ * ((airspeed_f_ - previous) / period_ - airspeed_rate_);
     Step(t, x, r);
     last_u_ = Command(t, x, r, t - t_mode_);
+    if (p_.px4_p1) FollowPath(x, r);
     return last_u_;
+  }
+
+  /// The reference's clock, from this update on. In FRONT_P1, FRONT_P2 and FW the reference point is a
+  /// virtual target on the path: its rate λ is the one at which the plan's speed there, λ v(τ), makes
+  /// good the vehicle's speed along the track plus its lead over the target over kCatchUpTime, through
+  /// a first-order lag of kRateTau (the target then closes on the vehicle critically damped). Where the
+  /// plan is at rest (a leg's first instant, a turn in place) and in the multicopter modes the rate
+  /// returns to 1 over the same lag: the reference is flown in time again, from where the target is.
+  void FollowPath(const Vector12<double>& x, const ReferenceSample& r) {
+    const double rate = reference_rate();
+    double target = 1;
+    const Eigen::Vector2d v_plan = r.v_N.head<2>() / rate;  // the plan's own velocity at τ
+    const double speed = v_plan.norm();
+    if ((mode_ == Mode::kFrontP1 || mode_ == Mode::kFrontP2 || mode_ == Mode::kFw) && speed >= kPlanAtRest) {
+      const Eigen::Vector2d d = v_plan / speed;
+      const double lead = d.dot(x.head<2>() - r.p_N.head<2>());
+      target = (d.dot(GroundVelocity(x).head<2>()) + lead / kCatchUpTime) / speed;
+    }
+    double next = rate + rate_gain_ * (target - rate);
+    if (target == 1 && std::abs(next - 1) < kRateSnap) next = 1;
+    SetReferenceRate(next);
   }
 
   InputVector<double> Command(double t, const Vector12<double>& x, const ReferenceSample& r, double s) {
@@ -118,19 +150,20 @@ class Px4Style final : public Controller {
       case Mode::kMc: return Mc(t, x, OverThePoint(x, r));
       case Mode::kQuadchute: return BackToHover(t, x, QuadchuteReference(t), s);
       case Mode::kFrontP1: {
-        // Tilt to vt_tilt_trans while the MC law flies the mission's plan (PX4's P1 flies none: there
-        // the tilt alone accelerates; on a timed plan that overran the first corner by 100 m); the
+        // Tilt to vt_tilt_trans while the MC law flies the plan (`p1: plan`) or, as PX4's, holds the
+        // altitude, the heading and the attitude while the tilt alone accelerates the vehicle; the
         // elevons blend in with the airspeed.
-        InputVector<double> u = Mc(t, x, r);
+        const InputVector<double> fw = Fw(x, r);
+        InputVector<double> u = Mc(t, x, FrontReference(x, r));
         const double tilt0 = hover_u_[layout_.tilt(0)];
         SetTilts(&u, tilt0 + std::min(1.0, s / p_.f_trans_dur) * (p_.tilt_trans * Airplane() - tilt0));
-        BlendSurfaces(&u, Fw(x, r), ElevonBlend());
+        BlendSurfaces(&u, fw, ElevonBlend());
         return Saturate(layout_, u);
       }
       case Mode::kFrontP2: {
         // Tilt on to the airplane tilt over vt_trans_p2_dur while the rotor speeds hand over to FW.
         const double k = std::min(1.0, s / p_.trans_p2_dur);
-        const InputVector<double> mc = Mc(t, x, r), fw = Fw(x, r);  // (the MC law on the plan, as in P1)
+        const InputVector<double> fw = Fw(x, r), mc = Mc(t, x, FrontReference(x, r));
         InputVector<double> u = (1 - k) * mc + k * fw;
         SetTilts(&u, p_.tilt_trans * Airplane() + k * (1 - p_.tilt_trans) * Airplane());
         return Saturate(layout_, u);
@@ -235,6 +268,22 @@ class Px4Style final : public Controller {
   InputVector<double> Mc(double t, const Vector12<double>& x, const ReferenceSample& r) {
     return mc_->Update(t, x, r, airspeed());
   }
+  /// The MC law's reference in the front transition. `p1: px4`, as PX4's transition flight task sets it: the
+  /// plan's altitude and heading, nothing to chase horizontally (the position and velocity there are
+  /// the vehicle's own) and no horizontal acceleration but the FW guidance's lateral one (PX4 takes
+  /// the roll from the fixed-wing attitude setpoint): the pitch is the hover's, level.
+  ReferenceSample FrontReference(const Vector12<double>& x, const ReferenceSample& r) const {
+    if (!p_.px4_p1) return r;  // `p1: plan`: the mission's plan
+    ReferenceSample m = r;
+    m.p_N.head<2>() = x.head<2>();
+    m.v_N.head<2>() = GroundVelocity(x).head<2>();
+    m.a_N.head<2>() = lateral_accel_;
+    m.j_N.head<2>().setZero();
+    return m;
+  }
+  static Eigen::Vector3d GroundVelocity(const Vector12<double>& x) {
+    return RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3);
+  }
   double Airplane() const { return fw_.u[layout_.tilt(0)]; }
   /// Both tilts to `tilt`, keeping the MC law's differential tilt (its yaw).
   void SetTilts(InputVector<double>* u, double tilt) const {
@@ -254,12 +303,12 @@ class Px4Style final : public Controller {
 
   /// The fixed-wing autopilot: L1 guidance → bank, TECS → thrust and pitch, attitude loops.
   InputVector<double> Fw(const Vector12<double>& x, const ReferenceSample& r) {
-    const Eigen::Matrix3d R = RotationFromEuler(x[6], x[7], x[8]);
-    const Eigen::Vector3d v_N = R * x.segment<3>(3);
+    const Eigen::Vector3d v_N = GroundVelocity(x);
     const Eigen::Vector2d vg = v_N.head<2>();
     const double V = std::max(airspeed_f_, 1.0), Vg = std::max(vg.norm(), 1.0);
-    // L1 lateral guidance along the reference's track: a point L1 ahead on the local tangent.
-    const Eigen::Vector2d rv = r.v_N.head<2>();
+    // L1 lateral guidance along the reference's track: a point L1 ahead on the local tangent at the
+    // reference point, which the clock keeps abreast of the vehicle (FollowPath).
+    const Eigen::Vector2d rv = r.v_N.head<2>() / reference_rate();  // the plan's velocity there
     const double ref_speed = rv.norm();
     const Eigen::Vector2d d = ref_speed > 0.5 ? Eigen::Vector2d(rv / ref_speed)
                                               : Eigen::Vector2d(std::cos(r.psi), std::sin(r.psi));
@@ -275,10 +324,17 @@ class Px4Style final : public Controller {
     const double a_ff = n.dot(r.a_N.head<2>());  // the reference's own turn (its curvature)
     const double a_lat = 2 * Vg * Vg / L1 * std::sin(eta) + a_ff;
     const double phi_sp = std::clamp(std::atan(a_lat / g_), -p_.roll_limit, p_.roll_limit);
-    // TECS: the speed plan is the reference's over the ground, kept to by the along-track error.
+    lateral_accel_ = n * (g_ * std::tan(phi_sp));
+    // TECS: the airspeed demand is the plan's speed over the ground at the reference point, through the
+    // air. `p1: plan`: kept to the plan by the along-track error; `p1: px4` (the clock keeps the point
+    // abreast): in the forward transition's leg FW_AIRSPD_TRIM, as PX4 flies once its transition is
+    // done (the leg's speed plan is the timed plan's way up to speed, which there the tilt is).
     const double v_along = d.dot(vg);
-    const double V_sp = std::clamp(V + (ref_speed - v_along) + behind / p_.tecs_spd_tc, p_.fw_airspeed_min,
-                                   p_.fw_airspeed_max);
+    const double V_plan = V + (ref_speed - v_along);
+    const double V_sp = std::clamp(!p_.px4_p1 ? V_plan + behind / p_.tecs_spd_tc
+                                   : r.phase == FlightPhase::kForwardTransition ? p_.fw_airspeed_trim
+                                                                               : V_plan,
+                                   p_.fw_airspeed_min, p_.fw_airspeed_max);
     const double h = -x[2], hdot = -v_N.z(), h_ref = -r.p_N.z(), hdot_ref = -r.v_N.z();
     const double hdot_sp = std::clamp(hdot_ref + (h_ref - h) / p_.tecs_alt_tc, -3.0, 3.0);
     const double vdot_sp = std::clamp((V_sp - V) / p_.tecs_spd_tc, -2.0, 2.0);
@@ -314,13 +370,18 @@ class Px4Style final : public Controller {
   Px4Params p_;
   /// The measured airspeed's low-pass (and its rate's): time constant [s], gain per update.
   static constexpr double kAirspeedTau = 0.25;
-  double period_, g_, airspeed_gain_;
+  /// The virtual target (FollowPath): the time over which it closes its lag behind the vehicle along
+  /// the track [s], the lag of its rate [s] (critically damped: kCatchUpTime = 4 kRateTau), the plan's
+  /// speed below which the plan is at rest [m/s], and how close to 1 the returning rate is taken as 1.
+  static constexpr double kCatchUpTime = 2.0, kRateTau = 0.5, kPlanAtRest = 0.5, kRateSnap = 1e-9;
+  double period_, g_, airspeed_gain_, rate_gain_;
   Mode mode_ = Mode::kMc;
   double t_mode_ = 0, transition_start_ = 0, entry_altitude_ = 0;
   double airspeed_f_ = 0, airspeed_rate_ = 0, thrust_int_ = 0, pitch_int_ = 0, ground_z_ = 0;
   double allowed_z_ = std::numeric_limits<double>::infinity();  ///< OverThePoint's hold (NED z) [m]
   InputVector<double> last_u_;   ///< the last command
   double tilt_at_switch_ = 0;    ///< the mean tilt commanded when the mode began [rad]
+  Eigen::Vector2d lateral_accel_ = Eigen::Vector2d::Zero();  ///< FW's last lateral demand, north-east [m/s²]
   Eigen::Vector3d abort_p_ = Eigen::Vector3d::Zero();
   double abort_psi_ = 0;
 };
@@ -395,6 +456,9 @@ ControllerType Px4StyleType() {
             Px4Params p;
             for (const Px4Option& o : kPx4Options)
               p.*o.field = options.Number(o.key, p.*o.field / o.unit, o.min, o.max) * o.unit;
+            // The front transition: `plan` (the MC law flies the mission's timed plan) or `px4` (PX4's P1,
+            // the tilt alone accelerating, and path following from there to the back transition).
+            p.px4_p1 = options.Choice("p1", {"plan", "px4"}, "plan") == "px4";
             if (p.arsp_blend > p.arsp_trans)
               throw ParameterError("vt_arsp_blend_m_s", fmt::format("value {} must not exceed vt_arsp_trans_m_s ({})",
                                                                     p.arsp_blend, p.arsp_trans));

@@ -273,6 +273,43 @@ TEST(ReferenceClock, IsTheIdentityAtRateOneAndTheChainRuleOtherwise) {
   }
 }
 
+// Above 1 the clock runs the reference ahead (a path follower's virtual target): τ passes t, the delay
+// is negative, FlightTime still inverts τ, and the chain rule holds as below 1.
+TEST(ReferenceClock, RunsTheReferenceAheadAtRatesAboveOne) {
+  const CubicReference ref;
+  ReferenceClock steps;
+  steps.Start(0);
+  steps.SetRate(1, 4);
+  steps.SetRate(2, 1);
+  EXPECT_DOUBLE_EQ(steps.Tau(1.5), 3);   // 1 + 4 × 0.5
+  EXPECT_DOUBLE_EQ(steps.Tau(3), 6);     // 1 + 4 + 1
+  EXPECT_DOUBLE_EQ(steps.Delay(3), -3);  // 3 s ahead
+  EXPECT_DOUBLE_EQ(steps.FlightTime(3), 1.5);
+  EXPECT_DOUBLE_EQ(steps.FlightTime(6), 3);
+  EXPECT_DOUBLE_EQ(steps.FlightTime(0.5), 0.5);  // before the change: the identity
+  // At four times the rate the velocity is four times the reference's at τ, the acceleration 16 times
+  // plus λ̇ v, λ̇ = 3/s (the rate rose from 1 to 4 over the 1 s since its last change).
+  EXPECT_DOUBLE_EQ(steps.Sample(ref, 1.5).v_N.x(), 4 * ref.At(3).v_N.x());
+  EXPECT_DOUBLE_EQ(steps.Sample(ref, 1.5).a_N.x(), 16 * ref.At(3).a_N.x() + 3 * ref.At(3).v_N.x());
+
+  // λ(t) = 3 + 2 cos t set every 1 ms, from 5 down to 1 and back up; central differences over ±10 ms
+  // (at these rates the derivatives grow as λ⁴: over ±50 ms their O(h²) error is 2 % of a).
+  ReferenceClock smooth;
+  smooth.Start(0);
+  const double period = 1e-3;
+  for (int k = 0; k <= 6000; ++k) smooth.SetRate(k * period, 3 + 2 * std::cos(k * period));
+  const double h = 0.01;
+  for (double t : {1.0005, 2.5005, 4.0005, 5.5005}) {  // mid-period: t ± h on the same phase of the steps
+    const ReferenceSample s = smooth.Sample(ref, t), before = smooth.Sample(ref, t - h), after = smooth.Sample(ref, t + h);
+    const Eigen::Vector3d v = (after.p_N - before.p_N) / (2 * h), a = (after.v_N - before.v_N) / (2 * h);
+    EXPECT_LT((s.v_N - v).norm() / s.v_N.norm(), 1e-3) << t;
+    EXPECT_LT((s.a_N - a).norm() / s.a_N.norm(), 3e-3) << t;  // λ̇: the last period's difference, O(period)
+    EXPECT_NEAR(s.psi_rate, (after.psi - before.psi) / (2 * h), 1e-3) << t;
+    EXPECT_NEAR(smooth.FlightTime(smooth.Tau(t)), t, 1e-12) << t;
+    EXPECT_LT(smooth.Delay(t), 0) << t;
+  }
+}
+
 /// Asks for half the reference's pace from its first update on (and for less than the floor later).
 class HalfPace final : public Controller {
  public:
@@ -310,6 +347,43 @@ TEST(ClosedLoop, GivesTheControllerTheReferenceOnTheClockItAsksFor) {
   // From t = 2 s it asks for 0: the floor, kMinReferenceRate (a controller cannot stop the clock).
   EXPECT_NEAR(ctrl.x_seen[400], 1.0 + kMinReferenceRate * 2.0, 1e-9);
   EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (1.0 + kMinReferenceRate * 2.0), 1e-9);
+}
+
+/// Asks for three times the reference's pace, then for more than the ceiling.
+class TriplePace final : public Controller {
+ public:
+  TriplePace() : Controller("triple-pace") {}
+  std::vector<double> x_seen;
+
+ private:
+  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { x_seen.clear(); }
+  InputVector<double> DoUpdate(double t, const Vector12<double>&, const ReferenceSample& r) override {
+    x_seen.push_back(r.p_N.x());
+    SetReferenceRate(t < 2 ? 3.0 : 1e3);
+    return InputVector<double>::Zero(5);
+  }
+};
+
+// Ahead of the flight time: at three times the pace the ramp's position at t is that of 3t; from
+// t = 2 s the ceiling kMaxReferenceRate holds; the delay is negative.
+TEST(ClosedLoop, RunsTheReferenceAheadAsFastAsTheControllerAsksUpToTheCeiling) {
+  class Ramp final : public Reference {
+   public:
+    ReferenceSample At(double tau) const override {
+      ReferenceSample r;
+      r.p_N.x() = tau;
+      r.v_N.x() = 1;
+      return r;
+    }
+  } ramp;
+  TriplePace ctrl;
+  ClosedLoop loop(ctrl, ramp);
+  for (int k = 0; k <= 400; ++k) loop.Command(0.01 * k, Vector12<double>::Zero());
+  ASSERT_EQ(ctrl.x_seen.size(), 401u);
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[100], 3.0);  // t = 1 s: τ = 3 s
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[200], 6.0);  // t = 2 s: τ = 6 s
+  EXPECT_NEAR(ctrl.x_seen[400], 6.0 + kMaxReferenceRate * 2.0, 1e-9);
+  EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (6.0 + kMaxReferenceRate * 2.0), 1e-9);
 }
 
 }  // namespace

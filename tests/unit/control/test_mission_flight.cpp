@@ -20,6 +20,7 @@
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/math/rotation.hpp"
+#include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -279,9 +280,10 @@ namespace tiltrotor {
 namespace {
 
 /// The mission flown by px4-style instead of the scenario's own controller.
-Flown FlyPx4(const std::string& name) {
+Flown FlyPx4(const std::string& name, const std::string& p1 = "plan") {
   Flown f{LoadScenario(test::SourcePath("configs/scenarios/" + name + ".yaml")), {}};
   f.scenario.control->controller = LoadController(test::SourcePath("configs/controllers/px4-style.yaml"));
+  f.scenario.control->controller.options.Set("p1", p1);
   f.result = RunScenario(f.scenario);
   return f;
 }
@@ -319,6 +321,67 @@ TEST(MissionFlight, Px4StyleFliesTheCalmMissionThroughItsModes) {
     EXPECT_LT(s.u_actual[layout.omega(kBack)], 1.0) << s.t;
   }
   EXPECT_NEAR(f.Leg(Type::kCruise).mean_power_W, 41.6, 0.15 * 41.6);
+}
+
+TEST(MissionFlight, Px4StyleWithPx4sP1LosesAltitudeInTheForwardTransitionAndFollowsThePath) {
+  // `p1: px4`, PX4's front transition: the tilt alone takes the vehicle to vt_arsp_trans (13 m/s) in
+  // 5.6 s at a level attitude (measured: θ from −3.6° to 0°, |φ| ≤ 0.7°), far ahead of the mission's
+  // timed plan (its speed plan is at 2 m/s then: measured 22 m ahead of it), and the forward
+  // transition loses 1.5 m (`p1: plan` 0.01 m, lqr-corridor 0.2 m): the rotors tilted to 40° carry the
+  // weight alone until the wing lifts, at up to 1146 of their 1171 rad/s, and P2 stops the tail rotor.
+  const Flown f = FlyPx4("vtol-mission", "px4");
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"}));
+  const auto& modes = f.result.closed_loop->stats.modes;
+  // The legs' flight times are on the reference's clock, which the path follower runs.
+  EXPECT_NEAR(modes[1].t, f.Leg(Type::kTransition).t_start, 0.01);
+  EXPECT_NEAR(modes[4].t, f.Leg(Type::kBackTransition).t_start, 0.01);
+  EXPECT_NEAR(modes[5].t, f.Leg(Type::kLand).t_start, 0.01);
+  const auto& S = f.result.simulation.samples;
+  const auto p2 = std::find_if(S.begin(), S.end(), [&](const Sample& s) { return s.t >= modes[2].t; });
+  ASSERT_NE(p2, S.end());
+  EXPECT_GE(modes[2].t - modes[1].t, 5.0);  // P1 lasts at least vt_f_trans_dur
+  EXPECT_LT(modes[2].t - modes[1].t, 6.0);
+  EXPECT_GT(p2->x[0] - f.scenario.control->reference->At(p2->t).p_N.x(), 15.0);
+  for (auto s = S.begin(); s != p2; ++s) {
+    if (s->t < modes[1].t) continue;
+    EXPECT_LT(std::abs(s->x[7]), 5 * kDegToRad) << s->t;
+    EXPECT_LT(std::abs(s->x[6]), 2 * kDegToRad) << s->t;
+  }
+  EXPECT_GT(f.Leg(Type::kTransition).altitude_loss_m, 1.0);
+  EXPECT_LT(f.Leg(Type::kTransition).altitude_loss_m, 2.0);
+  // In FW it follows the path, not the plan's time: the reference point it is given stays within 5 m
+  // of it (measured: 4.0 m, L1's cross-track overshoot out of the first corner); the run ends with the
+  // reference 5.9 s ahead of the flight time.
+  const std::vector<ReferenceSample>& ref = f.result.closed_loop->reference;
+  ASSERT_EQ(ref.size(), S.size());
+  for (std::size_t i = 0; i < S.size(); ++i)
+    if (S[i].t > modes[3].t + 3 && S[i].t < modes[4].t)
+      EXPECT_LT((S[i].x.head<2>() - ref[i].p_N.head<2>()).norm(), 5.0) << S[i].t;
+  EXPECT_LT(f.result.closed_loop->reference_delay, -5.0);
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+}
+
+TEST(MissionFlight, Px4StyleWithPx4sP1AndADegradedTailFliesBackwardIntoTheGround) {
+  // The back rotor at 60 %: the hover already flies at 18° of pitch with the back rotor at its top
+  // speed. PX4's P1 holds no position: as the rotors tilt on, the weak tail cannot hold the attitude
+  // level, the vehicle pitches up to 40°, flies backward and sinks into the ground 4.3 s into P1,
+  // before the quad-chute's 45° of pitch or 20 m of altitude loss. `p1: plan` (the shipped file's)
+  // loses 8.5 m, quad-chutes and lands where it aborted (the test below).
+  const Flown f = FlyPx4("vtol-mission-degraded-tail", "px4");
+  EXPECT_EQ(f.result.simulation.status, SimStatus::kGroundImpact);
+  ASSERT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1"}));
+  const double p1 = f.result.closed_loop->stats.modes[1].t;
+  EXPECT_LT(f.result.simulation.t_final - p1, 5.0);
+  double max_pitch = 0, min_u = 0;
+  for (const Sample& s : f.result.simulation.samples) {
+    if (s.t < p1) continue;
+    max_pitch = std::max(max_pitch, s.x[7]);
+    min_u = std::min(min_u, s.x[3]);
+  }
+  EXPECT_GT(max_pitch, 30 * kDegToRad);  // measured: 39.7°
+  EXPECT_LT(max_pitch, 45 * kDegToRad);  // vt_fw_qc_p_deg
+  EXPECT_LT(min_u, -10.0);               // backward, measured: −13 m/s
 }
 
 TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
