@@ -130,13 +130,16 @@ def test_lqr_and_dlqr_take_a_system_object():
 
 
 def test_ctrl_c_stops_a_running_simulate():
-    # A 10-minute flight in a child Python; SIGINT once it runs. It must end with KeyboardInterrupt
-    # long before the flight could finish (the check runs every 50 ms of wall time; the bound here is
-    # generous for a loaded machine, the flight itself takes minutes).
+    # An hour's flight at a 0.1-ms RK4 step in a child Python (≈ 25 s of CPU; a 10-minute flight at
+    # the scenario's 1 ms took 0.5 s on an idle machine and finished before the signal), logged at
+    # 1 Hz; SIGINT once it runs. It must end with KeyboardInterrupt long before the flight could
+    # finish (the check runs every 50 ms of wall time; the bound here is generous for a loaded machine).
     script = textwrap.dedent(f"""
         import sys, time, tiltrotor
         sc = tiltrotor.load_scenario({str(SCENARIOS / "hover-recovery-roll30.yaml")!r})
-        sc.duration = 600.0
+        sc.duration = 3600.0
+        sc.dt = 1e-4
+        sc.output_rate = 1.0
         print("start", flush=True)
         try:
             tiltrotor.simulate(sc)
