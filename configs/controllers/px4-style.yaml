@@ -18,3 +18,4 @@ options:
   fw_airspd_trim_m_s: 16        # FW_AIRSPD_TRIM: the mission's cruise speed
   fw_airspd_min_m_s: 12         # FW_AIRSPD_MIN
   fw_airspd_max_m_s: 22         # FW_AIRSPD_MAX
+  p1: plan                      # the front transition: plan (the MC law flies the mission's plan) or px4 (PX4's: the tilt alone accelerates, then path following; docs/control-px4-style.md)
