@@ -13,6 +13,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tiltrotor/analysis/forward_trim.hpp"
@@ -304,25 +305,24 @@ ControllerType LqrScheduledType() {
             const ActuatorLayout layout(setup.vehicle);
             std::vector<GridPoint> grid;
             const auto add = [&](double V, const DesignPoint& p, double heading_weight) {
-              LqrWeights wp = w;
-              const auto design = [&] {
+              const auto design = [&](const LqrWeights& weights) {
                 IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
-                if (integral) K = IntegralDesign(p, wp, limits);
-                else K.leftCols<12>() = Care(p.A, p.B, wp.Q, wp.R, wp.N).K;
+                if (integral) K = IntegralDesign(p, weights, limits);
+                else K.leftCols<12>() = Care(p.A, p.B, weights.Q, weights.R, weights.N).K;
                 return K;
               };
-              IntegralGain K = design();
+              LqrWeights wp = w;
+              IntegralGain K = design(wp);
               double damping = LaggedClosedLoopDamping(p, K, layout);
               for (int i = 0; i < 10 && damping < min_damping && layout.num_surfaces() > 0; ++i) {
-                for (int k = 0; k < layout.num_surfaces(); ++k) wp.R(layout.surface(k), layout.surface(k)) *= 2;
-                const IntegralGain K_detuned = design();
-                const double detuned = LaggedClosedLoopDamping(p, K_detuned, layout);
-                if (detuned <= damping + 1e-3) {  // the surfaces are not what lacks damping: keep the last
-                  for (int k = 0; k < layout.num_surfaces(); ++k) wp.R(layout.surface(k), layout.surface(k)) /= 2;
-                  break;
-                }
+                LqrWeights detuned = wp;
+                for (int k = 0; k < layout.num_surfaces(); ++k) detuned.R(layout.surface(k), layout.surface(k)) *= 2;
+                const IntegralGain K_detuned = design(detuned);
+                const double d = LaggedClosedLoopDamping(p, K_detuned, layout);
+                if (d <= damping + 1e-3) break;  // the surfaces are not what lacks damping: keep the last
+                wp = std::move(detuned);
                 K = K_detuned;
-                damping = detuned;
+                damping = d;
               }
               grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, wp.Q, wp.R), heading_weight});
             };

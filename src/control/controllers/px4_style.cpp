@@ -15,10 +15,10 @@
 // position to chase, and from the front transition to the back transition it follows the mission's
 // path, not its timed plan: it runs the reference's clock so that the reference point keeps up with
 // the vehicle along the track (a virtual target, the path parameter's rate chosen by the controller:
-// Skjetne, Fossen and Kokotović's maneuvering problem), FW flying the plan's speed at that point. Quad-chute: a transition longer
-// than vt_trans_timeout, an altitude loss beyond vt_qc_alt_loss, FW more than vt_fw_alt_err below the
-// reference, or a roll or pitch beyond vt_fw_qc_r / vt_fw_qc_p aborts to hover over the point and
-// lands there.
+// Skjetne, Fossen and Kokotović's maneuvering problem), FW flying the plan's speed at that point.
+// Quad-chute: a transition longer than vt_trans_timeout, an altitude loss beyond vt_qc_alt_loss, FW
+// more than vt_fw_alt_err below the reference, or a roll or pitch beyond vt_fw_qc_r / vt_fw_qc_p
+// aborts to hover over the point and lands there.
 // docs/control-px4-style.md.
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -310,80 +310,57 @@ TEST(ReferenceClock, RunsTheReferenceAheadAtRatesAboveOne) {
   }
 }
 
-/// Asks for half the reference's pace from its first update on (and for less than the floor later).
-class HalfPace final : public Controller {
+/// Asks for the reference's clock at `before` until t = 2 s and at `after` from then on.
+class FixedPace final : public Controller {
  public:
-  HalfPace() : Controller("half-pace") {}
+  FixedPace(double before, double after) : Controller("fixed-pace"), before_(before), after_(after) {}
   std::vector<double> x_seen;
 
  private:
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { x_seen.clear(); }
   InputVector<double> DoUpdate(double t, const Vector12<double>&, const ReferenceSample& r) override {
     x_seen.push_back(r.p_N.x());
-    SetReferenceRate(t < 2 ? 0.5 : 0.0);
+    SetReferenceRate(t < 2 ? before_ : after_);
     return InputVector<double>::Zero(5);
+  }
+  double before_, after_;
+};
+
+/// p(τ) = (τ, 0, 0): the position says the reference time.
+class Ramp final : public Reference {
+ public:
+  ReferenceSample At(double tau) const override {
+    ReferenceSample r;
+    r.p_N.x() = tau;
+    r.v_N.x() = 1;
+    return r;
   }
 };
 
-// The closed loop gives the controller the reference on the clock the controller asks for: at half
-// pace the position a τ-ramp reaches at flight time t is that of t/2; the floor kMinReferenceRate
-// holds after that; the loop's clock() reports the delay.
-TEST(ClosedLoop, GivesTheControllerTheReferenceOnTheClockItAsksFor) {
-  class Ramp final : public Reference {
-   public:
-    ReferenceSample At(double tau) const override {
-      ReferenceSample r;
-      r.p_N.x() = tau;
-      r.v_N.x() = 1;
-      return r;
-    }
-  } ramp;
-  HalfPace ctrl;
+/// Flies FixedPace(before, after) for 4 s at 10-ms updates: the reference time it is given is
+/// `before` × t until t = 2 s, then grows at `held` (the rate the clock's bounds leave of `after`),
+/// and the loop's clock reports the delay t − τ.
+void ExpectPace(double before, double after, double held) {
+  FixedPace ctrl(before, after);
+  const Ramp ramp;
   ClosedLoop loop(ctrl, ramp);
   for (int k = 0; k <= 400; ++k) loop.Command(0.01 * k, Vector12<double>::Zero());
   ASSERT_EQ(ctrl.x_seen.size(), 401u);
-  EXPECT_DOUBLE_EQ(ctrl.x_seen[100], 0.5);   // t = 1 s: τ = 0.5 s
-  EXPECT_DOUBLE_EQ(ctrl.x_seen[200], 1.0);   // t = 2 s: τ = 1 s
-  // From t = 2 s it asks for 0: the floor, kMinReferenceRate (a controller cannot stop the clock).
-  EXPECT_NEAR(ctrl.x_seen[400], 1.0 + kMinReferenceRate * 2.0, 1e-9);
-  EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (1.0 + kMinReferenceRate * 2.0), 1e-9);
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[100], before);      // t = 1 s
+  EXPECT_DOUBLE_EQ(ctrl.x_seen[200], 2 * before);  // t = 2 s
+  EXPECT_NEAR(ctrl.x_seen[400], 2 * before + 2 * held, 1e-9);
+  EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (2 * before + 2 * held), 1e-9);
 }
 
-/// Asks for three times the reference's pace, then for more than the ceiling.
-class TriplePace final : public Controller {
- public:
-  TriplePace() : Controller("triple-pace") {}
-  std::vector<double> x_seen;
-
- private:
-  void DoReset(double, const Vector12<double>&, const ReferenceSample&) override { x_seen.clear(); }
-  InputVector<double> DoUpdate(double t, const Vector12<double>&, const ReferenceSample& r) override {
-    x_seen.push_back(r.p_N.x());
-    SetReferenceRate(t < 2 ? 3.0 : 1e3);
-    return InputVector<double>::Zero(5);
-  }
-};
+// The closed loop gives the controller the reference on the clock the controller asks for: at half
+// pace the position a τ-ramp reaches at flight time t is that of t/2; from t = 2 s it asks for 0 and
+// the floor kMinReferenceRate holds (a controller cannot stop the clock).
+TEST(ClosedLoop, GivesTheControllerTheReferenceOnTheClockItAsksFor) { ExpectPace(0.5, 0.0, kMinReferenceRate); }
 
 // Ahead of the flight time: at three times the pace the ramp's position at t is that of 3t; from
-// t = 2 s the ceiling kMaxReferenceRate holds; the delay is negative.
+// t = 2 s it asks for 1000 and the ceiling kMaxReferenceRate holds; the delay is negative.
 TEST(ClosedLoop, RunsTheReferenceAheadAsFastAsTheControllerAsksUpToTheCeiling) {
-  class Ramp final : public Reference {
-   public:
-    ReferenceSample At(double tau) const override {
-      ReferenceSample r;
-      r.p_N.x() = tau;
-      r.v_N.x() = 1;
-      return r;
-    }
-  } ramp;
-  TriplePace ctrl;
-  ClosedLoop loop(ctrl, ramp);
-  for (int k = 0; k <= 400; ++k) loop.Command(0.01 * k, Vector12<double>::Zero());
-  ASSERT_EQ(ctrl.x_seen.size(), 401u);
-  EXPECT_DOUBLE_EQ(ctrl.x_seen[100], 3.0);  // t = 1 s: τ = 3 s
-  EXPECT_DOUBLE_EQ(ctrl.x_seen[200], 6.0);  // t = 2 s: τ = 6 s
-  EXPECT_NEAR(ctrl.x_seen[400], 6.0 + kMaxReferenceRate * 2.0, 1e-9);
-  EXPECT_NEAR(loop.clock().Delay(4.0), 4.0 - (6.0 + kMaxReferenceRate * 2.0), 1e-9);
+  ExpectPace(3.0, 1e3, kMaxReferenceRate);
 }
 
 }  // namespace
