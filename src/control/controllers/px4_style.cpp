@@ -248,12 +248,14 @@ class Px4Style final : public Controller {
     return q;
   }
   /// MC lands only over the point (PX4's acceptance radius, 2 m): while the vehicle is farther from
-  /// the reference horizontally, a reference below it is held at its altitude; within the radius the
-  /// hold sinks at the landing speed (0.5 m/s) until it meets the reference.
+  /// the reference horizontally, a reference below it is held at the altitude the vehicle had when
+  /// the reference first went below it (latched once: following the vehicle up would ratchet the hold
+  /// up with every gust that lifts it); within the radius the hold sinks at the landing speed
+  /// (0.5 m/s) until it meets the reference.
   ReferenceSample OverThePoint(const Vector12<double>& x, const ReferenceSample& r) {
     constexpr double kRadius = 2.0, kLandSpeed = 0.5;
     const bool far = (x.head<2>() - r.p_N.head<2>()).norm() > kRadius;
-    if (far && r.p_N.z() > x[2]) allowed_z_ = std::min(allowed_z_, x[2]);
+    if (far && r.p_N.z() > x[2] && std::isinf(allowed_z_)) allowed_z_ = x[2];
     if (!far) allowed_z_ += kLandSpeed * period_;
     if (allowed_z_ >= r.p_N.z()) {
       allowed_z_ = std::numeric_limits<double>::infinity();

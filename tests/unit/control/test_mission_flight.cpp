@@ -405,6 +405,27 @@ TEST_P(Px4StrongWind, CrashesInTheBackTransition) {
 INSTANTIATE_TEST_SUITE_P(MissionFlight, Px4StrongWind,
                          ::testing::Values("vtol-mission-planned-wind8", "vtol-mission-wind8-unplanned"));
 
+TEST(MissionFlight, Px4StyleHoldsTheLandLegsAltitudeUntilOverThePointInTurbulence) {
+  // The back transition in turbulence ends ~90 m short of the landing point: MC then holds the
+  // altitude it had when the land leg's reference went below it until within 2 m of the point. The
+  // hold is latched once; it had followed the vehicle up with every gust that lifted it, and in
+  // moderate turbulence ratcheted up from 20 to 30.8 m in 55 s (measured, with the land leg's
+  // reference descending to the ground). Measured with the latch: at most 0.43 m above the entry.
+  const Flown f = FlyPx4("vtol-mission-headwind6-turbulence");
+  const std::vector<std::string> modes = Modes(f);
+  ASSERT_EQ(modes.back(), "MC");
+  const double t_mc = f.result.closed_loop->stats.modes.back().t;
+  const auto& S = f.result.simulation.samples;
+  const auto entry = std::find_if(S.begin(), S.end(), [&](const Sample& s) { return s.t >= t_mc; });
+  ASSERT_NE(entry, S.end());
+  const Eigen::Vector2d point = f.scenario.control->reference->At(S.back().t).p_N.head<2>();
+  ASSERT_GT((entry->x.head<2>() - point).norm(), 50.0);  // the premise: it ends the back transition far off
+  double rise = 0;
+  for (auto s = entry; s != S.end(); ++s)
+    if ((s->x.head<2>() - point).norm() > 2) rise = std::max(rise, entry->x[2] - s->x[2]);
+  EXPECT_LT(rise, 1.0);
+}
+
 TEST(MissionFlight, Px4StyleQuadchutesWithADegradedTailAndLandsWhereItAborted) {
   // The back rotor at 60 %: the forward transition loses altitude and attitude, the quad-chute
   // aborts to hover over the point where it happened and lands there, upright and slowly.
