@@ -147,7 +147,8 @@ ClosedLoop::Measurement ClosedLoop::Measure(double t, const Vector12<double>& x)
 
 bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSample& r) {
   // The climb rate (a rotation) only where it can matter: at rest in a land leg, near the ground.
-  const bool now = r.phase == FlightPhase::kLand && r.v_N.isZero(0) && r.p_N.z() - x[2] <= kLandedHeight &&
+  // At rest: a plan's end can evaluate to a rounding residue (2e-16 m/s), not exactly 0.
+  const bool now = r.phase == FlightPhase::kLand && r.v_N.norm() <= kRestSpeed && r.p_N.z() - x[2] <= kLandedHeight &&
                    std::abs((RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).z()) <= kLandedSpeed;
   if (now && !landed_) landed_since_ = t;
   landed_ = now;

@@ -171,6 +171,8 @@ double PitotAirspeed(const Vector12<double>& x, const Eigen::Vector3d& w_N);
 inline constexpr double kLandedHeight = 0.1;  ///< [m]
 inline constexpr double kLandedSpeed = 0.1;   ///< [m/s]
 inline constexpr double kLandedTime = 1.0;    ///< [s]
+/// The reference's speed at or below which it is at rest [m/s] (far above a rounding residue).
+inline constexpr double kRestSpeed = 1e-9;
 
 /// The closed loop as a CommandSource: measurement → controller → command, at the input rate.
 /// With the vehicle's actuator layout it has a land detector: once a mission's land leg has come to

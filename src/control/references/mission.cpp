@@ -464,7 +464,7 @@ class Builder {
       return ParameterError(field.empty() ? at : at + "." + field, message);
     };
     const auto positive = [&](const char* field, double v) {
-      if (!(std::isfinite(v) && v > 0)) throw fail(field, fmt::format("value {} must be > 0", v));
+      if (!(std::isfinite(v) && v > 0)) throw fail(field, "must be > 0");
     };
     const char* name = ToString(leg.type);
     const bool forward = leg.type == MissionLeg::Type::kCruise || leg.type == MissionLeg::Type::kBackTransition;
@@ -494,8 +494,8 @@ class Builder {
         if (!leg.altitude && up) throw fail("altitude", "a take-off needs the altitude to climb to");
         if (!std::isfinite(target)) throw fail("altitude", "must be a finite altitude in m");
         if (up ? !(target > h) : !(target < h))
-          throw fail("altitude", fmt::format("{} {:.4g} m: the vehicle is at {:.4g} m here; a {} goes {}", target,
-                                             target, h, name, up ? "up" : "down"));
+          throw fail("altitude", fmt::format("{:.4g} m is not {} the vehicle's {:.4g} m here: a {} goes {}", target,
+                                             up ? "above" : "below", h, name, up ? "up" : "down"));
         const Eigen::Vector3d p1(p_.x(), p_.y(), -target);
         L.path.Line(p_, p1, psi_);
         L.speed = SpeedPlan::RestToRest(std::abs(target - h), rate, leg.vertical_accel);
@@ -505,7 +505,7 @@ class Builder {
       }
       case MissionLeg::Type::kHover:
         if (!(std::isfinite(leg.duration) && leg.duration >= 0))
-          throw fail("duration", fmt::format("value {} must be >= 0 s", leg.duration));
+          throw fail("duration", "must be >= 0 s");
         duration = leg.duration;
         break;
       case MissionLeg::Type::kTransition: {
@@ -547,10 +547,10 @@ class Builder {
       case MissionLeg::Type::kBackTransition: {
         positive("accel", leg.accel);
         if (!(std::isfinite(leg.bank_max) && leg.bank_max > 0 && leg.bank_max < kPi / 2))
-          throw fail("bank_max", fmt::format("value {} must be in (0, 90) deg", leg.bank_max * 180 / kPi));
+          throw fail("bank_max", "must be in (0, 90) deg");
         const bool cruise = leg.type == MissionLeg::Type::kCruise;
         const double v1 = cruise && leg.airspeed > 0 ? leg.airspeed : speed_;
-        if (!std::isfinite(v1) || v1 < 0) throw fail("airspeed", fmt::format("value {} must be >= 0 m/s", v1));
+        if (!std::isfinite(v1) || v1 < 0) throw fail("airspeed", "must be >= 0 m/s");
         // The turns' radius is that of the fastest ground speed: the airspeed and the whole planned wind.
         const double v_max = std::max(speed_, v1) + wind_.norm();
         const double R = v_max * v_max / (g_ * std::tan(leg.bank_max));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -188,6 +189,35 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   const Vector12<double>& end = f.result.simulation.samples.back().x;
   EXPECT_GT(std::hypot(end[0] - 0.0, end[1] - 300.0), 50.0);  // the landing point: (0, 300)
   EXPECT_LT(end[2], -0.2);                                   // in the air (it rests at z = −0.1 m)
+}
+
+TEST(MissionFlight, TheLandDetectorDisarmsWhereverTheLandLegEnds) {
+  // The calm mission with the back-transition stopping where its deceleration takes it (no to_m):
+  // the land leg then ends at 148.5 s with the reference's vertical speed at a rounding residue
+  // (−2.2e-16 m/s) instead of exactly 0, and a land detector that asked for exact rest never
+  // disarmed (the run's last 16 s on the gear with the rotors spinning).
+  std::string text;
+  {
+    std::ifstream in(test::SourcePath("configs/scenarios/vtol-mission.yaml"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  };
+  const std::string to = "to_m: [0, 300], ";
+  ASSERT_NE(text.find(to), std::string::npos);
+  replace(to, "");
+  replace("../", test::SourcePath("configs") + "/");
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "vtol-mission-no-to.yaml";
+  std::ofstream(file) << text;
+  Flown f{LoadScenario(file.string()), {}};
+  f.result = RunScenario(f.scenario);
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  ASSERT_TRUE(f.result.closed_loop->disarm_time.has_value());
+  EXPECT_GE(*f.result.closed_loop->disarm_time, f.Leg(Type::kLand).t_end + kLandedTime - 1e-9);
+  EXPECT_LE(*f.result.closed_loop->disarm_time, f.Leg(Type::kLand).t_end + kLandedTime + 0.5);
 }
 
 TEST(MissionFlight, LqrCorridorCruisesAtTheTopOfItsScheduleWithTheServoLags) {
