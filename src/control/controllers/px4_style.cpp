@@ -50,6 +50,7 @@ struct Px4Params {
   double trans_p2_dur = 1.0;    ///< VT_TRANS_P2_DUR [s]: the tilt's ramp to the airplane tilt
   double bt_tilt_dur = 1.0;     ///< VT_BT_TILT_DUR [s]: the tilt back up in the back transition
   double trans_timeout = 15;    ///< VT_TRANS_TIMEOUT [s]: quad-chute if the front transition takes longer
+  double yaw_err = 12 * kDegToRad;  ///< MIS_YAW_ERR: the heading error within which the transition may begin
   double qc_alt_loss = 20;      ///< the altitude a transition may lose before the quad-chute [m]
   double fw_qc_roll = 60 * kDegToRad;   ///< VT_FW_QC_R: |φ| beyond it in a transition or FW: quad-chute
   double fw_qc_pitch = 45 * kDegToRad;  ///< VT_FW_QC_P: |θ| beyond it: quad-chute
@@ -191,7 +192,12 @@ class Px4Style final : public Controller {
     const double altitude = -x[2];
     switch (mode_) {
       case Mode::kMc:
-        if (r.phase == FlightPhase::kForwardTransition) {
+        // As PX4's VTOL take-off aligns the heading before it transitions (its ALIGN_HEADING state):
+        // P1 begins once the transition leg's turn in place is over and the heading is within
+        // mis_yaw_err of it (tilting the rotors forward in the turn, the vehicle swung 40° past the
+        // heading and the transition timed out).
+        if (r.phase == FlightPhase::kForwardTransition && std::abs(r.psi_rate) <= kRestRate &&
+            std::abs(WrapAngle(x[8] - r.psi)) <= p_.yaw_err) {
           entry_altitude_ = altitude;
           transition_start_ = t;
           Switch(t, Mode::kFrontP1);
@@ -372,6 +378,9 @@ class Px4Style final : public Controller {
   Px4Params p_;
   /// The measured airspeed's low-pass (and its rate's): time constant [s], gain per update.
   static constexpr double kAirspeedTau = 0.25;
+  /// The reference's heading rate at or below which its turn in place is over [rad/s] (far above a
+  /// rounding residue).
+  static constexpr double kRestRate = 1e-9;
   /// The virtual target (FollowPath): the time over which it closes its lag behind the vehicle along
   /// the track [s], the lag of its rate [s] (critically damped: kCatchUpTime = 4 kRateTau), the plan's
   /// speed below which the plan is at rest [m/s], and how close to 1 the returning rate is taken as 1.
@@ -432,6 +441,7 @@ constexpr Px4Option kPx4Options[] = {
     {"vt_trans_p2_dur_s", &Px4Params::trans_p2_dur, 0.01, 60, 1},
     {"vt_bt_tilt_dur_s", &Px4Params::bt_tilt_dur, 0.01, 60, 1},
     {"vt_trans_timeout_s", &Px4Params::trans_timeout, 1, 600, 1},
+    {"mis_yaw_err_deg", &Px4Params::yaw_err, 0.1, 180, kDegToRad},
     {"vt_qc_alt_loss_m", &Px4Params::qc_alt_loss, 0.1, 1000, 1},
     {"vt_fw_qc_r_deg", &Px4Params::fw_qc_roll, 1, 180, kDegToRad},
     {"vt_fw_qc_p_deg", &Px4Params::fw_qc_pitch, 1, 180, kDegToRad},

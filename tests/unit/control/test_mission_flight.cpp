@@ -414,6 +414,39 @@ TEST(MissionFlight, Px4StyleWithPx4sP1AndADegradedTailFliesBackwardIntoTheGround
   EXPECT_LT(min_u, -10.0);               // backward, measured: −13 m/s
 }
 
+TEST(MissionFlight, Px4StyleAlignsItsHeadingBeforeTheTransition) {
+  // A transition east from a take-off facing north: the leg turns in place first (90° at 45°/s). P1
+  // began with the leg and tilted the rotors forward in the turn: the heading swung 40° past the
+  // leg's, the airspeed never reached vt_arsp_trans and the timeout quad-chuted it 15 s later. As
+  // PX4's take-off aligns the heading before it transitions, P1 now waits for the turn and a heading
+  // within mis_yaw_err (12°).
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "vtol-mission-east.yaml";
+  std::ofstream(file) << "name: vtol-mission-east\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
+                      << "\nduration_s: 130\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
+                      << test::SourcePath("configs/controllers/px4-style.yaml")
+                      << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
+                         "      - {type: takeoff, altitude_m: 20}\n"
+                         "      - {type: transition, airspeed_m_s: 16, heading_deg: 90}\n"
+                         "      - {type: cruise, waypoints_m: [[0, 400]]}\n"
+                         "      - {type: back-transition, to_m: [0, 600]}\n"
+                         "      - {type: land, altitude_m: 0.08}\n"
+                         "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\n"
+                         "termination: {ground_altitude_m: 0}\n";
+  Flown f{LoadScenario(file.string()), {}};
+  f.result = RunScenario(f.scenario);
+  ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
+  ASSERT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"}));
+  // P1 begins after the turn in place (90° at ≤ 45°/s takes more than 2 s), with the heading on the leg's.
+  const double p1 = f.result.closed_loop->stats.modes[1].t;
+  EXPECT_GT(p1, f.Leg(Type::kTransition).t_start + 2.0);  // measured: 2.94 s after the leg began
+  const auto& S = f.result.simulation.samples;
+  const auto at = std::find_if(S.begin(), S.end(), [&](const Sample& s) { return s.t >= p1; });
+  ASSERT_NE(at, S.end());
+  EXPECT_LT(std::abs(WrapAngle(at->x[8] - 90 * kDegToRad)), 12 * kDegToRad);
+  EXPECT_LE(f.mission().landing_error_m, 0.5);
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);  // measured: 0.04 m
+}
+
 TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
   const Flown f = FlyPx4("vtol-mission-headwind12");
   ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
