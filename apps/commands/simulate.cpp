@@ -132,13 +132,20 @@ int RunSimulate(const SimulateArgs& a) {
                               std::isnan(mission->touchdown_speed_m_s)
                                   ? ""
                                   : fmt::format(" at {:.3g} m/s", mission->touchdown_speed_m_s));
+        // What the mission has: a hover-only one has no transition, stall margin or cruise to report.
+        const double forward = mission->MaxAltitudeLoss(Leg::kTransition),
+                     back = mission->MaxAltitudeLoss(Leg::kBackTransition);
+        const auto loss = [](double l) { return std::isnan(l) ? std::string("–") : fmt::format("{:.3g} m", l); };
+        const std::string transitions =
+            std::isnan(forward) && std::isnan(back)
+                ? "no transitions"
+                : fmt::format("transitions lose {} (forward) and {} (back)", loss(forward), loss(back));
+        const double margin = mission->MinForwardFlightStallMargin(), per_km = mission->EnergyPerKm(Leg::kCruise);
         std::cout << fmt::format(
-            "mission: transitions lose {:.3g} m (forward) and {:.3g} m (back), least stall margin {:.3g} deg; {}, {}; "
-            "shaft energy {:.3g} kJ (cruise {:.3g} kJ/km)\n",
-            mission->MaxAltitudeLoss(Leg::kTransition), mission->MaxAltitudeLoss(Leg::kBackTransition),
-            mission->MinForwardFlightStallMargin(), landing,
+            "mission: {}{}; {}, {}; shaft energy {:.3g} kJ{}\n", transitions,
+            std::isnan(margin) ? "" : fmt::format(", least stall margin {:.3g} deg", margin), landing,
             c->disarm_time ? fmt::format("disarmed at {:.4g} s", *c->disarm_time) : "not disarmed", energy / 1000,
-            mission->EnergyPerKm(Leg::kCruise) / 1000);
+            std::isnan(per_km) ? "" : fmt::format(" (cruise {:.3g} kJ/km)", per_km / 1000));
       }
     }
     std::cout << fmt::format("wrote {}/trajectory.csv ({} samples), trajectory.mat and summary.json\n", a.output_dir,

@@ -115,6 +115,28 @@ TEST(VtolCli, AMissionCutShortHasNoLanding) {
   EXPECT_TRUE(m["touchdown_speed_m_s"].is_null()) << m.dump();
 }
 
+TEST(VtolCli, AHoverOnlyMissionPrintsWhatItHas) {
+  // Take-off, hover, land: no transition, no wing-borne leg, no cruise. The mission line says so,
+  // instead of "transitions lose nan m (forward) and nan m (back), least stall margin nan deg".
+  const fs::path dir = Scratch() / "hover-mission";
+  fs::create_directories(dir);
+  const fs::path file = dir / "hover-mission.yaml";
+  std::ofstream(file) << "name: hover-mission\nvehicle: " << SourcePath("configs/vehicles/tt1-vtol.yaml")
+                      << "\nduration_s: 40\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
+                      << SourcePath("configs/controllers/lqr-corridor.yaml")
+                      << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
+                         "      - {type: takeoff, altitude_m: 3}\n      - {type: hover, duration_s: 2}\n"
+                         "      - {type: land, altitude_m: 0.08}\n"
+                         "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 20}\n"
+                         "termination: {ground_altitude_m: 0}\n";
+  const CliResult r = Cli(fmt::format("simulate '{}' -o '{}'", file.string(), (dir / "out").string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("mission: no transitions; landed "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("stall margin"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("kJ/km"), std::string::npos) << r.out;
+}
+
 TEST(VtolCli, FiveInputOutputsKeepTheirColumns) {
   const fs::path dir = Scratch() / "sim5";
   const CliResult r = Cli(fmt::format("simulate --vehicle configs/vehicles/tt1.yaml --state 0,0,-10,0,0,0,0,0,0,0,0,0 "
