@@ -7,6 +7,8 @@
 
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/control/metrics.hpp"
+#include "tiltrotor/math/atmosphere.hpp"
+#include "tiltrotor/model/wing.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 
@@ -20,13 +22,16 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
   const auto& S = result.samples;
   const VehicleParams& v = plant.vehicle();
   const bool wing = v.wing && v.components.On("wing");
-  // The ground contact and wing components' indices in the samples' wrenches.
-  std::optional<std::size_t> ground, wing_index;
-  for (std::size_t c = 0; c < result.component_names.size(); ++c) {
+  // The ground contact component's index in the samples' wrenches.
+  std::optional<std::size_t> ground;
+  for (std::size_t c = 0; c < result.component_names.size(); ++c)
     if (result.component_names[c] == "ground_contact") ground = c;
-    if (result.component_names[c] == "wing") wing_index = c;
-  }
   const double weight = v.mass * plant.environment().gravity;
+  const double cl_max = wing ? CalcMaxLiftCoefficient(*v.wing).C_L_max : 0.0;
+  const EnvironmentParams& env = plant.environment();
+  const auto air_density = [&env](const Vector12<double>& x) {
+    return IsaAtmosphere<double>(env.constant_atmosphere ? env.origin_altitude : env.origin_altitude - x[2]).density;
+  };
   for (const MissionReference::Span& span : mission.spans()) {
     LegMetrics L;
     L.type = span.type;
@@ -55,10 +60,14 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
       L.max_pitch_deg = std::max(L.max_pitch_deg, std::abs(s.x[7]) * kRadToDeg);
       const Eigen::Matrix3d R = RotationFromEuler(s.x[6], s.x[7], s.x[8]);
       const Eigen::Vector3d air_B = s.x.segment<3>(3) - R.transpose() * s.wind_N;
-      // α counts where the wing matters, as in the corridor's stall rule (VTOL_SPEC §6): its force
-      // holds up at least TrimRules' wing_weight_fraction (20 %) of the weight.
-      const bool matters = wing_index && -(R * s.wrenches[*wing_index].F_B).z() >= TrimRules{}.wing_weight_fraction * weight;
-      if (matters) {
+      // α counts where the wing matters, by the trims' stall rule (VTOL_SPEC §5): at an airspeed where
+      // it could carry TrimRules' wing_weight_fraction (20 %) of the weight, ½ρV²S C_L,max ≥ 0.2 m g
+      // (tt1-vtol: V ≥ 4.7 m/s), whatever it carries: a stalled wing carries less, and its α must not
+      // drop out of the count for that. V is the airspeed in the plane of symmetry, √(u² + w²), and
+      // the air comes from ahead or below (|α| ≤ 90°): a hover in a crosswind (the air along y_B)
+      // or drifting tail first in a tailwind (α near ±180°) is no stall of the wing's.
+      const double q = 0.5 * air_density(s.x) * (air_B.x() * air_B.x() + air_B.z() * air_B.z());
+      if (wing && air_B.x() >= 0 && q * v.wing->area * cl_max >= TrimRules{}.wing_weight_fraction * weight) {
         const double alpha = std::atan2(air_B.z(), air_B.x()) * kRadToDeg;
         L.max_alpha_deg = std::isnan(L.max_alpha_deg) ? alpha : std::max(L.max_alpha_deg, alpha);
       }
