@@ -6,7 +6,9 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
+#include <variant>
 
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/config.hpp"
@@ -32,6 +34,38 @@ constexpr std::string_view kCampaignKeys[] = {"name", "description", "base", "ru
 constexpr std::string_view kDistKeys[] = {"dist", "low", "high", "mean", "sigma", "values", "count"};
 constexpr std::string_view kDistNames[] = {"uniform", "normal", "log-uniform", "choice", "grid"};
 constexpr std::string_view kCriterionKeys[] = {"min", "max"};
+
+/// A controller-option parameter: the base scenario's controller is built with the option at each
+/// end of the distribution's support (its values for a choice or a grid; a normal's mean where it is
+/// not truncated), so that a key the controller does not read, one that is not a number, or a value
+/// out of its range is an error at the parameter, before any run.
+void CheckControllerOption(const Scenario& base, const std::string& option, const Distribution& d, const YamlValue& at) {
+  std::vector<double> probes;
+  switch (d.kind) {
+    case Distribution::Kind::kFixed: probes = {d.a}; break;
+    case Distribution::Kind::kUniform:
+    case Distribution::Kind::kLogUniform: probes = {d.a, d.b}; break;
+    case Distribution::Kind::kNormal: probes = {d.low.value_or(d.a), d.high.value_or(d.a)}; break;
+    case Distribution::Kind::kChoice:
+    case Distribution::Kind::kGrid: probes = d.values; break;
+  }
+  const ClosedLoopSpec& control = *base.control;
+  const VehicleParams model = ControllerModel(base.Nominal(), control.mismatch);
+  for (const double value : probes) {
+    ControllerOptions options = control.controller.options;
+    options.Set(option, value);
+    try {
+      (void)MakeController(control.controller.type,
+                           ControllerSetup{model, ControllerEnvironment(base.environment), control.controller.rate},
+                           options);
+    } catch (const ParameterError& e) {
+      std::string message = e.what();
+      if (message.rfind(e.field() + ": ", 0) == 0) message = message.substr(e.field().size() + 2);
+      throw at.Error(fmt::format("option '{}' of controller '{}' (type {}) at {:g}: {}", e.field(),
+                                 control.controller.name, control.controller.type, value, message));
+    }
+  }
+}
 
 Distribution ReadDistribution(const YamlValue& v, const ParameterPathInfo& path) {
   Distribution d;
@@ -177,6 +211,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
       c.parameters.push_back({key, ReadDistribution(v, *p)});
+      if (const std::string_view option = ControllerOptionKey(key); !option.empty())
+        CheckControllerOption(c.base, std::string(option), c.parameters.back().distribution, v);
     }
   }
 
@@ -245,10 +281,17 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
   return c;
 }
 
-schema::Json schema::CampaignSchema() {
+schema::Json schema::CampaignSchema(std::span<const ControllerTypeOptions> controllers) {
   constexpr std::string_view kRequired[] = {"base", "runs"}, kDistRequired[] = {"dist"};
   std::vector<std::string_view> paths;
-  for (const ParameterPathInfo& p : CampaignParameterPaths()) paths.push_back(p.path);
+  for (const ParameterPathInfo& p : CampaignParameterPaths())
+    if (ControllerOptionKey(p.path).empty()) paths.push_back(p.path);
+  // The controller-option family: every numeric option some controller type reads.
+  std::set<std::string> options;
+  for (const ControllerTypeOptions& t : controllers)
+    for (const auto& [key, value] : t.defaults)
+      if (std::holds_alternative<double>(value)) options.insert(std::string(kControllerOptionPath) + key);
+  paths.insert(paths.end(), options.begin(), options.end());
   const std::vector<std::string_view> metrics = MetricNames();
   const Json distribution =
       Mapping(kDistKeys, {{"dist", Enum(kDistNames)}, {"values", ListOf(Number(), 1)}}, kDistRequired);

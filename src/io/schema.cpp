@@ -104,7 +104,7 @@ nlohmann::json ConfigSchema(ConfigKind kind, std::span<const ControllerTypeOptio
       what = "a controller file (configs/controllers/, docs/CONTROL.md)";
       break;
     case ConfigKind::kCampaign:
-      j = schema::CampaignSchema();
+      j = schema::CampaignSchema(controllers);
       what = "a campaign file (configs/campaigns/, docs/sweep.md)";
       break;
   }

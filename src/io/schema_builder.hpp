@@ -68,6 +68,8 @@ Json ControlSchema();
 Json ReferenceSchema();
 Json MissionSchema();
 /// A campaign file's root (src/io/campaign_config.cpp).
-Json CampaignSchema();
+/// `controllers`: every controller type's options, whose numeric ones are the campaign's
+/// control.controller.options.KEY parameter paths.
+Json CampaignSchema(std::span<const ControllerTypeOptions> controllers);
 
 }  // namespace tiltrotor::schema

@@ -216,13 +216,22 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 }  // namespace
 
+/// The controller-option family's row.
+constexpr ParameterPathInfo kControllerOptionInfo{
+    "control.controller.options.KEY", "the numeric controller option KEY (as in the controller file)", false, true};
+
 std::span<const ParameterPathInfo> CampaignParameterPaths() {
   static const std::vector<ParameterPathInfo> infos = [] {
     std::vector<ParameterPathInfo> v;
     for (const ParameterPath& p : Paths()) v.push_back(p.info);
+    v.push_back(kControllerOptionInfo);
     return v;
   }();
   return infos;
+}
+
+std::string_view ControllerOptionKey(std::string_view path) {
+  return path.starts_with(kControllerOptionPath) ? path.substr(kControllerOptionPath.size()) : std::string_view{};
 }
 
 std::span<const MetricInfo> CampaignMetrics() { return Metrics(); }
@@ -251,7 +260,7 @@ std::uint64_t SubSeed(std::uint64_t run_seed, std::string_view name) { return Sp
 const ParameterPathInfo* FindCampaignParameterPath(std::string_view path) {
   for (const ParameterPath& p : Paths())
     if (p.info.path == path) return &p.info;
-  return nullptr;
+  return ControllerOptionKey(path).empty() ? nullptr : &kControllerOptionInfo;
 }
 
 const MetricInfo* FindCampaignMetric(std::string_view name) {
@@ -292,6 +301,9 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
   for (const ParameterPath& p : Paths())
     for (std::size_t k = 0; k < c.parameters.size(); ++k)
       if (c.parameters[k].path == p.info.path) p.apply(s, c.base, values[k]);
+  for (std::size_t k = 0; k < c.parameters.size(); ++k)
+    if (const std::string_view key = ControllerOptionKey(c.parameters[k].path); !key.empty())
+      s.control->controller.options.Set(std::string(key), values[k]);
   if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
   if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
   return s;

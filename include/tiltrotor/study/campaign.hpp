@@ -68,8 +68,13 @@ struct ParameterPathInfo {
   bool closed_loop = false;  ///< needs a `control:` section in the base scenario
 };
 std::span<const ParameterPathInfo> CampaignParameterPaths();
-/// The row of `path`, or null.
+/// The row of `path`, or null. Besides the table's fixed paths, one family: kControllerOptionPath
+/// followed by a key (`control.controller.options.vt_arsp_trans_m_s`) sets that numeric option of
+/// the base scenario's controller (its row is the family's, listed last by CampaignParameterPaths).
 const ParameterPathInfo* FindCampaignParameterPath(std::string_view path);
+inline constexpr std::string_view kControllerOptionPath = "control.controller.options.";
+/// The option key of a controller-option path (ControllerOptionPath + key), or empty.
+std::string_view ControllerOptionKey(std::string_view path);
 /// Every metric name with its description; `closed_loop`: only for closed-loop base scenarios.
 struct MetricInfo {
   std::string_view name;

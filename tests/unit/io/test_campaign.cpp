@@ -155,6 +155,46 @@ TEST(Campaign, ParametersChangeTheRunScenario) {
   EXPECT_DOUBLE_EQ(s.initial.x0[7], 10 * M_PI / 180);
 }
 
+TEST(Campaign, ControllerOptionsAreParametersCheckedBeforeAnyRun) {
+  // control.controller.options.KEY sets that numeric option of the base scenario's controller (lqr
+  // here): a PX4 user sweeps vt_arsp_trans_m_s the same way.
+  const fs::path d = Dir();
+  const auto write = [&d](const std::string& parameter) {
+    const fs::path f = d / "c.yaml";
+    std::ofstream(f) << "base: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/hover-recovery-yaw90.yaml\n"
+                     << "runs: 2\nseed: 7\nparameters:\n  " << parameter << "\n";
+    return f;
+  };
+  const Campaign c = LoadCampaign(write("control.controller.options.position_error_limit_m: {dist: grid, values: [1, 3]}"));
+  for (long i = 0; i < 2; ++i) {
+    const Scenario s = MakeRunScenario(c, SampleParameters(c, i), 99);
+    EXPECT_DOUBLE_EQ(s.control->controller.options.Number("position_error_limit_m", 0), i == 0 ? 1.0 : 3.0);
+  }
+  EXPECT_FALSE(c.base.control->controller.options.Has("position_error_limit_m"));  // the base is left alone
+  const auto error = [&](const std::string& parameter) {
+    try {
+      LoadCampaign(write(parameter));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // Every error at the parameter's line (5), naming the controller and the value tried.
+  std::string e = error("control.controller.options.position_error_limit: 1");
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("of controller 'lqr' (type lqr) at 1: unknown option (did you mean 'position_error_limit_m'?)"),
+            std::string::npos) << e;
+  e = error("control.controller.options.position_error_limit_m: {dist: uniform, low: 0, high: 2}");
+  EXPECT_NE(e.find("at 0: value 0 is out of range"), std::string::npos) << e;
+  e = error("control.controller.options.max_position_error_m: 0.5");
+  EXPECT_NE(e.find("expected a list of 3 numbers"), std::string::npos) << e;
+  e = error("control.controller.type: 1");
+  EXPECT_NE(e.find("'control.controller.type' is not a number"), std::string::npos) << e;
+  // An open-loop base has no controller.
+  EXPECT_NE(LoadError("parameters:\n  control.controller.options.rate_hz: 100\n").find("needs a closed-loop base"),
+            std::string::npos);
+}
+
 TEST(Campaign, ThrustScaleAndCoMShiftOfAPropellerVehicleWithAWing) {
   // tt1-vtol: kT_scale scales the propeller's C_T(J) (its k_T is 0), kQ_scale its C_Q(J), and a CoM
   // shift moves the wing's r_ac with the rotors.
@@ -339,6 +379,39 @@ TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
 // acceptance in most of them (measured: 19; the margin allows one marginal case to flip with another
 // compiler's floating-point contraction), in calm air and in 8 m/s from the north (the weathervane and
 // the governor), and not at take-off in 11.3 m/s from the south-west (a ground impact).
+TEST(Campaign, ShippedPx4TransitionTuningShowsWhatTheParametersDo) {
+  // docs/control-px4-style.md ("Tuning the transition before flying it"): four of its 27 runs.
+  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/px4-transition-tuning.yaml");
+  EXPECT_EQ(c.runs, 27);
+  ASSERT_EQ(c.parameters.size(), 3u);
+  EXPECT_EQ(c.base.control->controller.type, "px4-style");
+  const auto column = [&](std::string_view name) {
+    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
+  };
+  // Run index = 9 arsp + 3 f_trans + bt_tilt over the grids [11, 13, 15] × [3, 5, 8] × [1, 2, 4].
+  const auto run = [&](long index, std::vector<double> want_parameters) {
+    const RunRecord r = RunCampaignIndex(c, index);
+    EXPECT_EQ(r.parameters, want_parameters);
+    EXPECT_EQ(r.status, "completed") << r.reason;
+    return r;
+  };
+  // The shipped file's (13 m/s, 5 s, 1 s): lands on the point; the back transition loses 1.8 m
+  // (measured; px4-style's mode switch, over the acceptance's 1.0 m).
+  RunRecord r = run(12, {13, 5, 1});
+  EXPECT_LT(r.metrics[column("landing_error_m")], 0.5);
+  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 1.0);
+  EXPECT_LT(r.metrics[column("back_transition_loss_m")], 2.5);
+  EXPECT_GT(r.metrics[column("stall_margin_deg")], 3.0);  // measured 3.7°
+  // VT_F_TRANS_DUR 3 s: the rotors tilt before the airspeed builds, the wing near its stall.
+  r = run(9, {13, 3, 1});
+  EXPECT_LT(r.metrics[column("stall_margin_deg")], 1.0);  // measured 0.4°
+  // VT_BT_TILT_DUR 4 s: the slower tilt back loses more (measured 5.75 m).
+  EXPECT_GT(run(14, {13, 5, 4}).metrics[column("back_transition_loss_m")], 4.0);
+  // VT_ARSP_TRANS 15 m/s is not reached within VT_TRANS_TIMEOUT: the quad-chute lands it where it
+  // aborted, ~320 m from the mission's point.
+  EXPECT_GT(run(21, {15, 5, 1}).metrics[column("landing_error_m")], 100.0);
+}
+
 TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
   const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-steady-winds.yaml");
   ASSERT_EQ(c.runs, 25);
