@@ -8,9 +8,9 @@
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/control/metrics.hpp"
 #include "tiltrotor/math/atmosphere.hpp"
-#include "tiltrotor/model/wing.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
+#include "tiltrotor/model/wing.hpp"
 
 namespace tiltrotor {
 

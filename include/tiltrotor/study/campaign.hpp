@@ -73,7 +73,7 @@ std::span<const ParameterPathInfo> CampaignParameterPaths();
 /// the base scenario's controller (its row is the family's, listed last by CampaignParameterPaths).
 const ParameterPathInfo* FindCampaignParameterPath(std::string_view path);
 inline constexpr std::string_view kControllerOptionPath = "control.controller.options.";
-/// The option key of a controller-option path (ControllerOptionPath + key), or empty.
+/// The option key of a controller-option path (kControllerOptionPath + key), or empty.
 std::string_view ControllerOptionKey(std::string_view path);
 /// Every metric name with its description; `closed_loop`: only for closed-loop base scenarios.
 struct MetricInfo {
