@@ -36,9 +36,10 @@ constexpr std::string_view kDistNames[] = {"uniform", "normal", "log-uniform", "
 constexpr std::string_view kCriterionKeys[] = {"min", "max"};
 
 /// A controller-option parameter: the base scenario's controller is built with the option at each
-/// end of the distribution's support (its values for a choice or a grid; a normal's mean where it is
-/// not truncated), so that a key the controller does not read, one that is not a number, or a value
-/// out of its range is an error at the parameter, before any run.
+/// end of the distribution's support (the least and the largest value of a choice or a grid; a
+/// normal's mean where it is not truncated), so that a key the controller does not read, one that is
+/// not a number, or a value out of its range (an interval) is an error at the parameter, before any
+/// run; two designs at most, however long a list of values.
 void CheckControllerOption(const Scenario& base, const std::string& option, const Distribution& d, const YamlValue& at) {
   std::vector<double> probes;
   switch (d.kind) {
@@ -47,8 +48,13 @@ void CheckControllerOption(const Scenario& base, const std::string& option, cons
     case Distribution::Kind::kLogUniform: probes = {d.a, d.b}; break;
     case Distribution::Kind::kNormal: probes = {d.low.value_or(d.a), d.high.value_or(d.a)}; break;
     case Distribution::Kind::kChoice:
-    case Distribution::Kind::kGrid: probes = d.values; break;
+    case Distribution::Kind::kGrid: {
+      const auto [lo, hi] = std::minmax_element(d.values.begin(), d.values.end());
+      probes = {*lo, *hi};
+      break;
+    }
   }
+  if (probes.size() == 2 && probes[0] == probes[1]) probes.pop_back();
   const ClosedLoopSpec& control = *base.control;
   const VehicleParams model = ControllerModel(base.Nominal(), control.mismatch);
   for (const double value : probes) {
