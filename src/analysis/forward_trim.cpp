@@ -16,7 +16,6 @@
 #include <utility>
 
 #include "tiltrotor/analysis/nlp.hpp"
-#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/wing.hpp"
@@ -33,11 +32,6 @@ std::pair<double, double> TrimRange(const ActuatorChannel& c, const TrimRules& r
   if (c.kind != ActuatorKind::kSurface) return {c.min, c.max};
   const double mid = 0.5 * (c.min + c.max);
   return {std::min(c.min + rules.surface_margin, mid), std::max(c.max - rules.surface_margin, mid)};
-}
-
-double Density(const Model<double>& model, const Eigen::Vector3d& p_NB_N) {
-  const EnvironmentParams& env = model.environment();
-  return IsaAtmosphere<double>(env.constant_atmosphere ? env.origin_altitude : env.origin_altitude - p_NB_N.z()).density;
 }
 
 /// The trim state of a level (or climbing) straight flight at attitude (φ, θ): V = R(Φ)ᵀ v_NB_N, Ω = 0.
@@ -326,7 +320,7 @@ TrimGuess ForwardTrimSolver::AirplaneGuess(const ForwardTrimSpec& spec) const {
   const VehicleParams& veh = model_.vehicle();
   const WingParams& w = *veh.wing;
   const ActuatorLayout& layout = model_.layout();
-  const double rho = Density(model_, spec.p_NB_N), V = std::max(spec.airspeed, 1.0);
+  const double rho = model_.environment().AirDensity(spec.p_NB_N.z()), V = std::max(spec.airspeed, 1.0);
   const double q = 0.5 * rho * V * V;
   const double C_L = std::min(veh.mass * model_.environment().gravity / (q * w.area), 0.95 * cl_max_);
   const double alpha = std::min((C_L - w.C_L_0) / w.C_L_alpha, alpha_cl_max_);
@@ -342,7 +336,7 @@ TrimGuess ForwardTrimSolver::AirplaneGuess(const ForwardTrimSpec& spec) const {
 
 double ForwardTrimSolver::WingCapacity(double airspeed, const Eigen::Vector3d& p_NB_N) const {
   const VehicleParams& veh = model_.vehicle();
-  return 0.5 * Density(model_, p_NB_N) * airspeed * airspeed * veh.wing->area * cl_max_ /
+  return 0.5 * model_.environment().AirDensity(p_NB_N.z()) * airspeed * airspeed * veh.wing->area * cl_max_ /
          (veh.mass * model_.environment().gravity);
 }
 

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "tiltrotor/math/rotation.hpp"
-#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/units.hpp"
 
 namespace tiltrotor {
@@ -35,12 +34,6 @@ constexpr std::array<const char*, 12> kRowUnits{"m/s", "m/s", "m/s", "m/s^2", "m
                                                 "rad/s", "rad/s", "rad/s", "rad/s^2", "rad/s^2", "rad/s^2"};
 
 using TrimVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTrimVariables, 1>;
-
-/// ISA density at the trim's position (what the propeller law sees; a static rotor ignores it).
-double TrimDensity(const Model<double>& model, const Eigen::Vector3d& p_NB_N) {
-  const EnvironmentParams& env = model.environment();
-  return IsaAtmosphere<double>(env.constant_atmosphere ? env.origin_altitude : env.origin_altitude - p_NB_N.z()).density;
-}
 
 /// Every violated actuator limit of u, joined by "; " (empty if u is within all limits). Rotor limits
 /// are stated with the thrust at the trim's inflow (`loads`).
@@ -163,7 +156,7 @@ class TrimProblem {
     x_dot_[8] = spec.turn_rate;
     const ActuatorLayout& layout = model.layout();
     n_ = kZInput + layout.size();
-    rho_ = TrimDensity(model, spec.p_NB_N);
+    rho_ = model.environment().AirDensity(spec.p_NB_N.z());
     const std::vector<std::string> names = TrimVariableNames(layout);
     for (int k = 0; k < n_; ++k) {
       const auto it = fixed.find(names[static_cast<std::size_t>(k)]);
@@ -433,7 +426,7 @@ HoverTrim SolveHoverTrim(const Model<double>& model, double psi, const Eigen::Ve
   if (Tb < 0)
     throw TrimError(fmt::format("hover needs tail thrust {:.4g} N < 0: the CoM is not between the front-rotor "
                                 "station and the tail rotor, so no hover trim exists", Tb));
-  const double rho = TrimDensity(model, p_N);
+  const double rho = model.environment().AirDensity(p_N.z());
   trim.u = InputsFromVirtual(veh, model.layout(), trim.v, rho);
   for (int j = 0; j < 2; ++j)
     if (trim.v[2 * j + 1] <= 0)

@@ -7,7 +7,6 @@
 
 #include "tiltrotor/analysis/forward_trim.hpp"
 #include "tiltrotor/control/metrics.hpp"
-#include "tiltrotor/math/atmosphere.hpp"
 #include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/wing.hpp"
@@ -28,10 +27,6 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
     if (result.component_names[c] == "ground_contact") ground = c;
   const double weight = v.mass * plant.environment().gravity;
   const double cl_max = wing ? CalcMaxLiftCoefficient(*v.wing).C_L_max : 0.0;
-  const EnvironmentParams& env = plant.environment();
-  const auto air_density = [&env](const Vector12<double>& x) {
-    return IsaAtmosphere<double>(env.constant_atmosphere ? env.origin_altitude : env.origin_altitude - x[2]).density;
-  };
   for (const MissionReference::Span& span : mission.spans()) {
     LegMetrics L;
     L.type = span.type;
@@ -66,7 +61,7 @@ MissionMetrics ComputeMissionMetrics(const SimulationResult& result, const Missi
       // drop out of the count for that. V is the airspeed in the plane of symmetry, √(u² + w²), and
       // the air comes from ahead or below (|α| ≤ 90°): a hover in a crosswind (the air along y_B)
       // or drifting tail first in a tailwind (α near ±180°) is no stall of the wing's.
-      const double q = 0.5 * air_density(s.x) * (air_B.x() * air_B.x() + air_B.z() * air_B.z());
+      const double q = 0.5 * plant.environment().AirDensity(s.x[2]) * (air_B.x() * air_B.x() + air_B.z() * air_B.z());
       if (wing && air_B.x() >= 0 && q * v.wing->area * cl_max >= TrimRules{}.wing_weight_fraction * weight) {
         const double alpha = std::atan2(air_B.z(), air_B.x()) * kRadToDeg;
         L.max_alpha_deg = std::isnan(L.max_alpha_deg) ? alpha : std::max(L.max_alpha_deg, alpha);

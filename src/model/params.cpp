@@ -138,6 +138,10 @@ void LandingGearParams::Validate(const std::string& prefix) const {
   RequirePositive(prefix + "friction_speed", friction_speed);
 }
 
+double EnvironmentParams::AirDensity(double z_N) const {
+  return IsaAtmosphere<double>(constant_atmosphere ? origin_altitude : origin_altitude - z_N).density;
+}
+
 void EnvironmentParams::Validate() const {
   RequireNonNegative("gravity", gravity);
   RequireFinite("origin_altitude", origin_altitude);

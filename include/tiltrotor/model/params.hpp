@@ -218,6 +218,9 @@ struct EnvironmentParams {
   /// from `termination.ground_altitude_m`.
   std::optional<double> ground_altitude;
 
+  /// The ISA air density at NED height z_N [kg/m³]: at the origin's altitude with a constant
+  /// atmosphere, else at origin_altitude − z_N (what the propeller law and the wing see there).
+  double AirDensity(double z_N) const;
   void Validate() const;
 };
 

@@ -45,6 +45,22 @@ Flown Fly(const std::string& name) {
   return f;
 }
 
+/// A mission nobody ships: tt1-vtol from its gear at the origin, flown for `duration_s` by
+/// configs/controllers/`controller`.yaml, its legs the YAML lines `legs` ("      - {type: ...}\n" each).
+Flown FlyMission(const std::string& name, const std::string& controller, double duration_s, const std::string& legs) {
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / (name + ".yaml");
+  std::ofstream(file) << "name: " << name << "\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
+                      << "\nduration_s: " << duration_s << "\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
+                      << test::SourcePath("configs/controllers/" + controller + ".yaml")
+                      << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
+                      << legs
+                      << "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\n"
+                         "termination: {ground_altitude_m: 0}\n";
+  Flown f{LoadScenario(file.string()), {}};
+  f.result = RunScenario(f.scenario);
+  return f;
+}
+
 /// What every mission flight must do: complete, land within 0.5 m of the point at ≤ 0.5 m/s, and in
 /// the forward flight legs keep α ≤ α₀ − 3° where the wing matters. `max_loss`: the altitude a
 /// transition may lose (the acceptance: 1.0 m); `max_touchdown`: the touchdown's vertical speed (0.5 m/s).
@@ -225,22 +241,12 @@ TEST(MissionFlight, LqrCorridorCruisesAtTheTopOfItsScheduleWithTheServoLags) {
   // schedule's gains there drove a 6-Hz elevon-servo mode (the 50-ms servo lag, the rate limit) that
   // grew from t ≈ 45 s and ended in a ground impact; min_lagged_damping (0.2, the default) redesigns
   // such points with heavier elevon weights until the loop with the lags is damped.
-  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "vtol-cruise-22.yaml";
-  {
-    std::ofstream out(file);
-    out << "name: vtol-cruise-22\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
-        << "\nduration_s: 200\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
-        << test::SourcePath("configs/controllers/lqr-corridor.yaml")
-        << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
-           "      - {type: takeoff, altitude_m: 20}\n"
-           "      - {type: transition, airspeed_m_s: 22, heading_deg: 0}\n"
-           "      - {type: cruise, waypoints_m: [[800, 0]]}\n"
-           "      - {type: back-transition}\n"
-           "      - {type: land, altitude_m: 0.08}\n"
-           "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\ntermination: {ground_altitude_m: 0}\n";
-  }
-  Flown f{LoadScenario(file.string()), {}};
-  f.result = RunScenario(f.scenario);
+  Flown f = FlyMission("vtol-cruise-22", "lqr-corridor", 200,
+                       "      - {type: takeoff, altitude_m: 20}\n"
+                       "      - {type: transition, airspeed_m_s: 22, heading_deg: 0}\n"
+                       "      - {type: cruise, waypoints_m: [[800, 0]]}\n"
+                       "      - {type: back-transition}\n"
+                       "      - {type: land, altitude_m: 0.08}\n");
   ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
   EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);     // measured: 0.27 m
   EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);  // measured: 0.17 m
@@ -420,20 +426,12 @@ TEST(MissionFlight, Px4StyleAlignsItsHeadingBeforeTheTransition) {
   // leg's, the airspeed never reached vt_arsp_trans and the timeout quad-chuted it 15 s later. As
   // PX4's take-off aligns the heading before it transitions, P1 now waits for the turn and a heading
   // within mis_yaw_err (12°).
-  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "vtol-mission-east.yaml";
-  std::ofstream(file) << "name: vtol-mission-east\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
-                      << "\nduration_s: 130\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
-                      << test::SourcePath("configs/controllers/px4-style.yaml")
-                      << "\n  reference:\n    type: mission\n    start_m: [0, 0, -0.1]\n    legs:\n"
-                         "      - {type: takeoff, altitude_m: 20}\n"
-                         "      - {type: transition, airspeed_m_s: 16, heading_deg: 90}\n"
-                         "      - {type: cruise, waypoints_m: [[0, 400]]}\n"
-                         "      - {type: back-transition, to_m: [0, 600]}\n"
-                         "      - {type: land, altitude_m: 0.08}\n"
-                         "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\n"
-                         "termination: {ground_altitude_m: 0}\n";
-  Flown f{LoadScenario(file.string()), {}};
-  f.result = RunScenario(f.scenario);
+  const Flown f = FlyMission("vtol-mission-east", "px4-style", 130,
+                             "      - {type: takeoff, altitude_m: 20}\n"
+                             "      - {type: transition, airspeed_m_s: 16, heading_deg: 90}\n"
+                             "      - {type: cruise, waypoints_m: [[0, 400]]}\n"
+                             "      - {type: back-transition, to_m: [0, 600]}\n"
+                             "      - {type: land, altitude_m: 0.08}\n");
   ASSERT_EQ(f.result.simulation.status, SimStatus::kCompleted) << f.result.simulation.reason;
   ASSERT_EQ(Modes(f), (std::vector<std::string>{"MC", "FRONT_P1", "FRONT_P2", "FW", "BACK", "MC"}));
   // P1 begins after the turn in place (90° at ≤ 45°/s takes more than 2 s), with the heading on the leg's.

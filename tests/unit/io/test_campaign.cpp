@@ -29,19 +29,22 @@ fs::path Dir() {
   return d;
 }
 
-/// A campaign file on the open-loop TT-1 scenario with `body` appended.
-fs::path WriteCampaign(const fs::path& dir, const std::string& body, long runs = 10) {
+constexpr const char* kOpenLoop = "configs/scenarios/tt1-open-loop.yaml";
+
+/// A campaign file on the scenario `base` (the open-loop TT-1 one by default) with `body` appended
+/// from its line 4.
+fs::path WriteCampaign(const fs::path& dir, const std::string& body, long runs = 10, const std::string& base = kOpenLoop) {
   const fs::path f = dir / "c.yaml";
-  std::ofstream(f) << "base: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/tt1-open-loop.yaml\n"
+  std::ofstream(f) << "base: " << TILTROTOR_SOURCE_DIR << "/" << base << "\n"
                    << "runs: " << runs << "\nseed: 7\n"
                    << body;
   return f;
 }
 
-/// The ConfigError message of loading `body`, or "" if it loads.
-std::string LoadError(const std::string& body) {
+/// The ConfigError message of loading `body` on `base`, or "" if it loads.
+std::string LoadError(const std::string& body, const std::string& base = kOpenLoop) {
   try {
-    LoadCampaign(WriteCampaign(Dir(), body));
+    LoadCampaign(WriteCampaign(Dir(), body, 10, base));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -158,27 +161,16 @@ TEST(Campaign, ParametersChangeTheRunScenario) {
 TEST(Campaign, ControllerOptionsAreParametersCheckedBeforeAnyRun) {
   // control.controller.options.KEY sets that numeric option of the base scenario's controller (lqr
   // here): a PX4 user sweeps vt_arsp_trans_m_s the same way.
-  const fs::path d = Dir();
-  const auto write = [&d](const std::string& parameter) {
-    const fs::path f = d / "c.yaml";
-    std::ofstream(f) << "base: " << TILTROTOR_SOURCE_DIR << "/configs/scenarios/hover-recovery-yaw90.yaml\n"
-                     << "runs: 2\nseed: 7\nparameters:\n  " << parameter << "\n";
-    return f;
-  };
-  const Campaign c = LoadCampaign(write("control.controller.options.position_error_limit_m: {dist: grid, values: [1, 3]}"));
+  const std::string base = "configs/scenarios/hover-recovery-yaw90.yaml";
+  const auto body = [](const std::string& parameter) { return "parameters:\n  " + parameter + "\n"; };
+  const Campaign c = LoadCampaign(WriteCampaign(
+      Dir(), body("control.controller.options.position_error_limit_m: {dist: grid, values: [1, 3]}"), 2, base));
   for (long i = 0; i < 2; ++i) {
     const Scenario s = MakeRunScenario(c, SampleParameters(c, i), 99);
     EXPECT_DOUBLE_EQ(s.control->controller.options.Number("position_error_limit_m", 0), i == 0 ? 1.0 : 3.0);
   }
   EXPECT_FALSE(c.base.control->controller.options.Has("position_error_limit_m"));  // the base is left alone
-  const auto error = [&](const std::string& parameter) {
-    try {
-      LoadCampaign(write(parameter));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error = [&](const std::string& parameter) { return LoadError(body(parameter), base); };
   // Every error at the parameter's line (5), naming the controller and the value tried.
   std::string e = error("control.controller.options.position_error_limit: 1");
   EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
