@@ -35,12 +35,9 @@ constexpr std::string_view kDistKeys[] = {"dist", "low", "high", "mean", "sigma"
 constexpr std::string_view kDistNames[] = {"uniform", "normal", "log-uniform", "choice", "grid"};
 constexpr std::string_view kCriterionKeys[] = {"min", "max"};
 
-/// A controller-option parameter: the base scenario's controller is built with the option at each
-/// end of the distribution's support (the least and the largest value of a choice or a grid; a
-/// normal's mean where it is not truncated), so that a key the controller does not read, one that is
-/// not a number, or a value out of its range (an interval) is an error at the parameter, before any
-/// run; two designs at most, however long a list of values.
-void CheckControllerOption(const Scenario& base, const std::string& option, const Distribution& d, const YamlValue& at) {
+/// Where a parameter's values are checked at load: each end of the distribution's support (the least
+/// and the largest value of a choice or a grid; a normal's mean where it is not truncated).
+std::vector<double> Probes(const Distribution& d) {
   std::vector<double> probes;
   switch (d.kind) {
     case Distribution::Kind::kFixed: probes = {d.a}; break;
@@ -55,6 +52,15 @@ void CheckControllerOption(const Scenario& base, const std::string& option, cons
     }
   }
   if (probes.size() == 2 && probes[0] == probes[1]) probes.pop_back();
+  return probes;
+}
+
+/// A controller-option parameter: the base scenario's controller is built with the option at the
+/// Probes, so that a key the controller does not read, one that is not a number, or a value out of its
+/// range (an interval) is an error at the parameter, before any run; two designs at most, however
+/// long a list of values.
+void CheckControllerOption(const Scenario& base, const std::string& option, const Distribution& d, const YamlValue& at) {
+  const std::vector<double> probes = Probes(d);
   const ClosedLoopSpec& control = *base.control;
   const VehicleParams model = ControllerModel(base.Nominal(), control.mismatch);
   for (const double value : probes) {
@@ -69,6 +75,87 @@ void CheckControllerOption(const Scenario& base, const std::string& option, cons
       if (message.rfind(e.field() + ": ", 0) == 0) message = message.substr(e.field().size() + 2);
       throw at.Error(fmt::format("option '{}' of controller '{}' (type {}) at {:g}: {}", e.field(),
                                  control.controller.name, control.controller.type, value, message));
+    }
+  }
+}
+
+/// A mission-leg parameter: the base scenario's reference is a mission with that leg, the key is a
+/// number of that leg's type (a did-you-mean), and the mission can be built with the value at the
+/// Probes (a deceleration too short for its stop point, a take-off below the vehicle, ...).
+void CheckMissionLeg(const Scenario& base, const MissionLegPath& path, const Distribution& d, const YamlValue& at) {
+  const auto* mission = dynamic_cast<const MissionReference*>(base.control->reference.get());
+  if (!mission)
+    throw at.Error("control.reference.legs[N].KEY needs a base scenario whose reference is a mission "
+                   "(reference: {type: mission, legs: [...]})");
+  const std::vector<MissionLeg>& legs = mission->legs();
+  if (path.leg >= legs.size()) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < legs.size(); ++k) names.push_back(fmt::format("legs[{}] {}", k, ToString(legs[k].type)));
+    throw at.Error(fmt::format("the base mission has no leg {}: its {} legs are {}", path.leg, legs.size(),
+                               fmt::join(names, ", ")));
+  }
+  const MissionLeg::Type type = legs[path.leg].type;
+  std::vector<std::string_view> keys;
+  for (const MissionLegNumber& n : MissionLegNumbers(type)) keys.push_back(n.key);
+  if (std::find(keys.begin(), keys.end(), path.key) == keys.end()) {
+    const auto hint = Suggest(path.key, keys);
+    throw at.Error(fmt::format("legs[{}] is a {} leg, which has no numeric key '{}'{}; its numeric keys: {}", path.leg,
+                               ToString(type), path.key, hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                               fmt::join(keys, ", ")));
+  }
+  const std::string own = fmt::format("legs[{}]", path.leg);
+  for (const double value : Probes(d)) {
+    try {
+      const std::pair<MissionLegPath, double> change{path, value};
+      (void)MissionWithLegValues(*mission, {&change, 1});
+    } catch (const ParameterError& e) {
+      std::string message = e.what();
+      // The leg's own field is the key's (its SI name says no more); another leg's stays named.
+      if (e.field() == own || e.field().rfind(own + ".", 0) == 0) message = message.substr(e.field().size() + 2);
+      throw at.Error(fmt::format("legs[{}] ({}) {} at {:g}: {}", path.leg, ToString(type), path.key, value, message));
+    }
+  }
+}
+
+/// A duration parameter: the run at each of its Probes is within the simulator's bounds (steps,
+/// samples, turbulence samples), checked as the base scenario's duration is.
+void CheckDuration(const Scenario& base, const Distribution& d, const YamlValue& at) {
+  for (const double value : Probes(d)) {
+    try {
+      SimulationOptions options = base.options;
+      options.duration = value;
+      options.Validate();
+      if (base.wind.turbulence) CheckTurbulenceSamples(*base.wind.turbulence, value);
+    } catch (const ParameterError& e) {
+      throw at.Error(fmt::format("at {:g} s: {}", value, e.what()));
+    }
+  }
+}
+
+/// A mission-leg parameter must not push the mission's end past the run's end where the base's
+/// mission ends within it: its landing would silently not be flown (NaN landing metrics). Checked at
+/// each leg parameter's Probes, the others at the base's values, against the shortest duration.
+void CheckMissionFits(const Campaign& c, const std::vector<YamlValue>& at) {
+  const auto* mission = c.base.control ? dynamic_cast<const MissionReference*>(c.base.control->reference.get()) : nullptr;
+  if (!mission) return;
+  double duration = c.base.options.duration;
+  for (const CampaignParameter& p : c.parameters)
+    if (p.path == "duration_s") {
+      const std::vector<double> probes = Probes(p.distribution);
+      duration = *std::min_element(probes.begin(), probes.end());
+    }
+  if (mission->EndTime() > duration) return;  // the base does not fly it to the end either
+  for (std::size_t k = 0; k < c.parameters.size(); ++k) {
+    const CampaignParameter& p = c.parameters[k];
+    const auto leg = ParseMissionLegPath(p.path);
+    if (!leg) continue;
+    for (const double value : Probes(p.distribution)) {
+      const std::pair<MissionLegPath, double> change{*leg, value};
+      const double end = MissionWithLegValues(*mission, {&change, 1})->EndTime();
+      if (end > duration)
+        throw at[k].Error(fmt::format("at {:g} the mission ends at {:.1f} s, after the run ({:g} s): its last legs "
+                                            "would not be flown; lengthen the runs with duration_s (a parameter too)",
+                                      value, end, duration));
     }
   }
 }
@@ -200,11 +287,15 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     if (!params->IsMap()) params->FailType("not a mapping", "a mapping of parameter paths to distributions");
     std::vector<std::string_view> names;
     for (const ParameterPathInfo& p : CampaignParameterPaths()) names.push_back(p.path);
+    std::vector<YamlValue> at;  // each parameter's value, for errors about several
     for (const auto& kv : params->node()) {
       const std::string key = kv.first.as<std::string>();
       const YamlValue v(doc, kv.second, params->ChildPath(key), kv.first.Mark());
       const ParameterPathInfo* p = FindCampaignParameterPath(key);
       if (!p) {
+        if (key.starts_with(kMissionLegPath))
+          throw v.Error(fmt::format("'{}' is not a mission-leg path: expected control.reference.legs[N].KEY (N a leg's "
+                                    "index from 0, KEY one of its numeric keys)", key));
         for (const std::string_view prefix : kNonNumericPrefixes)
           if (key == prefix || key.rfind(std::string(prefix) + ".", 0) == 0)
             throw v.Error(fmt::format("'{}' is not a number: only numeric parameters can be sampled", key));
@@ -217,9 +308,13 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
       c.parameters.push_back({key, ReadDistribution(v, *p)});
+      at.push_back(v);
       if (const std::string_view option = ControllerOptionKey(key); !option.empty())
         CheckControllerOption(c.base, std::string(option), c.parameters.back().distribution, v);
+      if (const auto leg = ParseMissionLegPath(key)) CheckMissionLeg(c.base, *leg, c.parameters.back().distribution, v);
+      if (key == "duration_s") CheckDuration(c.base, c.parameters.back().distribution, v);
     }
+    CheckMissionFits(c, at);
   }
 
   const auto check_metric = [&](const YamlValue& at, const std::string& name) {
@@ -291,13 +386,19 @@ schema::Json schema::CampaignSchema(std::span<const ControllerTypeOptions> contr
   constexpr std::string_view kRequired[] = {"base", "runs"}, kDistRequired[] = {"dist"};
   std::vector<std::string_view> paths;
   for (const ParameterPathInfo& p : CampaignParameterPaths())
-    if (ControllerOptionKey(p.path).empty()) paths.push_back(p.path);
+    if (ControllerOptionKey(p.path).empty() && !p.path.starts_with(kMissionLegPath)) paths.push_back(p.path);
   // The controller-option family: every numeric option some controller type reads.
   std::set<std::string> options;
   for (const ControllerTypeOptions& t : controllers)
     for (const auto& [key, value] : t.defaults)
       if (std::holds_alternative<double>(value)) options.insert(std::string(kControllerOptionPath) + key);
   paths.insert(paths.end(), options.begin(), options.end());
+  // The mission-leg family: an index and any leg type's numeric key.
+  std::set<std::string_view> leg_keys;
+  for (int type = 0; type <= static_cast<int>(MissionLeg::Type::kLand); ++type)
+    for (const MissionLegNumber& n : MissionLegNumbers(static_cast<MissionLeg::Type>(type))) leg_keys.insert(n.key);
+  const Json leg_path = {{"type", "string"},
+                         {"pattern", fmt::format("^control\\.reference\\.legs\\[[0-9]+\\]\\.({})$", fmt::join(leg_keys, "|"))}};
   const std::vector<std::string_view> metrics = MetricNames();
   const Json distribution =
       Mapping(kDistKeys, {{"dist", Enum(kDistNames)}, {"values", ListOf(Number(), 1)}}, kDistRequired);
@@ -307,7 +408,7 @@ schema::Json schema::CampaignSchema(std::span<const ControllerTypeOptions> contr
                   {"base", String()},
                   {"runs", {{"type", "integer"}, {"minimum", 1}}},
                   {"seed", {{"type", "integer"}, {"minimum", 0}}},
-                  {"parameters", MapOf(Enum(paths), AnyOf({Number(), distribution}))},
+                  {"parameters", MapOf(AnyOf({Enum(paths), leg_path}), AnyOf({Number(), distribution}))},
                   {"metrics", ListOf(Enum(metrics))},
                   {"pass", MapOf(Enum(metrics), AnyOf({Bool(), Mapping(kCriterionKeys, {{"min", Number()}, {"max", Number()}})}))},
                   {"worst_by", Enum(metrics)}},

@@ -62,6 +62,8 @@ const std::vector<ParameterPath>& Paths() {
                          std::function<void(Scenario&, const Scenario&, double)> f) {
       p.push_back({{path, desc, positive, closed}, std::move(f)});
     };
+    add("duration_s", "the run's duration [s] (replaces the base value)", true, false,
+        [](Scenario& s, const Scenario&, double v) { s.options.duration = v; });
     add("vehicle.mass_kg", "plant mass [kg] (replaces the base value)", true,
         false, [](Scenario& s, const Scenario&, double v) { s.vehicle.mass = v; });
     add("vehicle.mass_scale", "plant mass = base mass x value", true, false,
@@ -220,11 +222,16 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 constexpr ParameterPathInfo kControllerOptionInfo{
     "control.controller.options.KEY", "the numeric controller option KEY (as in the controller file)", false, true};
 
+/// The mission-leg family's row.
+constexpr ParameterPathInfo kMissionLegInfo{
+    "control.reference.legs[N].KEY", "the numeric key KEY of leg N (from 0) of the base scenario's mission", false, true};
+
 std::span<const ParameterPathInfo> CampaignParameterPaths() {
   static const std::vector<ParameterPathInfo> infos = [] {
     std::vector<ParameterPathInfo> v;
     for (const ParameterPath& p : Paths()) v.push_back(p.info);
     v.push_back(kControllerOptionInfo);
+    v.push_back(kMissionLegInfo);
     return v;
   }();
   return infos;
@@ -232,6 +239,39 @@ std::span<const ParameterPathInfo> CampaignParameterPaths() {
 
 std::string_view ControllerOptionKey(std::string_view path) {
   return path.starts_with(kControllerOptionPath) ? path.substr(kControllerOptionPath.size()) : std::string_view{};
+}
+
+std::optional<MissionLegPath> ParseMissionLegPath(std::string_view path) {
+  if (!path.starts_with(kMissionLegPath)) return std::nullopt;
+  std::string_view rest = path.substr(kMissionLegPath.size());
+  const std::size_t close = rest.find("].");
+  if (close == 0 || close == std::string_view::npos || close > 6) return std::nullopt;  // at most 999 999
+  MissionLegPath p;
+  for (const char c : rest.substr(0, close)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    p.leg = p.leg * 10 + static_cast<std::size_t>(c - '0');
+  }
+  p.key = rest.substr(close + 2);
+  if (p.key.empty()) return std::nullopt;
+  return p;
+}
+
+std::shared_ptr<const MissionReference> MissionWithLegValues(
+    const MissionReference& mission, std::span<const std::pair<MissionLegPath, double>> values) {
+  std::vector<MissionLeg> legs = mission.legs();
+  for (const auto& [path, value] : values) {
+    if (path.leg >= legs.size())
+      throw std::invalid_argument(
+          fmt::format("the mission has no leg {}: it has {} (legs[0] to legs[{}])", path.leg, legs.size(), legs.size() - 1));
+    MissionLeg& leg = legs[path.leg];
+    const auto numbers = MissionLegNumbers(leg.type);
+    const auto it = std::find_if(numbers.begin(), numbers.end(), [&](const MissionLegNumber& n) { return n.key == path.key; });
+    if (it == numbers.end())
+      throw std::invalid_argument(fmt::format("leg {} is a {} leg, which has no numeric key '{}'", path.leg,
+                                              ToString(leg.type), path.key));
+    it->set(leg, value * it->to_si);
+  }
+  return std::make_shared<MissionReference>(mission.start(), std::move(legs));
 }
 
 std::span<const MetricInfo> CampaignMetrics() { return Metrics(); }
@@ -260,7 +300,8 @@ std::uint64_t SubSeed(std::uint64_t run_seed, std::string_view name) { return Sp
 const ParameterPathInfo* FindCampaignParameterPath(std::string_view path) {
   for (const ParameterPath& p : Paths())
     if (p.info.path == path) return &p.info;
-  return ControllerOptionKey(path).empty() ? nullptr : &kControllerOptionInfo;
+  if (!ControllerOptionKey(path).empty()) return &kControllerOptionInfo;
+  return ParseMissionLegPath(path) ? &kMissionLegInfo : nullptr;
 }
 
 const MetricInfo* FindCampaignMetric(std::string_view name) {
@@ -304,6 +345,14 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
   for (std::size_t k = 0; k < c.parameters.size(); ++k)
     if (const std::string_view key = ControllerOptionKey(c.parameters[k].path); !key.empty())
       s.control->controller.options.Set(std::string(key), values[k]);
+  std::vector<std::pair<MissionLegPath, double>> legs;
+  for (std::size_t k = 0; k < c.parameters.size(); ++k)
+    if (const auto leg = ParseMissionLegPath(c.parameters[k].path)) legs.emplace_back(*leg, values[k]);
+  if (!legs.empty()) {
+    const auto* mission = dynamic_cast<const MissionReference*>(s.control->reference.get());
+    if (!mission) throw std::invalid_argument("control.reference.legs[N].KEY needs a base scenario with a mission reference");
+    s.control->reference = MissionWithLegValues(*mission, legs);
+  }
   if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
   if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
   return s;

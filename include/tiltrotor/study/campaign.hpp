@@ -11,12 +11,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "tiltrotor/control/references/mission.hpp"
 #include "tiltrotor/control/scenario.hpp"
 
 namespace tiltrotor {
@@ -75,6 +77,20 @@ const ParameterPathInfo* FindCampaignParameterPath(std::string_view path);
 inline constexpr std::string_view kControllerOptionPath = "control.controller.options.";
 /// The option key of a controller-option path (kControllerOptionPath + key), or empty.
 std::string_view ControllerOptionKey(std::string_view path);
+/// The second family: `control.reference.legs[N].KEY` sets the numeric key KEY (MissionLegNumbers,
+/// in the key's unit as in mission files) of leg N (from 0) of the base scenario's mission.
+inline constexpr std::string_view kMissionLegPath = "control.reference.legs[";
+struct MissionLegPath {
+  std::size_t leg = 0;
+  std::string_view key;
+};
+/// The leg and key of a mission-leg path, or none (not of the family's form).
+std::optional<MissionLegPath> ParseMissionLegPath(std::string_view path);
+/// `mission` with each (path, value) set on its leg: std::invalid_argument naming the path where the
+/// mission has no such leg or that leg's type no such key, ParameterError (legs[N].FIELD) where the
+/// changed mission cannot be flown as planned (MissionReference's checks).
+std::shared_ptr<const MissionReference> MissionWithLegValues(
+    const MissionReference& mission, std::span<const std::pair<MissionLegPath, double>> values);
 /// Every metric name with its description; `closed_loop`: only for closed-loop base scenarios.
 struct MetricInfo {
   std::string_view name;

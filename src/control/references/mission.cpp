@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
@@ -405,7 +406,49 @@ const char* ToString(MissionLeg::Type type) {
   return "?";
 }
 
+namespace {
+using LegType = MissionLeg::Type;
+// Each leg type's numeric keys (io/mission_config.cpp reads the same keys; a test holds the two alike).
+constexpr MissionLegNumber kAltitude{"altitude_m", 1, [](MissionLeg& l, double v) { l.altitude = v; }};
+constexpr MissionLegNumber kClimbRate{"climb_rate_m_s", 1, [](MissionLeg& l, double v) { l.vertical_speed = v; }};
+constexpr MissionLegNumber kVerticalAccel{"vertical_accel_m_s2", 1, [](MissionLeg& l, double v) { l.vertical_accel = v; }};
+constexpr MissionLegNumber kAirspeed{"airspeed_m_s", 1, [](MissionLeg& l, double v) { l.airspeed = v; }};
+constexpr MissionLegNumber kAccel{"accel_m_s2", 1, [](MissionLeg& l, double v) { l.accel = v; }};
+constexpr MissionLegNumber kBankMax{"bank_max_deg", kDegToRad, [](MissionLeg& l, double v) { l.bank_max = v; }};
+constexpr MissionLegNumber kTakeoffNumbers[] = {kAltitude, kClimbRate, kVerticalAccel};
+constexpr MissionLegNumber kHoverNumbers[] = {{"duration_s", 1, [](MissionLeg& l, double v) { l.duration = v; }}};
+constexpr MissionLegNumber kTransitionNumbers[] = {
+    kAirspeed,
+    {"heading", 1, [](MissionLeg& l, double v) { l.heading = v; }},
+    {"heading_deg", kDegToRad, [](MissionLeg& l, double v) { l.heading = v; }},
+    kAccel,
+    {"yaw_rate_deg_s", kDegToRad, [](MissionLeg& l, double v) { l.yaw_rate = v; }},
+    {"yaw_accel_deg_s2", kDegToRad, [](MissionLeg& l, double v) { l.yaw_accel = v; }}};
+constexpr MissionLegNumber kCruiseNumbers[] = {kAirspeed, kBankMax, kAccel, kAltitude, kClimbRate, kVerticalAccel};
+constexpr MissionLegNumber kBackTransitionNumbers[] = {
+    {"heading", 1, [](MissionLeg& l, double v) { l.approach_heading = v; }},
+    {"heading_deg", kDegToRad, [](MissionLeg& l, double v) { l.approach_heading = v; }},
+    {"decel_m_s2", 1, [](MissionLeg& l, double v) { l.accel = v; }},
+    kBankMax};
+constexpr MissionLegNumber kLandNumbers[] = {
+    kAltitude, {"descent_rate_m_s", 1, [](MissionLeg& l, double v) { l.descent_speed = v; }}, kVerticalAccel};
+}  // namespace
+
+std::span<const MissionLegNumber> MissionLegNumbers(MissionLeg::Type type) {
+  switch (type) {
+    case LegType::kTakeoff: return kTakeoffNumbers;
+    case LegType::kHover: return kHoverNumbers;
+    case LegType::kTransition: return kTransitionNumbers;
+    case LegType::kCruise: return kCruiseNumbers;
+    case LegType::kBackTransition: return kBackTransitionNumbers;
+    case LegType::kLand: return kLandNumbers;
+  }
+  return {};
+}
+
 struct MissionReference::Impl {
+  MissionStart start;
+  std::vector<MissionLeg> spec;  ///< the legs as given
   double t_start = 0;
   std::vector<LegMotion> legs;
   std::vector<Span> spans;
@@ -712,6 +755,8 @@ MissionReference::MissionReference(const MissionStart& start, std::vector<Missio
   if (!start.p_N.allFinite() || !std::isfinite(start.psi) || !std::isfinite(start.t_start))
     throw ParameterError("start", "the start position, heading and time must be finite");
   if (!start.wind.allFinite()) throw ParameterError("planned_wind", "the planned wind must be finite");
+  impl_->start = start;
+  impl_->spec = legs;
   impl_->t_start = start.t_start;
   Builder b(start, impl_.get());
   for (std::size_t k = 0; k < legs.size(); ++k) b.Add(legs[k], k);
@@ -754,5 +799,7 @@ ReferenceSample MissionReference::At(double t) const {
 double MissionReference::StartTime() const { return impl_->t_start; }
 double MissionReference::EndTime() const { return impl_->legs.back().t1; }
 const std::vector<MissionReference::Span>& MissionReference::spans() const { return impl_->spans; }
+const MissionStart& MissionReference::start() const { return impl_->start; }
+const std::vector<MissionLeg>& MissionReference::legs() const { return impl_->spec; }
 
 }  // namespace tiltrotor

@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "tiltrotor/control/mission_metrics.hpp"
 #include "tiltrotor/io/campaign.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/io/schema.hpp"
 #include "tiltrotor/model/rotor.hpp"
 
 namespace tiltrotor {
@@ -185,6 +189,149 @@ TEST(Campaign, ControllerOptionsAreParametersCheckedBeforeAnyRun) {
   // An open-loop base has no controller.
   EXPECT_NE(LoadError("parameters:\n  control.controller.options.rate_hz: 100\n").find("needs a closed-loop base"),
             std::string::npos);
+}
+
+TEST(Campaign, MissionLegKeysAreParametersCheckedBeforeAnyRun) {
+  // control.reference.legs[N].KEY sets a numeric key of the base mission's leg N, in the key's unit.
+  const std::string base = "configs/scenarios/vtol-mission.yaml";
+  const auto body = [](const std::string& parameter) { return "parameters:\n  duration_s: 220\n  " + parameter + "\n"; };
+  const Campaign c = LoadCampaign(WriteCampaign(
+      Dir(),
+      body("control.reference.legs[4].decel_m_s2: {dist: grid, values: [0.8, 1.6]}\n"
+           "  control.reference.legs[3].bank_max_deg: 20\n  control.reference.legs[2].heading_deg: 90"),
+      2, base));
+  const auto* base_mission = dynamic_cast<const MissionReference*>(c.base.control->reference.get());
+  ASSERT_NE(base_mission, nullptr);
+  for (long i = 0; i < 2; ++i) {
+    const Scenario s = MakeRunScenario(c, SampleParameters(c, i), 99);
+    const auto* mission = dynamic_cast<const MissionReference*>(s.control->reference.get());
+    ASSERT_NE(mission, nullptr);
+    EXPECT_DOUBLE_EQ(s.options.duration, 220);
+    const std::vector<MissionLeg>& legs = mission->legs();
+    EXPECT_DOUBLE_EQ(legs[4].accel, i == 0 ? 0.8 : 1.6);  // the back-transition's decel_m_s2 is its accel
+    EXPECT_DOUBLE_EQ(legs[3].bank_max, 20 * std::numbers::pi / 180);  // deg in the file, rad inside
+    EXPECT_DOUBLE_EQ(legs[2].heading, std::numbers::pi / 2);
+    // The rest of the mission is the base's: the take-off, and the cruise's waypoints.
+    EXPECT_EQ(legs[0].altitude, base_mission->legs()[0].altitude);
+    EXPECT_EQ(legs[3].waypoints, base_mission->legs()[3].waypoints);
+    EXPECT_EQ(mission->start().p_N, base_mission->start().p_N);
+  }
+  // The harder stop (1.6 m/s²) ends the mission earlier: the reference was rebuilt from the changed leg.
+  const auto end = [&](long i) { return MakeRunScenario(c, SampleParameters(c, i), 1).control->reference->EndTime(); };
+  EXPECT_LT(end(1), end(0) - 1);
+  EXPECT_EQ(base_mission->legs()[4].accel, 0.8);  // the base is left alone
+  // Every error at the parameter's line (6), naming the leg and what fits.
+  const auto error = [&](const std::string& parameter) {
+    const std::string e = LoadError(body(parameter), base);
+    EXPECT_NE(e.find("c.yaml:6:"), std::string::npos) << e;
+    return e;
+  };
+  std::string e = error("control.reference.legs[6].airspeed_m_s: 14");
+  EXPECT_NE(e.find("the base mission has no leg 6: its 6 legs are legs[0] takeoff, legs[1] hover, legs[2] transition, "
+                   "legs[3] cruise, legs[4] back-transition, legs[5] land"),
+            std::string::npos) << e;
+  e = error("control.reference.legs[4].decel_m_s: 1");
+  EXPECT_NE(e.find("legs[4] is a back-transition leg, which has no numeric key 'decel_m_s' (did you mean "
+                   "'decel_m_s2'?); its numeric keys: heading, heading_deg, decel_m_s2, bank_max_deg"),
+            std::string::npos) << e;
+  e = error("control.reference.legs[1].altitude_m: 30");  // a hover has none
+  EXPECT_NE(e.find("its numeric keys: duration_s"), std::string::npos) << e;
+  e = error("control.reference.legs[4].decel_m_s2: {dist: uniform, low: 0.5, high: 1}");
+  EXPECT_NE(e.find("legs[4] (back-transition) decel_m_s2 at 0.5: the stop point is 471.4 m along the track; "
+                   "decelerating from 16 m/s at 0.5 m/s² takes 480 m"),
+            std::string::npos) << e;
+  e = error("control.reference.legs[0].altitude_m: -5");
+  EXPECT_NE(e.find("at -5: -5 m is not above the vehicle's 0.1 m here"), std::string::npos) << e;
+  e = error("control.reference.legs[x].airspeed_m_s: 1");
+  EXPECT_NE(e.find("is not a mission-leg path: expected control.reference.legs[N].KEY"), std::string::npos) << e;
+  // A slower transition pushes the landing past the run's end: an error, not NaN landing metrics.
+  e = LoadError("parameters:\n  control.reference.legs[2].accel_m_s2: {dist: grid, values: [0.8, 1.5]}\n", base);
+  EXPECT_NE(e.find("at 0.8 the mission ends at 168.0 s, after the run (165 s): its last legs would not be flown; "
+                   "lengthen the runs with duration_s"),
+            std::string::npos) << e;
+  EXPECT_EQ(LoadError("parameters:\n  duration_s: 200\n  control.reference.legs[2].accel_m_s2: 0.8\n", base), "");
+  // A duration is checked as the scenario's is: the steps at the base's 1 ms are bounded.
+  e = LoadError("parameters:\n  duration_s: 1e7\n", base);
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("at 1e+07 s: "), std::string::npos) << e;
+  // A base without a mission.
+  e = LoadError("parameters:\n  control.reference.legs[0].altitude_m: 5\n", "configs/scenarios/hover-recovery-yaw90.yaml");
+  EXPECT_NE(e.find("needs a base scenario whose reference is a mission"), std::string::npos) << e;
+}
+
+TEST(Campaign, MissionLegNumbersAreTheMissionFilesKeys) {
+  // Each leg type's numeric keys (MissionLegNumbers, what a campaign varies) are its keys in the
+  // scenario schema (the mission reader's key table) less the structured ones ...
+  const nlohmann::json schema = ConfigSchema(ConfigKind::kScenario, {});
+  const nlohmann::json* mission = nullptr;
+  for (const auto& branch : schema["properties"]["control"]["properties"]["reference"]["allOf"])
+    if (branch["then"]["properties"]["type"].value("const", "") == "mission") mission = &branch["then"];
+  ASSERT_NE(mission, nullptr);
+  using T = MissionLeg::Type;
+  int types = 0;
+  for (const auto& branch : (*mission)["properties"]["legs"]["items"]["allOf"]) {
+    const std::string name = branch["then"]["properties"]["type"]["const"];
+    std::set<std::string> keys, numbers;
+    for (const auto& [key, value] : branch["then"]["properties"].items())
+      if (key != "type" && key != "waypoints_m" && key != "to_m" && key != "loiter") keys.insert(key);
+    for (const T type : {T::kTakeoff, T::kHover, T::kTransition, T::kCruise, T::kBackTransition, T::kLand})
+      if (name == ToString(type)) {
+        ++types;
+        for (const MissionLegNumber& n : MissionLegNumbers(type)) numbers.insert(std::string(n.key));
+      }
+    EXPECT_EQ(keys, numbers) << name;
+  }
+  EXPECT_EQ(types, 6);
+  // ... and read from a mission file they give the same leg as set through the table: the same
+  // member, the same unit.
+  const fs::path d = Dir();
+  for (const T type : {T::kTakeoff, T::kHover, T::kTransition, T::kCruise, T::kBackTransition, T::kLand}) {
+    // The mission's context for the leg: forward flight before a cruise or back-transition.
+    const bool forward = type == T::kCruise || type == T::kBackTransition;
+    std::string leg = fmt::format("{{type: {}", ToString(type));
+    std::vector<std::pair<MissionLegPath, double>> values;  // (key, value in the file's unit)
+    const std::size_t at = forward || type == T::kLand ? 1 : 0;  // the leg's index
+    double v = 1.5;
+    for (const MissionLegNumber& n : MissionLegNumbers(type)) {
+      if (n.key == "heading") continue;  // the radian spelling of heading_deg: one of the two
+      v += 0.25;
+      const double given = n.key == "altitude_m" ? (type == T::kLand ? 1.0 : 30.0) : v;
+      leg += fmt::format(", {}: {}", n.key, given);
+      values.push_back({MissionLegPath{at, n.key}, given});
+    }
+    if (type == T::kBackTransition) leg += ", to_m: [1000, 0]";
+    if (type == T::kCruise) leg += ", waypoints_m: [[1000, 0]]";
+    leg += "}";
+    // Before and after it, what makes a mission: a transition before forward flight, a back-transition
+    // and a landing after it, a take-off before a landing.
+    const std::string before = forward ? "{type: transition, airspeed_m_s: 12, heading_deg: 0}, "
+                                       : (type == T::kLand ? "{type: takeoff, altitude_m: 15}, " : "");
+    const std::string after = type == T::kTransition || type == T::kCruise ? ", {type: back-transition}, {type: land}"
+                              : type == T::kBackTransition                 ? ", {type: land}"
+                                                                           : "";
+    const std::string legs = "[" + before + leg + after + "]";
+    const fs::path f = d / "s.yaml";
+    std::ofstream(f) << "vehicle: " << TILTROTOR_SOURCE_DIR << "/configs/vehicles/tt1-vtol.yaml\nduration_s: 1\n"
+                     << "initial_state: {z: -10}\ncontrol:\n  controller: " << TILTROTOR_SOURCE_DIR
+                     << "/configs/controllers/lqr-corridor.yaml\n  reference: {type: mission, start_m: [0, 0, -10], legs: "
+                     << legs << "}\n";
+    const Scenario s = LoadScenario(f);
+    const auto& read = dynamic_cast<const MissionReference&>(*s.control->reference);
+    // Each value set through the table on a leg of the type's defaults.
+    MissionLeg b;
+    b.type = type;
+    for (const auto& [path, value] : values)
+      for (const MissionLegNumber& n : MissionLegNumbers(type))
+        if (n.key == path.key) n.set(b, value * n.to_si);
+    const MissionLeg& a = read.legs()[at];
+    EXPECT_EQ(a.altitude, b.altitude) << leg;
+    for (const auto member : {&MissionLeg::vertical_speed, &MissionLeg::descent_speed, &MissionLeg::vertical_accel,
+                              &MissionLeg::duration, &MissionLeg::airspeed, &MissionLeg::heading, &MissionLeg::accel,
+                              &MissionLeg::yaw_rate, &MissionLeg::yaw_accel, &MissionLeg::bank_max})
+      EXPECT_DOUBLE_EQ(a.*member, b.*member) << leg;
+    EXPECT_EQ(a.approach_heading.has_value(), b.approach_heading.has_value()) << leg;
+    if (a.approach_heading && b.approach_heading) EXPECT_DOUBLE_EQ(*a.approach_heading, *b.approach_heading) << leg;
+  }
 }
 
 TEST(Campaign, ThrustScaleAndCoMShiftOfAPropellerVehicleWithAWing) {
@@ -402,6 +549,34 @@ TEST(Campaign, ShippedPx4TransitionTuningShowsWhatTheParametersDo) {
   // VT_ARSP_TRANS 15 m/s is not reached within VT_TRANS_TIMEOUT: the quad-chute lands it where it
   // aborted, ~320 m from the mission's point.
   EXPECT_GT(run(21, {15, 5, 1}).metrics[column("landing_error_m")], 100.0);
+}
+
+TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
+  // docs/CONTROL.md ("Planning the mission"): three corners of its 3 x 5 grid, flown by lqr-corridor.
+  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-plan.yaml");
+  EXPECT_EQ(c.runs, 15);
+  ASSERT_EQ(c.parameters.size(), 3u);  // duration_s, then the transition's accel and the back-transition's decel
+  EXPECT_EQ(c.base.control->controller.name, "lqr-corridor");
+  const auto column = [&](std::string_view name) {
+    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
+  };
+  // Run index = 5 accel + decel over [0.8, 1.5, 2.5] x [0.6, 0.8, 1.2, 1.6, 2.0].
+  const auto run = [&](long index, std::vector<double> want_parameters) {
+    const RunRecord r = RunCampaignIndex(c, index);
+    EXPECT_EQ(r.parameters, want_parameters);
+    EXPECT_TRUE(r.pass) << index << " " << r.status << " " << r.reason;  // the acceptance at every corner
+    return r;
+  };
+  const RunRecord gentle = run(0, {200, 0.8, 0.6}), hard_stop = run(4, {200, 0.8, 2.0}), hard = run(14, {200, 2.5, 2.0});
+  // The transition loses more the harder it accelerates (measured 0.09 and 0.34 m) ...
+  EXPECT_LT(gentle.metrics[column("transition_loss_m")], 0.15);
+  EXPECT_GT(hard.metrics[column("transition_loss_m")], 0.25);
+  EXPECT_LT(hard.metrics[column("transition_loss_m")], 0.5);
+  // ... and the back-transition the harder it stops (0.12 and 0.21 m), with less stall margin
+  // (4.4 and 3.5 deg: the pitch-up of the deceleration).
+  EXPECT_GT(hard_stop.metrics[column("back_transition_loss_m")], gentle.metrics[column("back_transition_loss_m")] + 0.05);
+  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], gentle.metrics[column("stall_margin_deg")] - 0.5);
+  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], 4.0);
 }
 
 TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {

@@ -7,7 +7,9 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tiltrotor/control/reference.hpp"
@@ -49,6 +51,17 @@ struct MissionLeg {
 /// "back-transition", "land".
 const char* ToString(MissionLeg::Type type);
 
+/// A numeric key of a leg type as mission files spell it (the unit in its name) and what it sets:
+/// the keys a campaign's `control.reference.legs[N].KEY` varies (docs/sweep.md).
+struct MissionLegNumber {
+  std::string_view key;
+  double to_si;                               ///< the key's unit in SI (deg → rad)
+  void (*set)(MissionLeg& leg, double si);
+};
+/// The numeric keys of a leg type: those of its mission-file mapping less the structured ones
+/// (type, waypoints_m, to_m, loiter).
+std::span<const MissionLegNumber> MissionLegNumbers(MissionLeg::Type type);
+
 /// Where a mission starts: hovering (or standing) at `p_N` with heading `psi` at time `t_start`.
 struct MissionStart {
   Eigen::Vector3d p_N = Eigen::Vector3d::Zero();
@@ -87,6 +100,9 @@ class MissionReference final : public Reference {
     double t_start = 0, t_end = 0;
   };
   const std::vector<Span>& spans() const;
+  /// What it was built from (a campaign builds a run's mission from the base's with a leg changed).
+  const MissionStart& start() const;
+  const std::vector<MissionLeg>& legs() const;
 
   struct Impl;
 
