@@ -21,4 +21,5 @@ options:
   heading: air                  # where the wing carries the weight, the heading of the air velocity: a crab into a crosswind, without sideslip (the trims have none)
   weathervane_gain_1_s: 0.2      # in the hover (the reference at rest, the wing carrying nothing) turn into the wind the rotors lean against, 0.2 rad/s per rad of heading
   governor_airspeed_fraction: 0.9  # where the reference asks for more than 90 % of the fastest trim's airspeed (a headwind on a ground-speed plan), its clock slows: the cruise flies an airspeed
+  moment_observer_s: 1           # cancel the moments the design does not know (a weak rotor, a CoM off) where the rotors carry the weight, estimated over 1 s: slower than a gust's, faster than a transition (docs/control-lqr.md)
   min_lagged_damping: 0.2        # (the default) each design point damped at least 0.2 with the actuators' lags; below, its elevon weights double and it is designed again (unstable at 24 m/s without: docs/CONTROL.md)

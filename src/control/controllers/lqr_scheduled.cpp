@@ -29,15 +29,125 @@
 namespace tiltrotor::controllers {
 namespace {
 
+/// The rows of the design's linearization the moment observer uses: those of ẇ (the vertical force
+/// in B) and of the body rates' derivative (ṗ, q̇, ṙ), of A and of B.
+using ObservedRowsA = Eigen::Matrix<double, 4, 12>;
+using ObservedRowsB = Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::RowMajor, 4, kMaxInputs>;
+
 struct GridPoint {
   double speed;  ///< [m/s]
   IntegralGain K;  ///< [K_x K_ξ]; K_ξ = 0 without integral action
   InputVector<double> u;
   double phi, theta;
   ReferenceFeedForward ff;
-  /// How far the heading reference turns from the reference's toward the air velocity's, in [0, 1]
-  /// (0: hover, and always with `heading: reference`).
-  double air_heading;
+  /// How much of the weight the wing can carry at this speed, ½ρV²S C_L,max / m g, from none where
+  /// it does not matter (TrimRules' wing_weight_fraction) to all of it (the stall speed), in [0, 1]
+  /// (min-power trims; 0 otherwise): how far `heading: air` turns the heading toward the air
+  /// velocity's, and how little the moment observer cancels.
+  double wing;
+  Vector12<double> x;  ///< the trim state (its velocity the air's, in B)
+  ObservedRowsA A_obs;  ///< for the moment observer
+  ObservedRowsB B_obs;
+};
+
+/// The moment observer (`moment_observer_s` τ > 0): a disturbance observer on the body rates. What
+/// the design's linear model, run on the measured state (its velocity less the wind estimate) and
+/// on the inputs the actuators are estimated to give (their lags and rate limits), does not predict
+/// of the rates' change is the angular acceleration of a moment the design does not know — a rotor
+/// weaker than the model's, a CoM off the design's, a wing moment the trims lack. Low-pass filtered
+/// (τ), it is cancelled through the inputs' moment authority: the least-norm inverse of the rate
+/// rows of B weighted by R⁻¹ (the design's input costs), within the inputs that leave the vertical
+/// force alone and without those the command saturates. While the ground carries the vehicle (an
+/// upward acceleration the model does not predict, filtered over kGroundFilter, of more than
+/// kGroundShare of g: on its gear before the take-off, at the touchdown) the estimate holds: the
+/// ground's moments are not the vehicle's. Disturbance-observer-based control (Chen, Yang, Guo and
+/// Li, IEEE Trans. Ind. Electron. 63(2), 2016); INDI cancels the same residual with measured
+/// accelerations (Smeur, Chu and de Croon, JGCD 39(3), 2016).
+class MomentObserver {
+ public:
+  static constexpr double kGroundFilter = 0.1;  ///< [s]
+  static constexpr double kGroundShare = 0.2;   ///< of g
+  MomentObserver(const ActuatorLayout& layout, const Eigen::MatrixXd& R, double tau, double period, double gravity)
+      : layout_(layout), r_inv_(R.diagonal().cwiseInverse()), gain_(period / (tau + period)),
+        ground_gain_(period / (kGroundFilter + period)), period_(period), ground_accel_(kGroundShare * gravity) {}
+  void Reset() {
+    d_.setZero();
+    vertical_ = 0;
+    measured_.reset();
+    applied_.resize(0);
+  }
+  /// The estimate [rad/s²] after the measured state x: the change of its (w, p, q, r) since the last
+  /// update less what the model predicted for it.
+  const Eigen::Vector3d& Measure(const Vector12<double>& x) {
+    const Eigen::Vector4d now(x[5], x[9], x[10], x[11]);
+    if (measured_) {
+      const Eigen::Vector4d residual = (now - *measured_) / period_ - predicted_;
+      vertical_ += ground_gain_ * (residual[0] - vertical_);
+      if (vertical_ > -ground_accel_) d_ += gain_ * (residual.tail<3>() - d_);
+    }
+    measured_ = now;
+    return d_;
+  }
+  /// The input offset that cancels `share` of the estimate through B's rate rows without changing
+  /// the vertical force (its ẇ row), added to the command u0 (Solve; W = R⁻¹ less the channels the
+  /// sum would saturate).
+  InputVector<double> Cancel(const ObservedRowsB& B, const InputVector<double>& u0, double share) const {
+    InputVector<double> w = r_inv_;
+    const InputVector<double> du = share * Solve(B, w);
+    bool saturated = false;
+    for (int i = 0; i < du.size(); ++i)
+      if (u0[i] + du[i] > layout_[i].max || u0[i] + du[i] < layout_[i].min) {
+        w[i] = 0;
+        saturated = true;
+      }
+    return saturated ? InputVector<double>(share * Solve(B, w)) : du;
+  }
+  /// The command u sent: the actuators' estimate (their lags and rate limits, from the command
+  /// itself the first time) advances over the period, and the model's rows A, B at the trim (u_trim;
+  /// dx the state's offset from the trim's) predict the change of (w, p, q, r) over it.
+  void Commanded(const InputVector<double>& u, const ObservedRowsA& A, const ObservedRowsB& B,
+                 const Vector12<double>& dx, const InputVector<double>& u_trim) {
+    if (applied_.size() != u.size()) applied_ = u;
+    InputVector<double> next = applied_;
+    for (int i = 0; i < u.size(); ++i) {
+      const ActuatorChannel& c = layout_[i];
+      const double tau = u[i] > applied_[i] ? c.tau_up : c.tau_down;
+      double step = tau > 0 ? -(u[i] - applied_[i]) * std::expm1(-period_ / tau) : u[i] - applied_[i];
+      if (std::isfinite(c.rate_max)) step = std::clamp(step, -c.rate_max * period_, c.rate_max * period_);
+      next[i] += step;
+    }
+    predicted_ = A * dx + B * ((applied_ + next) / 2 - u_trim);
+    applied_ = std::move(next);
+  }
+
+ private:
+  /// −W^½ (B_r W^½ P)⁺ d, damped: least-norm in the inputs scaled by W^½, within P, the inputs that
+  /// leave the vertical force alone (B's ẇ row b_w; B_r its rate rows): a moment is never bought
+  /// with lift.
+  InputVector<double> Solve(const ObservedRowsB& B, const InputVector<double>& w) const {
+    const InputVector<double> root = w.cwiseSqrt();
+    const InputVector<double> v = root.cwiseProduct(B.row(0).transpose());
+    using RateMatrix = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxInputs>;
+    RateMatrix BW = B.bottomRows<3>() * root.asDiagonal();
+    if (v.squaredNorm() > 0) BW -= (BW * v) * v.transpose() / v.squaredNorm();
+    // Damped least squares: a direction the inputs move less than a tenth as well as the best one
+    // (a pitch moment in the hover without the back rotor, which only the front tilts' second-order
+    // loss of lift would give) is not pushed for.
+    const Eigen::JacobiSVD<RateMatrix> svd(BW, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const auto& sigma = svd.singularValues();
+    if (!(sigma[0] > 0)) return InputVector<double>::Zero(w.size());
+    const double lambda2 = 0.01 * sigma[0] * sigma[0];
+    const Eigen::Vector3d gain = sigma.cwiseQuotient((sigma.array().square() + lambda2).matrix());
+    return -root.cwiseProduct(svd.matrixV() * gain.asDiagonal() * svd.matrixU().transpose() * d_);
+  }
+  ActuatorLayout layout_;
+  InputVector<double> r_inv_;
+  double gain_, ground_gain_, period_, ground_accel_;
+  Eigen::Vector3d d_ = Eigen::Vector3d::Zero();          ///< the estimate [rad/s²]
+  double vertical_ = 0;                                  ///< the filtered ẇ residual [m/s²]
+  Eigen::Vector4d predicted_ = Eigen::Vector4d::Zero();  ///< the model's (ẇ, ṗ, q̇, ṙ) over the period
+  std::optional<Eigen::Vector4d> measured_;              ///< the last measured (w, p, q, r)
+  InputVector<double> applied_;                          ///< the actuators' estimate
 };
 
 /// Weathervaning in the hover (after PX4's and ArduPilot's weathervane for VTOL hover): the heading
@@ -156,12 +266,14 @@ class LqrScheduled final : public Controller {
 
  public:
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
-  LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, double position_limit, double filter_gain,
-               double period, const std::optional<Weathervane::Params>& vane, const Governor& governor)
+  LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, bool air_heading, double position_limit,
+               double filter_gain, double period, const std::optional<Weathervane::Params>& vane,
+               const Governor& governor, std::optional<MomentObserver> observer)
       : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
-        air_heading_(std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.air_heading > 0; })),
+        air_heading_(air_heading && std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.wing > 0; })),
         position_limit_(position_limit), filter_gain_(filter_gain), period_(period),
-        governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)) {
+        governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)),
+        observer_(std::move(observer)) {
     if (vane) vane_.emplace(setup, *vane, period);
   }
 
@@ -171,6 +283,7 @@ class LqrScheduled final : public Controller {
     wind_N_.setZero();
     xi_.Reset();
     if (vane_) vane_->Reset();
+    if (observer_) observer_->Reset();
   }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r_ref) override {
     ReferenceSample r = r_ref;
@@ -181,8 +294,9 @@ class LqrScheduled final : public Controller {
     // velocity lies along the nose, and the heading it asks for is the present one, so that the
     // wing's weathervane stability (C_nβ) turns the nose into the air without the feedback resisting.
     wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
-    const Eigen::Matrix3d R_NB = air_heading_ || vane_ ? RotationFromEuler(x[6], x[7], x[8]) : Eigen::Matrix3d();
-    if (air_heading_) {
+    const bool horizontal_wind = air_heading_ || observer_;
+    const Eigen::Matrix3d R_NB = horizontal_wind || vane_ ? RotationFromEuler(x[6], x[7], x[8]) : Eigen::Matrix3d();
+    if (horizontal_wind) {
       const Eigen::Vector2d v_N = (R_NB * x.segment<3>(3)).head<2>();
       wind_N_ += filter_gain_ * (v_N - airspeed() * Eigen::Vector2d(std::cos(x[8]), std::sin(x[8])) - wind_N_);
     }
@@ -208,7 +322,8 @@ class LqrScheduled final : public Controller {
       return Bracket{&lo, &hi, hi.speed > lo.speed ? (V - lo.speed) / (hi.speed - lo.speed) : 0.0};
     };
     Bracket at = locate();
-    const double k = (1 - at.s) * at.lo->air_heading + at.s * at.hi->air_heading;
+    const double wing = (1 - at.s) * at.lo->wing + at.s * at.hi->wing;
+    const double k = air_heading_ ? wing : 0.0;  // the heading's turn toward the air velocity's
     if (vane_) {
       // In the hover (by the complementary share of the wing's, 1 − k) the heading turns into the wind
       // that the rotors' horizontal force says there is.
@@ -243,8 +358,24 @@ class LqrScheduled final : public Controller {
     // cruise into a sideslip.
     Eigen::Vector4d xi = xi_.value();
     xi[3] *= 1 - k;
-    const InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi;
+    InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi;
+    if (observer_) {
+      observer_->Measure(x);
+      // Where the rotors carry the weight (1 − k: none of it from the stall speed up): on the wing the
+      // moments are the air's, faster than the estimate, and the elevons' to answer.
+      u_raw += observer_->Cancel((1 - s) * a.B_obs + s * b.B_obs, u_raw, 1 - wing);
+    }
     const InputVector<double> u = Saturate(layout_, u_raw);
+    if (observer_) {
+      // The state's offset from the trim's, in the air (the trims' velocities are air velocities);
+      // position and heading move no rate.
+      // The horizontal wind estimate in B (its sideslip matters to the wing's moments).
+      Vector12<double> dx = x - ((1 - s) * a.x + s * b.x);
+      dx.segment<3>(3) -= R_NB.transpose() * Eigen::Vector3d(wind_N_.x(), wind_N_.y(), 0);
+      dx.head<3>().setZero();
+      dx[8] = 0;
+      observer_->Commanded(u, (1 - s) * a.A_obs + s * b.A_obs, (1 - s) * a.B_obs + s * b.B_obs, dx, u_trim);
+    }
     Vector12<double> e_integrated = e;
     e_integrated[8] *= 1 - k;
     xi_.Step(period_, e_integrated, x, r, position_limit_, u != u_raw);
@@ -253,7 +384,7 @@ class LqrScheduled final : public Controller {
   }
   ActuatorLayout layout_;
   std::vector<GridPoint> grid_;
-  bool air_heading_;  ///< some grid point turns the heading toward the air's (else wind_N_ is not needed)
+  bool air_heading_;  ///< `heading: air`, and some grid point where the wing matters
   double position_limit_;
   double filter_gain_, period_;
   double wind_ = 0;      ///< the filtered wind along x_B [m/s]
@@ -262,6 +393,7 @@ class LqrScheduled final : public Controller {
   std::optional<Weathervane> vane_;  ///< `weathervane_gain_1_s` > 0
   double governor_speed_;  ///< the airspeed the governor holds the reference to [m/s] (0: none)
   double governor_gain_;   ///< its rate filter's gain per update
+  std::optional<MomentObserver> observer_;  ///< `moment_observer_s` > 0
 };
 
 }  // namespace
@@ -304,7 +436,7 @@ ControllerType LqrScheduledType() {
             const double min_damping = options.Number("min_lagged_damping", 0.2, 0.0, 0.99);
             const ActuatorLayout layout(setup.vehicle);
             std::vector<GridPoint> grid;
-            const auto add = [&](double V, const DesignPoint& p, double heading_weight) {
+            const auto add = [&](double V, const DesignPoint& p, double wing) {
               const auto design = [&](const LqrWeights& weights) {
                 IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
                 if (integral) K = IntegralDesign(p, weights, limits);
@@ -324,7 +456,9 @@ ControllerType LqrScheduledType() {
                 K = K_detuned;
                 damping = d;
               }
-              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, wp.Q, wp.R), heading_weight});
+              constexpr int kObserved[] = {5, 9, 10, 11};  // ẇ, ṗ, q̇, ṙ
+              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, wp.Q, wp.R), wing, p.x,
+                              p.A(kObserved, Eigen::all), p.B(kObserved, Eigen::all)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0);
             std::optional<Model<double>> model;  // the corridor's solver refers to it
@@ -333,7 +467,7 @@ ControllerType LqrScheduledType() {
             if (trims == "min-power") corridor.emplace(model.emplace(setup.vehicle, setup.environment));
             for (int k = 1; k * step <= max_speed + 1e-9; ++k) {
               DesignPoint p;
-              double heading_weight = 0;
+              double wing = 0;
               try {
                 if (corridor) {
                   ForwardTrimSpec spec;
@@ -345,22 +479,25 @@ ControllerType LqrScheduledType() {
                   if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)
                   previous = std::move(trim);
                   p = LinearizedDesignPoint(setup, previous->x, previous->u);
-                  if (air_heading) {
-                    const double f = spec.rules.wing_weight_fraction;
-                    heading_weight =
-                        std::clamp((corridor->WingCapacity(spec.airspeed, spec.p_NB_N) - f) / (1 - f), 0.0, 1.0);
-                  }
+                  const double f = spec.rules.wing_weight_fraction;
+                  wing = std::clamp((corridor->WingCapacity(spec.airspeed, spec.p_NB_N) - f) / (1 - f), 0.0, 1.0);
                 } else {
                   p = ForwardFlightDesignPoint(setup, k * step);
                 }
               } catch (const TrimError&) {
                 break;  // beyond the fastest trimmable speed (a limit is hit)
               }
-              add(k * step, p, heading_weight);
+              add(k * step, p, wing);
             }
             const double dt = 1.0 / setup.rate;
-            return std::make_unique<LqrScheduled>(setup, std::move(grid), w.position_error_limit, dt / (tau + dt), dt,
-                                                  ReadWeathervane(options), ReadGovernor(options));
+            // The moment observer's time constant (MomentObserver; 0, the default: none): slower than
+            // the actuators' lags, faster than a transition.
+            const double observer_tau = options.Number("moment_observer_s", 0.0, 0.0, 60.0);
+            std::optional<MomentObserver> observer;
+            if (observer_tau > 0) observer.emplace(layout, w.R, observer_tau, dt, setup.environment.gravity);
+            return std::make_unique<LqrScheduled>(setup, std::move(grid), air_heading, w.position_error_limit,
+                                                  dt / (tau + dt), dt,
+                                                  ReadWeathervane(options), ReadGovernor(options), std::move(observer));
           }};
 }
 

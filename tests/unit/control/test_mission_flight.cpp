@@ -175,7 +175,7 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   // lean against; without it (`weathervane_gain_1_s: 0`) the vehicle turns sideways to the wind and
   // drifts 133 m downwind.
   Flown f = Fly("vtol-mission-wind8-unplanned");
-  ExpectMissionFlown(f, 1.0);  // measured: 0.63 m and 0.47 m lost, landed 0.18 m off at 0.36 m/s
+  ExpectMissionFlown(f, 1.0);  // measured: 0.64 m and 0.44 m lost, landed 0.19 m off at 0.36 m/s
   // On the gear, disarmed: the nose into the wind (north), within 5° (measured: 0.3°).
   EXPECT_LT(std::abs(WrapAngle(f.result.simulation.samples.back().x[8])), 5 * M_PI / 180);
   // The plan's 16 m/s over the ground into the wind is 24 m/s through the air, the fastest trim: the
@@ -289,24 +289,58 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind; this seed):
   // it completes and lands on the point, softly, with the airspeed governor holding the reference back
   // in the headwind's gusts, but the back-transition loses more than the acceptance's 1.0 m, and gusts
-  // at low airspeed take α past the stall in both transitions (margins −3.4° and −8.0°; docs/CONTROL.md).
+  // at low airspeed take α past the stall in both transitions (margins −2.4° and −8.4°; docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
   const ScenarioResult& r = f.result;
   ASSERT_EQ(r.simulation.status, SimStatus::kCompleted) << r.simulation.reason;
   ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
   EXPECT_TRUE(r.closed_loop->metrics.stable) << r.closed_loop->metrics.unstable_reason;
-  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 1.03 m
-  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 2.5);  // measured: 1.65 m
-  EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.13 m
-  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.09 m/s
-  EXPECT_GT(r.closed_loop->reference_delay, 1.0);                // measured: 3.0 s
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 0.88 m
+  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 2.5);  // measured: 1.98 m
+  EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.15 m
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.08 m/s
+  EXPECT_GT(r.closed_loop->reference_delay, 1.0);                // measured: 3.05 s
 }
 
 TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
-  // The back rotor at 60 % (the controller does not know): it flies the whole mission and lands on
-  // the point, but the back-transition loses 2.2 m and comes within 1.5° of the stall (docs/CONTROL.md).
+  // The back rotor at 60 % (the controller does not know), below the 65.9 % a level hover needs of
+  // it: it flies the whole mission, lands on the point and keeps 3° from the stall in every forward
+  // flight leg (the moment observer: 1.9° without it), but as the back-transition comes to the hover,
+  // which needs 24° of pitch with the back rotor at its top speed, it loses 1.9 m (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-degraded-tail");
   ExpectMissionFlown(f, 2.5);
+  EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);  // measured 3.6°
+  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);   // measured 1.90 m: not met
+}
+
+TEST(MissionFlight, LqrCorridorsMomentObserverHoldsTheHoverLevelWithAWeakBackRotor) {
+  // The back rotor at 80 % of the model's thrust: the hover's moment balance needs the same thrust
+  // of it, so its speed is the nominal hover's / √0.8 (950.41 rad/s: 1062.6 rad/s). Without the
+  // observer the LQR finds that moment through a pitch error (measured 1.14°); with it (cancelling
+  // what the model does not predict of the rates' change) the hover stays level (0.02°).
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "weak-tail-hover.yaml";
+  std::ofstream(file) << "name: weak-tail-hover\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
+                      << "\nduration_s: 40\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
+                      << test::SourcePath("configs/controllers/lqr-corridor.yaml")
+                      << "\n  reference: {type: mission, start_m: [0, 0, -0.1], legs: [{type: takeoff, altitude_m: 10},"
+                         " {type: hover, duration_s: 30}]}\nfaults: {rotor_thrust_scale: [1, 1, 0.8]}\n"
+                         "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 10}\ntermination: {ground_altitude_m: 0}\n";
+  Scenario s = LoadScenario(file.string());
+  ASSERT_EQ(s.control->controller.options.Number("moment_observer_s", 0), 1.0);  // the shipped file's
+  const ScenarioResult with = RunScenario(s);
+  s.control->controller.options.Set("moment_observer_s", 0.0);
+  const ScenarioResult without = RunScenario(s);
+  for (const ScenarioResult* r : {&with, &without}) {
+    ASSERT_EQ(r->simulation.status, SimStatus::kCompleted) << r->simulation.reason;
+    const Vector12<double>& x = r->simulation.final_state;
+    EXPECT_NEAR(x[2], -10.0, 0.01);             // on the reference: the integrals hold the position
+    EXPECT_NEAR(x.head<2>().norm(), 0.0, 0.01);
+  }
+  EXPECT_LT(std::abs(with.simulation.final_state[7]) * kRadToDeg, 0.1);
+  EXPECT_GT(std::abs(without.simulation.final_state[7]) * kRadToDeg, 0.8);
+  const ActuatorLayout layout(s.vehicle);
+  const double omega_b = with.simulation.samples.back().u_actual[layout.omega(kBack)];
+  EXPECT_NEAR(omega_b, 950.41 / std::sqrt(0.8), 0.005 * omega_b);  // 0.5 %: the fronts' tilt for the yaw differs
 }
 
 }  // namespace

@@ -573,10 +573,40 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
   EXPECT_GT(hard.metrics[column("transition_loss_m")], 0.25);
   EXPECT_LT(hard.metrics[column("transition_loss_m")], 0.5);
   // ... and the back-transition the harder it stops (0.12 and 0.21 m), with less stall margin
-  // (4.4 and 3.5 deg: the pitch-up of the deceleration).
+  // (4.4 and 3.1 deg: the pitch-up of the deceleration).
   EXPECT_GT(hard_stop.metrics[column("back_transition_loss_m")], gentle.metrics[column("back_transition_loss_m")] + 0.05);
   EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], gentle.metrics[column("stall_margin_deg")] - 0.5);
   EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], 4.0);
+}
+
+TEST(Campaign, ShippedTailFaultsCampaignShowsWhatTheMomentObserverDoes) {
+  // docs/CONTROL.md ("A weaker back rotor"): four of its 14 runs, lqr-corridor on the calm mission.
+  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-tail-faults.yaml");
+  EXPECT_EQ(c.runs, 14);
+  const auto column = [&](std::string_view name) {
+    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
+  };
+  // Run index = 7 observer + fault over [0, 1] x [0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0].
+  const auto run = [&](long index, std::vector<double> want_parameters) {
+    const RunRecord r = RunCampaignIndex(c, index);
+    EXPECT_EQ(r.parameters, want_parameters);
+    EXPECT_EQ(r.status, "completed") << r.reason;
+    return r;
+  };
+  // At 70 % without the observer the model's error costs stall margin (2.74° measured) ...
+  RunRecord r = run(2, {0, 0.7});
+  EXPECT_FALSE(r.pass);
+  EXPECT_LT(r.metrics[column("stall_margin_deg")], 3.0);
+  // ... which the observer gives back (3.87°), down to 65 % (3.74°, losing 0.79 m in the back-transition).
+  EXPECT_TRUE(run(9, {1, 0.7}).pass);
+  r = run(8, {1, 0.65});
+  EXPECT_TRUE(r.pass);
+  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 0.5);
+  // At 60 %, below the level hover's 65.9 %: the margin holds (3.60°), the back-transition loses 1.9 m.
+  r = run(7, {1, 0.6});
+  EXPECT_GE(r.metrics[column("stall_margin_deg")], 3.0);
+  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 1.0);
+  EXPECT_LE(r.metrics[column("landing_error_m")], 0.5);
 }
 
 TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
@@ -591,7 +621,7 @@ TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
     if (r.parameters[0] == -8 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "8 m/s from the north";
     if (r.parameters[0] == 8 && r.parameters[1] == 8) EXPECT_EQ(r.status, "ground_impact");
   }
-  EXPECT_GE(passed, 18);
+  EXPECT_GE(passed, 20);  // measured 21 (19 before the moment observer)
 }
 
 }  // namespace
