@@ -130,15 +130,17 @@ class MomentObserver {
     using RateMatrix = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxInputs>;
     RateMatrix BW = B.bottomRows<3>() * root.asDiagonal();
     if (v.squaredNorm() > 0) BW -= (BW * v) * v.transpose() / v.squaredNorm();
-    // Damped least squares: a direction the inputs move less than a tenth as well as the best one
-    // (a pitch moment in the hover without the back rotor, which only the front tilts' second-order
-    // loss of lift would give) is not pushed for.
-    const Eigen::JacobiSVD<RateMatrix> svd(BW, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const auto& sigma = svd.singularValues();
-    if (!(sigma[0] > 0)) return InputVector<double>::Zero(w.size());
-    const double lambda2 = 0.01 * sigma[0] * sigma[0];
-    const Eigen::Vector3d gain = sigma.cwiseQuotient((sigma.array().square() + lambda2).matrix());
-    return -root.cwiseProduct(svd.matrixV() * gain.asDiagonal() * svd.matrixU().transpose() * d_);
+    // Damped least squares, BWᵀ (BW BWᵀ + λ² I)⁻¹ d with λ² a hundredth of BW BWᵀ's largest
+    // eigenvalue: a direction the inputs move less than a tenth as well as the best one (a pitch
+    // moment in the hover without the back rotor, which only the front tilts' second-order loss of
+    // lift would give) is not pushed for.
+    Eigen::Matrix3d M = BW * BW.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(M, Eigen::EigenvaluesOnly);
+    const double largest = eigen.eigenvalues()[2];
+    if (!(largest > 0)) return InputVector<double>::Zero(w.size());
+    M.diagonal().array() += 0.01 * largest;
+    return -root.cwiseProduct(BW.transpose() * M.llt().solve(d_));
   }
   ActuatorLayout layout_;
   InputVector<double> r_inv_;
@@ -359,11 +361,13 @@ class LqrScheduled final : public Controller {
     Eigen::Vector4d xi = xi_.value();
     xi[3] *= 1 - k;
     InputVector<double> u_raw = u_trim + ff.du - K.leftCols<12>() * e - K.rightCols<4>() * xi;
+    ObservedRowsB B_obs;
     if (observer_) {
+      B_obs = (1 - s) * a.B_obs + s * b.B_obs;
       observer_->Measure(x);
-      // Where the rotors carry the weight (1 − k: none of it from the stall speed up): on the wing the
-      // moments are the air's, faster than the estimate, and the elevons' to answer.
-      u_raw += observer_->Cancel((1 - s) * a.B_obs + s * b.B_obs, u_raw, 1 - wing);
+      // Where the rotors carry the weight (1 − wing: none of it from the stall speed up): on the wing
+      // the moments are the air's, faster than the estimate, and the elevons' to answer.
+      if (wing < 1) u_raw += observer_->Cancel(B_obs, u_raw, 1 - wing);
     }
     const InputVector<double> u = Saturate(layout_, u_raw);
     if (observer_) {
@@ -374,7 +378,7 @@ class LqrScheduled final : public Controller {
       dx.segment<3>(3) -= R_NB.transpose() * Eigen::Vector3d(wind_N_.x(), wind_N_.y(), 0);
       dx.head<3>().setZero();
       dx[8] = 0;
-      observer_->Commanded(u, (1 - s) * a.A_obs + s * b.A_obs, (1 - s) * a.B_obs + s * b.B_obs, dx, u_trim);
+      observer_->Commanded(u, (1 - s) * a.A_obs + s * b.A_obs, B_obs, dx, u_trim);
     }
     Vector12<double> e_integrated = e;
     e_integrated[8] *= 1 - k;
