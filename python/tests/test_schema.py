@@ -139,6 +139,14 @@ def test_choices_and_shapes_come_from_the_loader(schemas):
     campaign = yaml.safe_load((CONFIGS / "campaigns" / "lqr-hover-robustness.yaml").read_text())
     campaign["metrics"].append("settle_tme_s")
     assert errors(schemas["campaign"], campaign)
+    # A mission leg's key: any leg type's numeric key after an index (the loader checks the leg's type).
+    campaign = yaml.safe_load((CONFIGS / "campaigns" / "vtol-mission-plan.yaml").read_text())
+    assert not errors(schemas["campaign"], campaign)
+    for bad in ["control.reference.legs[4].decel_m_s", "control.reference.legs[x].decel_m_s2",
+                "control.reference.legs.4.decel_m_s2", "control.reference.legs[4].waypoints_m"]:
+        c = copy.deepcopy(campaign)
+        c["parameters"][bad] = 1.0
+        assert errors(schemas["campaign"], c), bad
 
 
 def test_controller_options_list_what_each_type_reads_with_its_default(schemas, tmp_path):
