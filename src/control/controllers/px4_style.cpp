@@ -28,6 +28,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "tiltrotor/analysis/forward_trim.hpp"
@@ -51,6 +52,7 @@ struct Px4Params {
   double bt_tilt_dur = 1.0;     ///< VT_BT_TILT_DUR [s]: the tilt back up in the back transition
   double trans_timeout = 15;    ///< VT_TRANS_TIMEOUT [s]: quad-chute if the front transition takes longer
   double yaw_err = 12 * kDegToRad;  ///< MIS_YAW_ERR: the heading error within which the transition may begin
+  double yaw_tmt = -1;  ///< MIS_YAW_TMT [s]: how long after the turn it waits for that at most (< 0: for ever)
   double qc_alt_loss = 20;      ///< the altitude a transition may lose before the quad-chute [m]
   double fw_qc_roll = 60 * kDegToRad;   ///< VT_FW_QC_R: |φ| beyond it in a transition or FW: quad-chute
   double fw_qc_pitch = 45 * kDegToRad;  ///< VT_FW_QC_P: |θ| beyond it: quad-chute
@@ -113,6 +115,7 @@ class Px4Style final : public Controller {
     allowed_z_ = std::numeric_limits<double>::infinity();
     last_u_ = hover_u_;
     lateral_accel_.setZero();
+    aligning_since_.reset();
   }
 
   InputVector<double> DoUpdate(double t, const Vector12<double>& x, const ReferenceSample& r) override {
@@ -195,9 +198,15 @@ class Px4Style final : public Controller {
         // As PX4's VTOL take-off aligns the heading before it transitions (its ALIGN_HEADING state):
         // P1 begins once the transition leg's turn in place is over and the heading is within
         // mis_yaw_err of it (tilting the rotors forward in the turn, the vehicle swung 40° past the
-        // heading and the transition timed out).
-        if (r.phase == FlightPhase::kForwardTransition && std::abs(r.psi_rate) <= kRestRate &&
-            std::abs(WrapAngle(x[8] - r.psi)) <= p_.yaw_err) {
+        // heading and the transition timed out), or mis_yaw_tmt after the turn (PX4's MIS_YAW_TMT: a
+        // vehicle that cannot turn into a tailwind goes on), if that is ≥ 0.
+        if (r.phase != FlightPhase::kForwardTransition || std::abs(r.psi_rate) > kRestRate) {
+          aligning_since_.reset();
+        } else if (!aligning_since_) {
+          aligning_since_ = t;
+        }
+        if (aligning_since_ && (std::abs(WrapAngle(x[8] - r.psi)) <= p_.yaw_err ||
+                                (p_.yaw_tmt >= 0 && t - *aligning_since_ >= p_.yaw_tmt))) {
           entry_altitude_ = altitude;
           transition_start_ = t;
           Switch(t, Mode::kFrontP1);
@@ -388,6 +397,7 @@ class Px4Style final : public Controller {
   double period_, g_, airspeed_gain_, rate_gain_;
   Mode mode_ = Mode::kMc;
   double t_mode_ = 0, transition_start_ = 0, entry_altitude_ = 0;
+  std::optional<double> aligning_since_;  ///< MC: since when the transition leg's turn has been over [s]
   double airspeed_f_ = 0, airspeed_rate_ = 0, thrust_int_ = 0, pitch_int_ = 0, ground_z_ = 0;
   double allowed_z_ = std::numeric_limits<double>::infinity();  ///< OverThePoint's hold (NED z) [m]
   InputVector<double> last_u_;   ///< the last command
@@ -442,6 +452,7 @@ constexpr Px4Option kPx4Options[] = {
     {"vt_bt_tilt_dur_s", &Px4Params::bt_tilt_dur, 0.01, 60, 1},
     {"vt_trans_timeout_s", &Px4Params::trans_timeout, 1, 600, 1},
     {"mis_yaw_err_deg", &Px4Params::yaw_err, 0.1, 180, kDegToRad},
+    {"mis_yaw_tmt_s", &Px4Params::yaw_tmt, -1, 600, 1},
     {"vt_qc_alt_loss_m", &Px4Params::qc_alt_loss, 0.1, 1000, 1},
     {"vt_fw_qc_r_deg", &Px4Params::fw_qc_roll, 1, 180, kDegToRad},
     {"vt_fw_qc_p_deg", &Px4Params::fw_qc_pitch, 1, 180, kDegToRad},

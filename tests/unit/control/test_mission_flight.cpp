@@ -46,8 +46,10 @@ Flown Fly(const std::string& name) {
 }
 
 /// A mission nobody ships: tt1-vtol from its gear at the origin, flown for `duration_s` by
-/// configs/controllers/`controller`.yaml, its legs the YAML lines `legs` ("      - {type: ...}\n" each).
-Flown FlyMission(const std::string& name, const std::string& controller, double duration_s, const std::string& legs) {
+/// configs/controllers/`controller`.yaml (with `options` set), its legs the YAML lines `legs`
+/// ("      - {type: ...}\n" each).
+Flown FlyMission(const std::string& name, const std::string& controller, double duration_s, const std::string& legs,
+                 const std::vector<std::pair<std::string, double>>& options = {}) {
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / (name + ".yaml");
   std::ofstream(file) << "name: " << name << "\nvehicle: " << test::SourcePath("configs/vehicles/tt1-vtol.yaml")
                       << "\nduration_s: " << duration_s << "\ninitial_state: {z: -0.1}\ncontrol:\n  controller: "
@@ -57,6 +59,7 @@ Flown FlyMission(const std::string& name, const std::string& controller, double 
                       << "integrator: {type: rk4, dt_s: 0.001}\noutput: {rate_hz: 50}\n"
                          "termination: {ground_altitude_m: 0}\n";
   Flown f{LoadScenario(file.string()), {}};
+  for (const auto& [key, value] : options) f.scenario.control->controller.options.Set(key, value);
   f.result = RunScenario(f.scenario);
   return f;
 }
@@ -477,6 +480,34 @@ TEST(MissionFlight, Px4StyleAlignsItsHeadingBeforeTheTransition) {
   EXPECT_LT(std::abs(WrapAngle(at->x[8] - 90 * kDegToRad)), 12 * kDegToRad);
   EXPECT_LE(f.mission().landing_error_m, 0.5);
   EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);  // measured: 0.04 m
+}
+
+TEST(MissionFlight, Px4StylesYawTimeoutStartsTheTransitionUnaligned) {
+  // PX4's MIS_YAW_TMT (`mis_yaw_tmt_s`): P1 waits for the heading at most that long after the leg's
+  // turn in place. With mis_yaw_err at 0.1°, which the hover reaches 0.21 s after the turn, a
+  // 0.05-s timeout starts P1 then, unaligned; without one (−1, PX4's default) P1 waits for the heading.
+  const std::string legs = "      - {type: takeoff, altitude_m: 20}\n"
+                           "      - {type: transition, airspeed_m_s: 16, heading_deg: 90}\n"
+                           "      - {type: cruise, waypoints_m: [[0, 400]]}\n"
+                           "      - {type: back-transition, to_m: [0, 600]}\n"
+                           "      - {type: land, altitude_m: 0.08}\n";
+  const Flown timed = FlyMission("vtol-mission-east-tmt", "px4-style", 130, legs,
+                                 {{"mis_yaw_err_deg", 0.1}, {"mis_yaw_tmt_s", 0.05}});
+  const Flown waits = FlyMission("vtol-mission-east-err", "px4-style", 130, legs, {{"mis_yaw_err_deg", 0.1}});
+  // The turn in place ends where the reference's heading rate comes to rest.
+  const Reference& ref = *timed.scenario.control->reference;
+  double turn_end = timed.Leg(Type::kTransition).t_start;
+  while (std::abs(ref.At(turn_end).psi_rate) > 1e-9 || ref.At(turn_end).psi == ref.At(turn_end - 0.01).psi)
+    turn_end += 0.001;
+  for (const Flown* f : {&timed, &waits}) {
+    ASSERT_EQ(f->result.simulation.status, SimStatus::kCompleted) << f->result.simulation.reason;
+    ASSERT_GE(f->result.closed_loop->stats.modes.size(), 2u);
+    EXPECT_EQ(f->result.closed_loop->stats.modes[1].mode, "FRONT_P1");
+  }
+  const double p1_timed = timed.result.closed_loop->stats.modes[1].t - turn_end;
+  const double p1_waits = waits.result.closed_loop->stats.modes[1].t - turn_end;
+  EXPECT_NEAR(p1_timed, 0.05, 0.005);  // one 250-Hz period
+  EXPECT_GT(p1_waits, 0.15);           // measured: 0.21 s
 }
 
 TEST(MissionFlight, Px4StyleCompletesTheStrongHeadwindMission) {
