@@ -469,14 +469,29 @@ ControllerType LqrScheduledType() {
             std::optional<ForwardTrimSolver> corridor;
             std::optional<ForwardTrim> previous;
             if (trims == "min-power") corridor.emplace(model.emplace(setup.vehicle, setup.environment));
-            for (int k = 1; k * step <= max_speed + 1e-9; ++k) {
+            // The grid's speeds: every speed_step_m_s, and with min-power trims one just above the
+            // speed from which the wing matters (its capacity ½ρV²S C_L,max at the corridor's 20 % of
+            // the weight, ∝ V²): below it the trims' α is free, above it α ≤ α₀ − stall_margin, and
+            // between grid points either side of it the interpolated trim asked the wing for the
+            // α of the slower one (tt1-vtol's calm back-transition: 10.6° at 4.7 m/s; with a 30 %
+            // larger wing 12.5°, 2.5° from the stall).
+            std::vector<double> speeds;
+            for (int k = 1; k * step <= max_speed + 1e-9; ++k) speeds.push_back(k * step);
+            if (corridor) {
+              const double capacity_1 = corridor->WingCapacity(1.0, Eigen::Vector3d::Zero());  // at 1 m/s
+              const double matters = std::sqrt(TrimRules{}.wing_weight_fraction / capacity_1) * (1 + 1e-3);
+              if (capacity_1 > 0 && matters < max_speed &&
+                  std::none_of(speeds.begin(), speeds.end(), [&](double v) { return std::abs(v - matters) < 1e-6; }))
+                speeds.insert(std::upper_bound(speeds.begin(), speeds.end(), matters), matters);
+            }
+            for (const double V : speeds) {
               DesignPoint p;
               double wing = 0;
               try {
                 if (corridor) {
                   ForwardTrimSpec spec;
                   spec.mode = ForwardTrimMode::kMinPower;
-                  spec.airspeed = k * step;
+                  spec.airspeed = V;
                   spec.rules.stall_margin = stall_margin;
                   spec.rules.surface_margin = surface_margin;
                   ForwardTrim trim = corridor->Solve(spec, previous ? &*previous : nullptr);
@@ -486,12 +501,12 @@ ControllerType LqrScheduledType() {
                   const double f = spec.rules.wing_weight_fraction;
                   wing = std::clamp((corridor->WingCapacity(spec.airspeed, spec.p_NB_N) - f) / (1 - f), 0.0, 1.0);
                 } else {
-                  p = ForwardFlightDesignPoint(setup, k * step);
+                  p = ForwardFlightDesignPoint(setup, V);
                 }
               } catch (const TrimError&) {
                 break;  // beyond the fastest trimmable speed (a limit is hit)
               }
-              add(k * step, p, wing);
+              add(V, p, wing);
             }
             const double dt = 1.0 / setup.rate;
             // The moment observer's time constant (MomentObserver; 0, the default: none): slower than

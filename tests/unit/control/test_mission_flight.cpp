@@ -308,11 +308,12 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
 TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
   // The back rotor at 60 % (the controller does not know), below the 65.9 % a level hover needs of
   // it: it flies the whole mission, lands on the point and keeps 3° from the stall in every forward
-  // flight leg (the moment observer: 1.9° without it), but as the back-transition comes to the hover,
+  // flight leg (measured 6.3°; 1.9° before the moment observer and the grid point where the wing
+  // comes to matter), but as the back-transition comes to the hover,
   // which needs 24° of pitch with the back rotor at its top speed, it loses 1.9 m (docs/CONTROL.md).
   const Flown f = Fly("vtol-mission-degraded-tail");
   ExpectMissionFlown(f, 2.5);
-  EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);  // measured 3.6°
+  EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);  // measured 6.3°
   EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);   // measured 1.90 m: not met
 }
 

@@ -573,10 +573,10 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
   EXPECT_GT(hard.metrics[column("transition_loss_m")], 0.25);
   EXPECT_LT(hard.metrics[column("transition_loss_m")], 0.5);
   // ... and the back-transition the harder it stops (0.12 and 0.21 m), with less stall margin
-  // (4.4 and 3.1 deg: the pitch-up of the deceleration).
+  // (7.2 and 5.6 deg: the pitch-up of the deceleration).
   EXPECT_GT(hard_stop.metrics[column("back_transition_loss_m")], gentle.metrics[column("back_transition_loss_m")] + 0.05);
   EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], gentle.metrics[column("stall_margin_deg")] - 0.5);
-  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], 4.0);
+  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], 6.0);
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatTheMomentObserverDoes) {
@@ -593,20 +593,20 @@ TEST(Campaign, ShippedTailFaultsCampaignShowsWhatTheMomentObserverDoes) {
     EXPECT_EQ(r.status, "completed") << r.reason;
     return r;
   };
-  // At 70 % without the observer the model's error costs stall margin (2.74° measured) ...
-  RunRecord r = run(2, {0, 0.7});
-  EXPECT_FALSE(r.pass);
-  EXPECT_LT(r.metrics[column("stall_margin_deg")], 3.0);
-  // ... which the observer gives back (3.87°), down to 65 % (3.74°, losing 0.79 m in the back-transition).
-  EXPECT_TRUE(run(9, {1, 0.7}).pass);
-  r = run(8, {1, 0.65});
-  EXPECT_TRUE(r.pass);
-  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 0.5);
-  // At 60 %, below the level hover's 65.9 %: the margin holds (3.60°), the back-transition loses 1.9 m.
-  r = run(7, {1, 0.6});
-  EXPECT_GE(r.metrics[column("stall_margin_deg")], 3.0);
-  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 1.0);
-  EXPECT_LE(r.metrics[column("landing_error_m")], 0.5);
+  // From 65 % both meet the acceptance (the 65 % back-transition losing 0.82 and 0.79 m) ...
+  for (const long index : {1L, 8L}) {
+    const RunRecord r = run(index, {index < 7 ? 0.0 : 1.0, 0.65});
+    EXPECT_TRUE(r.pass) << index;
+    EXPECT_GT(r.metrics[column("back_transition_loss_m")], 0.5) << index;
+  }
+  // ... and at 60 %, below the level hover's 65.9 %, neither: the back-transition loses 1.9 m. The
+  // observer keeps more from the stall there (6.32° against 5.27°).
+  const RunRecord without = run(0, {0, 0.6}), with = run(7, {1, 0.6});
+  for (const RunRecord* r : {&without, &with}) {
+    EXPECT_GT(r->metrics[column("back_transition_loss_m")], 1.0);
+    EXPECT_LE(r->metrics[column("landing_error_m")], 0.5);
+  }
+  EXPECT_GT(with.metrics[column("stall_margin_deg")], without.metrics[column("stall_margin_deg")] + 0.5);
 }
 
 TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
