@@ -317,6 +317,29 @@ TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
   EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);   // measured 1.90 m: not met
 }
 
+TEST(MissionFlight, LqrCorridorKeepsItsStallMarginWithALargerWing) {
+  // tt1-vtol with a 30 % larger wing (0.26 m², 0.90 m span): the speed from which the wing matters
+  // falls from 4.72 to 4.14 m/s. With grid points only every 2 m/s the trim interpolated just above
+  // it had the 4-m/s point's free α, and the calm back-transition came within 2.5° of the stall; the
+  // grid's point just above that speed keeps 6.4° (measured).
+  std::ifstream in(test::SourcePath("configs/vehicles/tt1-vtol.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"area_m2: 0.20 ", "area_m2: 0.26 "},
+                                 {"span_m: 0.76 ", "span_m: 0.90 "}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "tt1-vtol-larger-wing.yaml";
+  std::ofstream(file) << text;
+  Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
+  f.scenario.vehicle = LoadVehicle(file.string());
+  ASSERT_NEAR(f.scenario.vehicle.wing->area, 0.26, 1e-12);
+  f.result = RunScenario(f.scenario);
+  ExpectMissionFlown(f, 1.0);
+  EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);  // measured 6.4°
+}
+
 TEST(MissionFlight, LqrCorridorsMomentObserverHoldsTheHoverLevelWithAWeakBackRotor) {
   // The back rotor at 80 % of the model's thrust: the hover's moment balance needs the same thrust
   // of it, so its speed is the nominal hover's / √0.8 (950.41 rad/s: 1062.6 rad/s). Without the
