@@ -154,7 +154,7 @@ void CheckMissionFits(const Campaign& c, const std::vector<YamlValue>& at) {
       const double end = MissionWithLegValues(*mission, {&change, 1})->EndTime();
       if (end > duration)
         throw at[k].Error(fmt::format("at {:g} the mission ends at {:.1f} s, after the run ({:g} s): its last legs "
-                                            "would not be flown; lengthen the runs with duration_s (a parameter too)",
+                                      "would not be flown; lengthen the runs with duration_s (a parameter too)",
                                       value, end, duration));
     }
   }

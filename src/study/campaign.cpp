@@ -349,7 +349,7 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
   for (std::size_t k = 0; k < c.parameters.size(); ++k)
     if (const auto leg = ParseMissionLegPath(c.parameters[k].path)) legs.emplace_back(*leg, values[k]);
   if (!legs.empty()) {
-    const auto* mission = dynamic_cast<const MissionReference*>(s.control->reference.get());
+    const auto* mission = s.control ? dynamic_cast<const MissionReference*>(s.control->reference.get()) : nullptr;
     if (!mission) throw std::invalid_argument("control.reference.legs[N].KEY needs a base scenario with a mission reference");
     s.control->reference = MissionWithLegValues(*mission, legs);
   }
