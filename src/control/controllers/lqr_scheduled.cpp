@@ -69,7 +69,15 @@ class MomentObserver {
   static constexpr double kGroundShare = 0.2;   ///< of g
   MomentObserver(const ActuatorLayout& layout, const Eigen::MatrixXd& R, double tau, double period, double gravity)
       : layout_(layout), r_inv_(R.diagonal().cwiseInverse()), gain_(period / (tau + period)),
-        ground_gain_(period / (kGroundFilter + period)), period_(period), ground_accel_(kGroundShare * gravity) {}
+        ground_gain_(period / (kGroundFilter + period)), period_(period), ground_accel_(kGroundShare * gravity),
+        up_(layout.size()), down_(layout.size()) {
+    // Each channel's first-order step over a period, 1 − exp(−T/τ), rising and falling (1: no lag).
+    for (int i = 0; i < layout.size(); ++i) {
+      const auto step = [&](double tau) { return tau > 0 ? -std::expm1(-period / tau) : 1.0; };
+      up_[i] = step(layout[i].tau_up);
+      down_[i] = step(layout[i].tau_down);
+    }
+  }
   void Reset() {
     d_.setZero();
     vertical_ = 0;
@@ -111,8 +119,7 @@ class MomentObserver {
     InputVector<double> next = applied_;
     for (int i = 0; i < u.size(); ++i) {
       const ActuatorChannel& c = layout_[i];
-      const double tau = u[i] > applied_[i] ? c.tau_up : c.tau_down;
-      double step = tau > 0 ? -(u[i] - applied_[i]) * std::expm1(-period_ / tau) : u[i] - applied_[i];
+      double step = (u[i] - applied_[i]) * (u[i] > applied_[i] ? up_[i] : down_[i]);
       if (std::isfinite(c.rate_max)) step = std::clamp(step, -c.rate_max * period_, c.rate_max * period_);
       next[i] += step;
     }
@@ -150,6 +157,7 @@ class MomentObserver {
   Eigen::Vector4d predicted_ = Eigen::Vector4d::Zero();  ///< the model's (ẇ, ṗ, q̇, ṙ) over the period
   std::optional<Eigen::Vector4d> measured_;              ///< the last measured (w, p, q, r)
   InputVector<double> applied_;                          ///< the actuators' estimate
+  InputVector<double> up_, down_;                        ///< each channel's lag step per period
 };
 
 /// Weathervaning in the hover (after PX4's and ArduPilot's weathervane for VTOL hover): the heading
