@@ -263,14 +263,14 @@ TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
   // 8 m/s from the south on the still-air plan: the take-off and its hover, heading north for the
   // transition, are in a tailwind. The mission leaves the heading free only after its last transition
   // (heading_free), so before it the weathervane turns at most 90° (weathervane_max_offset_deg) and
-  // the transition leaves within reach of its heading (measured: 0.61 m lost, landed 0.04 m off).
+  // the transition leaves within reach of its heading (measured: 0.66 m lost, landed 0.02 m off).
   // With the heading free there too (before heading_free), the transition began with a 180° turn,
   // rolled to 74° and lost 7.5 m.
   Flown f = Fly("vtol-mission-wind8-unplanned");
   f.scenario.wind.constant_N = Eigen::Vector3d(8, 0, 0);
   f.result = RunScenario(f.scenario);
   ExpectMissionFlown(f, 1.0);
-  EXPECT_LT(f.result.closed_loop->metrics.max_attitude_deg, 45.0);  // measured: 34°
+  EXPECT_LT(f.result.closed_loop->metrics.max_attitude_deg, 45.0);  // measured: 31°
 }
 
 TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
