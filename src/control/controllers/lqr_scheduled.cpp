@@ -37,15 +37,14 @@ using ObservedRowsB = Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::RowMajor, 
 struct GridPoint {
   double speed;  ///< [m/s]
   IntegralGain K;  ///< [K_x K_ξ]; K_ξ = 0 without integral action
+  Vector12<double> x;  ///< the trim state (its attitude φ, θ; its velocity the air's, in B)
   InputVector<double> u;
-  double phi, theta;
   ReferenceFeedForward ff;
   /// How much of the weight the wing can carry at this speed, ½ρV²S C_L,max / m g, from none where
   /// it does not matter (TrimRules' wing_weight_fraction) to all of it (the stall speed), in [0, 1]
   /// (min-power trims; 0 otherwise): how far `heading: air` turns the heading toward the air
   /// velocity's, and how little the moment observer cancels.
   double wing;
-  Vector12<double> x;  ///< the trim state (its velocity the air's, in B)
   ObservedRowsA A_obs;  ///< for the moment observer
   ObservedRowsB B_obs;
 };
@@ -360,7 +359,7 @@ class LqrScheduled final : public Controller {
     ReferenceFeedForward::Offset ff;
     ff.dx = (1 - s) * fa.dx + s * fb.dx;
     ff.du = (1 - s) * fa.du + s * fb.du;
-    const Vector12<double> e = ff.Error(x, r, (1 - s) * a.phi + s * b.phi, (1 - s) * a.theta + s * b.theta,
+    const Vector12<double> e = ff.Error(x, r, (1 - s) * a.x[6] + s * b.x[6], (1 - s) * a.x[7] + s * b.x[7],
                                         position_limit_);
     // The heading's integral acts where the heading is the reference's (weight 1 − k): it holds the
     // yaw moment a hover needs (a crosswind on the wing, the rotors' torques), which on the wing the
@@ -469,8 +468,8 @@ ControllerType LqrScheduledType() {
                 damping = d;
               }
               constexpr int kObserved[] = {5, 9, 10, 11};  // ẇ, ṗ, q̇, ṙ
-              grid.push_back({V, K, p.u, p.x[6], p.x[7], ReferenceFeedForward(p, wp.Q, wp.R), wing, p.x,
-                              p.A(kObserved, Eigen::all), p.B(kObserved, Eigen::all)});
+              grid.push_back({V, K, p.x, p.u, ReferenceFeedForward(p, wp.Q, wp.R), wing, p.A(kObserved, Eigen::all),
+                              p.B(kObserved, Eigen::all)});
             };
             add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0);
             std::optional<Model<double>> model;  // the corridor's solver refers to it

@@ -478,32 +478,48 @@ TEST(Campaign, ShippedLqrHoverCampaignRuns) {
 namespace tiltrotor {
 namespace {
 
+/// A shipped campaign (configs/campaigns/`file`) whose runs a test checks one by one.
+struct ShippedCampaign {
+  Campaign c;
+  explicit ShippedCampaign(const std::string& file)
+      : c(LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns" / file)) {}
+  /// Run `index`, which has the parameters `want` and completes.
+  RunRecord Run(long index, const std::vector<double>& want, ScenarioResult* result = nullptr) const {
+    const RunRecord r = RunCampaignIndex(c, index, result);
+    EXPECT_EQ(r.parameters, want) << index;
+    EXPECT_EQ(r.status, "completed") << index << ": " << r.reason;
+    return r;
+  }
+  /// The metric `name` of a run (one the campaign lists).
+  double Metric(const RunRecord& r, std::string_view name) const {
+    const auto it = std::find(c.metrics.begin(), c.metrics.end(), name);
+    EXPECT_NE(it, c.metrics.end()) << name;
+    return it == c.metrics.end() ? std::nan("") : r.metrics[static_cast<std::size_t>(it - c.metrics.begin())];
+  }
+};
+
 // The turbulent mission over turbulence seeds (docs/CONTROL.md): a campaign's mission metrics are
 // those of the run's own mission (MissionMetrics of its ScenarioResult, to the bit), each run flies
 // its own turbulence, and a campaign without a mission has NaN there.
 TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
-  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-turbulence-seeds.yaml");
+  const ShippedCampaign shipped("vtol-mission-turbulence-seeds.yaml");
+  const Campaign& c = shipped.c;
   EXPECT_EQ(c.runs, 20);
   EXPECT_TRUE(c.parameters.empty());
   ASSERT_TRUE(c.base.control);
   EXPECT_EQ(c.base.control->controller.name, "lqr-corridor");
-  const auto column = [&](std::string_view name) {
-    const auto it = std::find(c.metrics.begin(), c.metrics.end(), name);
-    EXPECT_NE(it, c.metrics.end()) << name;
-    return static_cast<std::size_t>(it - c.metrics.begin());
-  };
   std::vector<double> losses;
   for (long i : {0L, 1L}) {
     ScenarioResult result;
-    const RunRecord r = RunCampaignIndex(c, i, &result);
+    const RunRecord r = shipped.Run(i, {}, &result);
     ASSERT_TRUE(result.closed_loop && result.closed_loop->mission) << r.reason;
     const MissionMetrics& m = *result.closed_loop->mission;
     for (const MissionSummaryField& f : MissionSummaryFields()) {
-      const double want = f.value(m), got = r.metrics[column(f.name)];
+      const double want = f.value(m), got = shipped.Metric(r, f.name);
       if (std::isnan(want)) EXPECT_TRUE(std::isnan(got)) << f.name;
       else EXPECT_EQ(got, want) << f.name;
     }
-    losses.push_back(r.metrics[column("transition_loss_m")]);
+    losses.push_back(shipped.Metric(r, "transition_loss_m"));
   }
   EXPECT_NE(losses[0], losses[1]);  // two turbulence seeds, two flights
   const Campaign hover = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/lqr-hover-robustness.yaml");
@@ -513,102 +529,77 @@ TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
   EXPECT_TRUE(std::isnan(RunCampaignIndex(with_mission_column, 0).metrics.back()));
 }
 
-// The still-air mission in the 25 steady winds of vtol-mission-steady-winds.yaml (docs/CONTROL.md): a
-// 5 × 5 grid of the wind's north and east components, calm at its centre; lqr-corridor meets the
-// acceptance in most of them (measured: 19; the margin allows one marginal case to flip with another
-// compiler's floating-point contraction), in calm air and in 8 m/s from the north (the weathervane and
-// the governor), and not at take-off in 11.3 m/s from the south-west (a ground impact).
 TEST(Campaign, ShippedPx4TransitionTuningShowsWhatTheParametersDo) {
   // docs/control-px4-style.md ("Tuning the transition before flying it"): four of its 27 runs.
-  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/px4-transition-tuning.yaml");
-  EXPECT_EQ(c.runs, 27);
-  ASSERT_EQ(c.parameters.size(), 3u);
-  EXPECT_EQ(c.base.control->controller.type, "px4-style");
-  const auto column = [&](std::string_view name) {
-    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
-  };
+  const ShippedCampaign shipped("px4-transition-tuning.yaml");
+  EXPECT_EQ(shipped.c.runs, 27);
+  ASSERT_EQ(shipped.c.parameters.size(), 3u);
+  EXPECT_EQ(shipped.c.base.control->controller.type, "px4-style");
   // Run index = 9 arsp + 3 f_trans + bt_tilt over the grids [11, 13, 15] × [3, 5, 8] × [1, 2, 4].
-  const auto run = [&](long index, std::vector<double> want_parameters) {
-    const RunRecord r = RunCampaignIndex(c, index);
-    EXPECT_EQ(r.parameters, want_parameters);
-    EXPECT_EQ(r.status, "completed") << r.reason;
-    return r;
-  };
   // The shipped file's (13 m/s, 5 s, 1 s): lands on the point; the back transition loses 1.8 m
   // (measured; px4-style's mode switch, over the acceptance's 1.0 m).
-  RunRecord r = run(12, {13, 5, 1});
-  EXPECT_LT(r.metrics[column("landing_error_m")], 0.5);
-  EXPECT_GT(r.metrics[column("back_transition_loss_m")], 1.0);
-  EXPECT_LT(r.metrics[column("back_transition_loss_m")], 2.5);
-  EXPECT_GT(r.metrics[column("stall_margin_deg")], 3.0);  // measured 3.7°
+  RunRecord r = shipped.Run(12, {13, 5, 1});
+  EXPECT_LT(shipped.Metric(r, "landing_error_m"), 0.5);
+  EXPECT_GT(shipped.Metric(r, "back_transition_loss_m"), 1.0);
+  EXPECT_LT(shipped.Metric(r, "back_transition_loss_m"), 2.5);
+  EXPECT_GT(shipped.Metric(r, "stall_margin_deg"), 3.0);  // measured 3.7°
   // VT_F_TRANS_DUR 3 s: the rotors tilt before the airspeed builds, the wing near its stall.
-  r = run(9, {13, 3, 1});
-  EXPECT_LT(r.metrics[column("stall_margin_deg")], 1.0);  // measured 0.4°
+  r = shipped.Run(9, {13, 3, 1});
+  EXPECT_LT(shipped.Metric(r, "stall_margin_deg"), 1.0);  // measured 0.4°
   // VT_BT_TILT_DUR 4 s: the slower tilt back loses more (measured 5.75 m).
-  EXPECT_GT(run(14, {13, 5, 4}).metrics[column("back_transition_loss_m")], 4.0);
+  EXPECT_GT(shipped.Metric(shipped.Run(14, {13, 5, 4}), "back_transition_loss_m"), 4.0);
   // VT_ARSP_TRANS 15 m/s is not reached within VT_TRANS_TIMEOUT: the quad-chute lands it where it
   // aborted, ~320 m from the mission's point.
-  EXPECT_GT(run(21, {15, 5, 1}).metrics[column("landing_error_m")], 100.0);
+  EXPECT_GT(shipped.Metric(shipped.Run(21, {15, 5, 1}), "landing_error_m"), 100.0);
 }
 
 TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
   // docs/CONTROL.md ("Planning the mission"): three corners of its 3 x 5 grid, flown by lqr-corridor.
-  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-plan.yaml");
-  EXPECT_EQ(c.runs, 15);
-  ASSERT_EQ(c.parameters.size(), 3u);  // duration_s, then the transition's accel and the back-transition's decel
-  EXPECT_EQ(c.base.control->controller.name, "lqr-corridor");
-  const auto column = [&](std::string_view name) {
-    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
-  };
+  const ShippedCampaign shipped("vtol-mission-plan.yaml");
+  EXPECT_EQ(shipped.c.runs, 15);
+  ASSERT_EQ(shipped.c.parameters.size(), 3u);  // duration_s, then the transition's accel and the back-transition's decel
+  EXPECT_EQ(shipped.c.base.control->controller.name, "lqr-corridor");
   // Run index = 5 accel + decel over [0.8, 1.5, 2.5] x [0.6, 0.8, 1.2, 1.6, 2.0].
-  const auto run = [&](long index, std::vector<double> want_parameters) {
-    const RunRecord r = RunCampaignIndex(c, index);
-    EXPECT_EQ(r.parameters, want_parameters);
-    EXPECT_TRUE(r.pass) << index << " " << r.status << " " << r.reason;  // the acceptance at every corner
-    return r;
-  };
-  const RunRecord gentle = run(0, {200, 0.8, 0.6}), hard_stop = run(4, {200, 0.8, 2.0}), hard = run(14, {200, 2.5, 2.0});
+  const RunRecord gentle = shipped.Run(0, {200, 0.8, 0.6}), hard_stop = shipped.Run(4, {200, 0.8, 2.0}),
+                  hard = shipped.Run(14, {200, 2.5, 2.0});
+  for (const RunRecord* r : {&gentle, &hard_stop, &hard}) EXPECT_TRUE(r->pass) << r->run;  // the acceptance
   // The transition loses more the harder it accelerates (measured 0.09 and 0.34 m) ...
-  EXPECT_LT(gentle.metrics[column("transition_loss_m")], 0.15);
-  EXPECT_GT(hard.metrics[column("transition_loss_m")], 0.25);
-  EXPECT_LT(hard.metrics[column("transition_loss_m")], 0.5);
+  EXPECT_LT(shipped.Metric(gentle, "transition_loss_m"), 0.15);
+  EXPECT_GT(shipped.Metric(hard, "transition_loss_m"), 0.25);
+  EXPECT_LT(shipped.Metric(hard, "transition_loss_m"), 0.5);
   // ... and the back-transition the harder it stops (0.12 and 0.21 m), with less stall margin
   // (7.2 and 5.6 deg: the pitch-up of the deceleration).
-  EXPECT_GT(hard_stop.metrics[column("back_transition_loss_m")], gentle.metrics[column("back_transition_loss_m")] + 0.05);
-  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], gentle.metrics[column("stall_margin_deg")] - 0.5);
-  EXPECT_LT(hard_stop.metrics[column("stall_margin_deg")], 6.0);
+  EXPECT_GT(shipped.Metric(hard_stop, "back_transition_loss_m"), shipped.Metric(gentle, "back_transition_loss_m") + 0.05);
+  EXPECT_LT(shipped.Metric(hard_stop, "stall_margin_deg"), shipped.Metric(gentle, "stall_margin_deg") - 0.5);
+  EXPECT_LT(shipped.Metric(hard_stop, "stall_margin_deg"), 6.0);
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatTheMomentObserverDoes) {
   // docs/CONTROL.md ("A weaker back rotor"): four of its 14 runs, lqr-corridor on the calm mission.
-  const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-tail-faults.yaml");
-  EXPECT_EQ(c.runs, 14);
-  const auto column = [&](std::string_view name) {
-    return static_cast<std::size_t>(std::find(c.metrics.begin(), c.metrics.end(), name) - c.metrics.begin());
-  };
+  const ShippedCampaign shipped("vtol-mission-tail-faults.yaml");
+  EXPECT_EQ(shipped.c.runs, 14);
   // Run index = 7 observer + fault over [0, 1] x [0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0].
-  const auto run = [&](long index, std::vector<double> want_parameters) {
-    const RunRecord r = RunCampaignIndex(c, index);
-    EXPECT_EQ(r.parameters, want_parameters);
-    EXPECT_EQ(r.status, "completed") << r.reason;
-    return r;
-  };
   // From 65 % both meet the acceptance (the 65 % back-transition losing 0.82 and 0.79 m) ...
   for (const long index : {1L, 8L}) {
-    const RunRecord r = run(index, {index < 7 ? 0.0 : 1.0, 0.65});
+    const RunRecord r = shipped.Run(index, {index < 7 ? 0.0 : 1.0, 0.65});
     EXPECT_TRUE(r.pass) << index;
-    EXPECT_GT(r.metrics[column("back_transition_loss_m")], 0.5) << index;
+    EXPECT_GT(shipped.Metric(r, "back_transition_loss_m"), 0.5) << index;
   }
   // ... and at 60 %, below the level hover's 65.9 %, neither: the back-transition loses 1.9 m. The
   // observer keeps more from the stall there (6.32° against 5.27°).
-  const RunRecord without = run(0, {0, 0.6}), with = run(7, {1, 0.6});
+  const RunRecord without = shipped.Run(0, {0, 0.6}), with = shipped.Run(7, {1, 0.6});
   for (const RunRecord* r : {&without, &with}) {
-    EXPECT_GT(r->metrics[column("back_transition_loss_m")], 1.0);
-    EXPECT_LE(r->metrics[column("landing_error_m")], 0.5);
+    EXPECT_GT(shipped.Metric(*r, "back_transition_loss_m"), 1.0);
+    EXPECT_LE(shipped.Metric(*r, "landing_error_m"), 0.5);
   }
-  EXPECT_GT(with.metrics[column("stall_margin_deg")], without.metrics[column("stall_margin_deg")] + 0.5);
+  EXPECT_GT(shipped.Metric(with, "stall_margin_deg"), shipped.Metric(without, "stall_margin_deg") + 0.5);
 }
 
+// The still-air mission in the 25 steady winds of vtol-mission-steady-winds.yaml (docs/CONTROL.md): a
+// 5 × 5 grid of the wind's north and east components, calm at its centre; lqr-corridor meets the
+// acceptance in most of them (measured: 21, 19 before the moment observer; the margin allows one marginal case to flip with another
+// compiler's floating-point contraction), in calm air and in 8 m/s from the north (the weathervane and
+// the governor), and not at take-off in 11.3 m/s from the south-west (a ground impact).
 TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
   const Campaign c = LoadCampaign(fs::path(TILTROTOR_SOURCE_DIR) / "configs/campaigns/vtol-mission-steady-winds.yaml");
   ASSERT_EQ(c.runs, 25);
@@ -621,7 +612,7 @@ TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
     if (r.parameters[0] == -8 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "8 m/s from the north";
     if (r.parameters[0] == 8 && r.parameters[1] == 8) EXPECT_EQ(r.status, "ground_impact");
   }
-  EXPECT_GE(passed, 20);  // measured 21 (19 before the moment observer)
+  EXPECT_GE(passed, 20);
 }
 
 }  // namespace
