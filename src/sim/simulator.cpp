@@ -141,8 +141,17 @@ struct EqualSteps {
 /// A touchdown that is a crash, for a vehicle with landing gear on the ground plane z_N = −ground:
 /// a point that is not gear (the CoM, a rotor hub) at or below the ground, or a gear point that
 /// meets the ground descending faster than touchdown_speed_max.
-std::optional<std::string> CrashOnGear(const SimState& s, double t, const VehicleParams& v, double ground,
+/// A vehicle on landing gear, and the farthest of its rotor hubs and gear points from the CoM [m].
+struct OnGear {
+  const VehicleParams* vehicle;
+  double reach;
+};
+
+std::optional<std::string> CrashOnGear(const SimState& s, double t, const OnGear& gear, double ground,
                                        double touchdown_speed_max) {
+  // Every point checked lies within reach of the CoM: higher than that above the ground, none touches.
+  if (-s[2] - gear.reach > ground) return std::nullopt;
+  const VehicleParams& v = *gear.vehicle;
   const Eigen::Matrix3d R = RotationFromQuaternion<double>(s.segment<4>(6).normalized());
   const Eigen::Vector3d V = s.segment<3>(3), W = s.segment<3>(10);
   const auto altitude = [&](const Eigen::Vector3d& r) { return -(s[2] + (R * r).z()); };
@@ -165,10 +174,10 @@ std::optional<std::string> CrashOnGear(const SimState& s, double t, const Vehicl
 }
 
 /// Why a state (with m actuator channels) ends the run, or nullopt. `on_gear`: the vehicle if it
-/// stands on landing gear (components.ground_contact on), else nullptr.
+/// stands on landing gear (components.ground_contact on), else none.
 std::optional<std::pair<SimStatus, std::string>> CheckTermination(const SimState& s, int m, double t,
                                                                   const TerminationOptions& term,
-                                                                  const VehicleParams* on_gear) {
+                                                                  const std::optional<OnGear>& on_gear) {
   if (!s.head(13 + m).allFinite())  // both parts: the non-finite value may be in either
     return std::pair{SimStatus::kNanDetected,
                      fmt::format("non-finite state at t = {:.6g} s: body [{:.6g}], actuators [{:.6g}]", t,
@@ -209,7 +218,12 @@ class Simulation::Impl {
         wall0_(std::chrono::steady_clock::now()) {
     if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
     const VehicleParams& v = model.vehicle();
-    if (v.landing_gear && v.components.On("ground_contact")) on_gear_ = &v;  // once, not per step
+    if (v.landing_gear && v.components.On("ground_contact")) {  // once, not per step
+      double reach = 0;
+      for (const RotorParams& r : v.rotors) reach = std::max(reach, r.position_B.norm());
+      for (const Eigen::Vector3d& r : v.landing_gear->points_B) reach = std::max(reach, r.norm());
+      on_gear_ = OnGear{&v, reach};
+    }
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
     result_.input_names = model.layout().names();
     if (opt.keep_samples) result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
@@ -414,7 +428,7 @@ class Simulation::Impl {
   const Model<double>& model_;
   const SimulationOptions opt_;
   const std::optional<InputVector<double>> init_actuators_;
-  const VehicleParams* on_gear_ = nullptr;  ///< the vehicle if it stands on landing gear (CheckTermination)
+  std::optional<OnGear> on_gear_;  ///< the vehicle if it stands on landing gear (CheckTermination)
   Rhs rhs_;
   std::chrono::steady_clock::time_point wall0_;
   SimState s_ = SimState::Zero();

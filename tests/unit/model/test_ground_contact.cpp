@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Ground contact (components/ground_contact.hpp) on tt1-vtol's landing gear: the resting sink against
 // the closed form m g/(3k), a soft and a hard touchdown (termination), Coulomb sliding against
-// v²/(2 μ g), no force without a ground, and AutoDiff against central differences in contact.
+// v²/(2 μ g), no force without a ground, AutoDiff against central differences in contact, and the
+// point farthest from the CoM touching (force and crash) at the edge of the checks' early-out.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include "tiltrotor/analysis/linearize.hpp"
 #include "tiltrotor/control/scenario.hpp"
 #include "tiltrotor/io/config.hpp"
+#include "tiltrotor/math/rotation.hpp"
 #include "tiltrotor/model/model.hpp"
 
 namespace tiltrotor {
@@ -113,6 +116,40 @@ TEST(GroundContact, NoGroundNoForceAndAutoDiffEqualsCentralDifferences) {
   VehicleParams off = s.vehicle;
   off.components.Set("ground_contact", false);
   EXPECT_EQ(f_free, Model<double>(off, no_ground).EulerDerivative(x, u, u, Eigen::Vector3d::Zero()));
+}
+
+TEST(GroundContact, ThePointFarthestFromTheCoMTouchesAtTheEdgeOfItsReach) {
+  // The contact force and the crash check skip a state whose CoM is higher above the ground than the
+  // farthest point (gear or hub) lies from it. tt1-vtol's tail skid, r = [−0.24, 0, 0.10] m, is that
+  // point (|r| = 0.26 m; the front legs 0.254 m, the hubs 0.24 m): pitched up by atan(0.24/0.10) =
+  // 67.4° it points straight down, so with the CoM 0.26 m − 0.1 mm above the ground it is 0.1 mm in
+  // it and pushes k · 0.1 mm = 0.2 N, and a descent at 3 m/s there is a hard landing.
+  const Scenario s = OnTheGround("reach", "{z: -0.15}");
+  const Eigen::Vector3d skid = s.vehicle.landing_gear->points_B.back();
+  ASSERT_NEAR(skid.norm(), 0.26, 1e-12);
+  const double theta = std::atan2(-skid.x(), skid.z());
+  Vector12<double> x = Vector12<double>::Zero();
+  x[2] = -(skid.norm() - 1e-4);
+  x[7] = theta;
+  const Model<double> model(s.vehicle, s.environment);
+  const std::vector<Wrench<double>> w =
+      model.ComponentWrenches(x, InputVector<double>::Zero(7), InputVector<double>::Zero(7), Eigen::Vector3d::Zero());
+  std::size_t index = 0;
+  while (index < w.size() && model.components()[index]->name() != "ground_contact") ++index;
+  ASSERT_LT(index, w.size());
+  const Wrench<double>& ground = w[index];
+  const Eigen::Vector3d F_N = RotationFromEuler(0.0, theta, 0.0) * ground.F_B;
+  EXPECT_NEAR(F_N.z(), -s.vehicle.landing_gear->stiffness * 1e-4, 1e-9);
+  EXPECT_NEAR(F_N.head<2>().norm(), 0, 1e-12);
+  // 1 mm in the ground, descending at 3 m/s (> touchdown_speed_max 2 m/s): v_B = Rᵀ [0, 0, 3].
+  const Eigen::Vector3d v_B = RotationFromEuler(0.0, theta, 0.0).transpose() * Eigen::Vector3d(0, 0, 3);
+  const ScenarioResult r = RunScenario(OnTheGround(
+      "reach-crash", fmt::format("{{z: {:.17g}, theta_deg: {:.17g}, u: {:.17g}, w: {:.17g}}}", -(skid.norm() - 1e-3),
+                                 theta * 180 / M_PI, v_B.x(), v_B.z()),
+      0.01));
+  EXPECT_EQ(r.simulation.status, SimStatus::kGroundImpact);
+  EXPECT_NE(r.simulation.reason.find("hard landing, gear point 2"), std::string::npos) << r.simulation.reason;
+  EXPECT_EQ(r.simulation.t_final, 0.0) << "at the initial state";
 }
 
 }  // namespace

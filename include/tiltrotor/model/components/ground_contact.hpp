@@ -13,6 +13,7 @@
 /// The regularisation speed v_ε makes friction smooth (a stiff viscous law below v_ε) instead of a
 /// stick–slip switch; a resting vehicle creeps at most at O(v_ε · tangential load / (μ F_n)).
 /// Without a ground (ground_altitude unset) the component adds nothing.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -28,12 +29,15 @@ template <typename T> class GroundContact final : public ForceMomentComponent<T>
       throw ParameterError("components.ground_contact", "the ground_contact component needs the vehicle's landing_gear");
     gear_ = *v.landing_gear;
     if (env.ground_altitude) ground_z_N_ = -*env.ground_altitude;
+    for (const Eigen::Vector3d& r : gear_.points_B) reach_ = std::max(reach_, r.norm());
   }
 
  private:
   void DoCalcAndAdd(const ComponentInput<T>& in, Wrench<T>* w) const override {
     using std::sqrt;
     if (!ground_z_N_) return;
+    // No point lies farther than reach_ from the CoM (|r_N,z| ≤ |r|): above the ground by more, none touches.
+    if (ValueOf(in.z_N) + reach_ < *ground_z_N_) return;
     for (const Eigen::Vector3d& r : gear_.points_B) {
       const Vector3<T> r_T = r.cast<T>();
       const Vector3<T> r_N = in.R_NB * r_T;
@@ -52,6 +56,7 @@ template <typename T> class GroundContact final : public ForceMomentComponent<T>
   }
   LandingGearParams gear_;
   std::optional<double> ground_z_N_;
+  double reach_ = 0;  ///< the farthest contact point from the CoM [m]
 };
 
 }  // namespace tiltrotor
