@@ -126,6 +126,7 @@ def test_choices_and_shapes_come_from_the_loader(schemas):
         (lambda d: d["control"].pop("reference"), "a required key missing"),
         (lambda d: d.update(wind={"constant_m_s": [1, 2]}), "two numbers for a vector"),
         (lambda d: d.update(wind={"turbulence": {"intensity": "strong"}}), "an unknown intensity"),
+        (lambda d: d.update(wind={"turbulence": {"w20_m_s": "moderate"}}), "a word for the wind at 20 ft"),
     ]:
         d = copy.deepcopy(scenario)
         change(d)

@@ -349,7 +349,7 @@ constexpr std::string_view kAtmosphereNames[] = {"isa", "constant"};
 constexpr std::string_view kWindKeys[] = {"constant_m_s", "gusts", "turbulence"};
 constexpr std::string_view kGustKeys[] = {"t_start_s", "duration_s", "amplitude_m_s"};
 constexpr std::string_view kTurbulenceKeys[] = {
-    "intensity", "altitude_m", "sigma_m_s", "scale_length_m", "airspeed_m_s", "sample_rate_hz", "seed"};
+    "intensity", "w20_m_s", "altitude_m", "sigma_m_s", "scale_length_m", "airspeed_m_s", "sample_rate_hz", "seed"};
 constexpr std::string_view kIntensityNames[] = {"light", "moderate", "severe"};
 constexpr double kIntensityW20[] = {7.7, 15.4, 23.1};  // wind speed at 20 ft [m/s] (MIL-F-8785C)
 constexpr std::string_view kInitialStateKeys[] = {"x",   "y",       "z",     "u",         "v",   "w",
@@ -632,41 +632,44 @@ WindParams ReadWind(const YamlValue& value, double default_altitude, double dura
   }
   if (const auto turbulence = m.Find("turbulence")) {
     const YamlMap t = turbulence->Map(kTurbulenceKeys);
-    const auto intensity = t.Find("intensity");
-    const auto sigma = t.Find("sigma_m_s");
-    TurbulenceParams tp;
-    if (intensity && sigma) {
-      const bool sigma_later = sigma->node().Mark().pos > intensity->node().Mark().pos;
-      const YamlValue& second = sigma_later ? *sigma : *intensity;
-      throw second.Error(
-          fmt::format("value {} conflicts with '{}' (line {}): give either 'intensity' (with "
-                      "'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
-                      second.Text(), (sigma_later ? *intensity : *sigma).path(),
-                      (sigma_later ? *intensity : *sigma).node().Mark().line + 1));
+    // One of three ways to give it: an intensity class or the wind at 20 ft W20 (MIL-F-8785C's low-
+    // altitude model, with the altitude), or the RMS intensities (with the scale lengths).
+    const std::optional<YamlValue> ways[] = {t.Find("intensity"), t.Find("w20_m_s"), t.Find("sigma_m_s")};
+    const YamlValue* first = nullptr;
+    for (const auto& w : ways) {
+      if (!w) continue;
+      if (!first || w->node().Mark().pos < first->node().Mark().pos) first = &*w;
     }
-    if (intensity) {
+    for (const auto& w : ways)
+      if (w && &*w != first)
+        throw w->Error(fmt::format("value {} conflicts with '{}' (line {}): give one of 'intensity' or 'w20_m_s' "
+                                   "(with 'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
+                                   w->Text(), first->path(), first->node().Mark().line + 1));
+    const auto& [intensity, w20_value, sigma] = ways;
+    TurbulenceParams tp;
+    if (intensity || w20_value) {
       if (const auto s = t.Find("scale_length_m"))
-        throw s->Error(
-            fmt::format("value {} is not allowed here: expected 'scale_length_m' only with 'sigma_m_s' "
-                        "(with 'intensity' the scale lengths follow from the altitude)",
-                        s->Text()));
-      const double w20 = kIntensityW20[intensity->Choice(kIntensityNames, "turbulence intensity")];
+        throw s->Error(fmt::format("value {} is not allowed here: expected 'scale_length_m' only with 'sigma_m_s' "
+                                   "(with '{}' the scale lengths follow from the altitude)",
+                                   s->Text(), intensity ? "intensity" : "w20_m_s"));
+      const double w20 = intensity ? kIntensityW20[intensity->Choice(kIntensityNames, "turbulence intensity")]
+                                   : w20_value->Number({Sign::kNonNegative, "a wind speed at 20 ft >= 0 m/s"});
       double altitude = default_altitude;
       ReadNumber(t, "altitude_m", {Sign::kNonNegative, "an altitude above ground >= 0 m"}, &altitude);
       tp = LowAltitudeTurbulence(w20, std::max(altitude, 3.0));
     } else if (sigma) {
       if (const auto a = t.Find("altitude_m"))
         throw a->Error(fmt::format(
-            "value {} is not allowed here: expected 'altitude_m' only with 'intensity'", a->Text()));
+            "value {} is not allowed here: expected 'altitude_m' only with 'intensity' or 'w20_m_s'", a->Text()));
       tp.sigma = sigma->Vector3({Sign::kNonNegative, "a list of 3 RMS intensities >= 0 m/s (u, v, w)"});
       ReadVector3(t, "scale_length_m", {Sign::kPositive, "a list of 3 scale lengths > 0 m (u, v, w)"},
                   &tp.scale_length);
     } else {
       throw turbulence->ErrorAbout(
           turbulence->ChildPath("intensity"),
-          "required key 'intensity' or 'sigma_m_s' is missing (in the mapping that starts "
-          "here): expected an intensity class light, moderate or severe, or explicit "
-          "RMS intensities sigma_m_s");
+          "required key 'intensity', 'w20_m_s' or 'sigma_m_s' is missing (in the mapping that starts "
+          "here): expected an intensity class light, moderate or severe, the wind speed at 20 ft "
+          "w20_m_s, or explicit RMS intensities sigma_m_s");
     }
     double airspeed = 0;
     if (ReadNumber(t, "airspeed_m_s", {Sign::kPositive, "a convection airspeed > 0 m/s"}, &airspeed))
@@ -912,6 +915,7 @@ Json ScenarioSchema() {
        {"wind", Mapping(kWindKeys, {{"constant_m_s", Numbers(3)},
                                     {"gusts", ListOf(gust)},
                                     {"turbulence", Mapping(kTurbulenceKeys, {{"intensity", Enum(kIntensityNames)},
+                                                                             {"w20_m_s", Number()},
                                                                              {"sigma_m_s", Numbers(3)},
                                                                              {"scale_length_m", Numbers(3)}})}})},
        {"initial_state", Mapping(kInitialStateKeys)},

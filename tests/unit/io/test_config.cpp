@@ -421,6 +421,18 @@ TEST_F(ConfigTest, ScenarioTurbulenceIntensityClasses) {
   EXPECT_EQ(c.wind.turbulence->sigma, LowAltitudeTurbulence(7.7, 3).sigma);
   EXPECT_FALSE(c.options.termination.ground_altitude.has_value());
   EXPECT_NE(c.wind.turbulence->sigma, LowAltitudeTurbulence(7.7, 50).sigma);
+
+  // The class's own parameter, the wind at 20 ft: moderate is W20 = 15.4 m/s; and the W20 of a 6 m/s
+  // wind at 20 m (docs/simulate.md): σ_w = 0.1 W20, σ_u = σ_v = σ_w / (0.177 + 0.000823 h[ft])^0.4.
+  const Scenario d = LoadScenario(WriteScenario("wind: {turbulence: {w20_m_s: 15.4, altitude_m: 50}}\n", "d.yaml"));
+  EXPECT_EQ(d.wind.turbulence->sigma, ta.sigma);
+  EXPECT_EQ(d.wind.turbulence->scale_length, ta.scale_length);
+  const Scenario e = LoadScenario(WriteScenario("wind: {turbulence: {w20_m_s: 4.83, altitude_m: 20}}\n", "e.yaml"));
+  const double sigma_w = 0.483, sigma_u = sigma_w / std::pow(0.177 + 0.000823 * 20 / 0.3048, 0.4);
+  EXPECT_NEAR(sigma_u, 0.868, 5e-4);
+  EXPECT_NEAR(e.wind.turbulence->sigma.x(), sigma_u, 1e-12);
+  EXPECT_NEAR(e.wind.turbulence->sigma.y(), sigma_u, 1e-12);
+  EXPECT_NEAR(e.wind.turbulence->sigma.z(), sigma_w, 1e-12);
 }
 
 TEST_F(ConfigTest, ScenarioVehiclePathIsRelativeToTheScenario) {
@@ -588,7 +600,7 @@ TEST_F(ConfigTest, ErrorMissingRequiredFields) {
                     {"required key 'delta_r' is missing", "delta_r_deg"});
   const fs::path j = WriteScenario("wind:\n  turbulence: {seed: 3}\n");
   ExpectConfigError([&] { LoadScenario(j); }, j, 4, "wind.turbulence.intensity",
-                    {"'intensity' or 'sigma_m_s'"});
+                    {"'intensity', 'w20_m_s' or 'sigma_m_s'"});
   const fs::path k = Write("empty.yaml", "# nothing\n");
   try {
     LoadVehicle(k);
@@ -747,6 +759,11 @@ TEST_F(ConfigTest, ErrorBothUnitVariants) {
                     {"only with 'sigma_m_s'"});
   const fs::path h = WriteScenario("wind: {turbulence: {sigma_m_s: [1, 1, 1], altitude_m: 10}}\n");
   ExpectConfigError([&] { LoadScenario(h); }, h, 3, "wind.turbulence.altitude_m", {"only with 'intensity'"});
+  const fs::path i = WriteScenario("wind: {turbulence: {w20_m_s: 5, intensity: light}}\n");
+  ExpectConfigError([&] { LoadScenario(i); }, i, 3, "wind.turbulence.intensity",
+                    {"value light conflicts with 'wind.turbulence.w20_m_s' (line 3)"});
+  const fs::path j = WriteScenario("wind: {turbulence: {w20_m_s: -1}}\n");
+  ExpectConfigError([&] { LoadScenario(j); }, j, 3, "wind.turbulence.w20_m_s", {"a wind speed at 20 ft >= 0 m/s"});
 }
 
 TEST_F(ConfigTest, ErrorUnknownEnumValues) {
