@@ -305,6 +305,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
       }
       if (p->closed_loop && !closed)
         throw v.Error(fmt::format("'{}' needs a closed-loop base scenario (a control: section)", key));
+      if (key == "wind.turbulence.sigma_scale" && !c.base.wind.turbulence)
+        throw v.Error(fmt::format("'{}' needs a base scenario with turbulence (wind.turbulence)", key));
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
       c.parameters.push_back({key, ReadDistribution(v, *p)});

@@ -88,6 +88,9 @@ const std::vector<ParameterPath>& Paths() {
     for (int a = 0; a < 3; ++a)
       add(wind_paths[a], "mean wind, this NED component [m/s] (replaces the base value)", false, false,
           [a](Scenario& s, const Scenario&, double v) { s.wind.constant_N[a] = v; });
+    add("wind.turbulence.sigma_scale",
+        "the base's turbulence RMS intensities x value (its scale lengths kept; W20 scales alike)", true, false,
+        [](Scenario& s, const Scenario& b, double v) { s.wind.turbulence->sigma = b.wind.turbulence->sigma * v; });
     struct State {
       const char* path;
       int index;

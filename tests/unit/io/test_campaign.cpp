@@ -18,6 +18,7 @@
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/io/schema.hpp"
 #include "tiltrotor/model/rotor.hpp"
+#include "tiltrotor/model/wind.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -160,6 +161,24 @@ TEST(Campaign, ParametersChangeTheRunScenario) {
     EXPECT_DOUBLE_EQ(s.vehicle.rotors[i].position_B.x(), c.base.vehicle.rotors[i].position_B.x() - 0.01);
   EXPECT_EQ(s.wind.constant_N.y(), 3.0);
   EXPECT_DOUBLE_EQ(s.initial.x0[7], 10 * M_PI / 180);
+}
+
+TEST(Campaign, TurbulenceSigmaScaleScalesTheBasesIntensities) {
+  // σ ∝ W20 in the low-altitude model (its scale lengths depend on the altitude only): moderate's
+  // intensities (W20 = 15.4 m/s) at half are light's (7.7 m/s) at the same altitude.
+  const fs::path d = Dir();
+  const std::string base = "configs/scenarios/wind-5ms-turbulence.yaml";
+  const Campaign c = LoadCampaign(WriteCampaign(d, "parameters:\n  wind.turbulence.sigma_scale: 0.5\n", 2, base));
+  ASSERT_TRUE(c.base.wind.turbulence);
+  const Scenario s = MakeRunScenario(c, SampleParameters(c, 0), 99);
+  const double h = -c.base.initial.x0[2] - c.base.options.termination.ground_altitude.value_or(0);
+  EXPECT_EQ(c.base.wind.turbulence->sigma, LowAltitudeTurbulence(15.4, std::max(h, 3.0)).sigma);
+  EXPECT_LT((s.wind.turbulence->sigma - LowAltitudeTurbulence(7.7, std::max(h, 3.0)).sigma).norm(), 1e-15);
+  EXPECT_EQ(s.wind.turbulence->scale_length, c.base.wind.turbulence->scale_length);
+  // A base without turbulence: an error at the parameter's line (5).
+  const std::string e = LoadError("parameters:\n  wind.turbulence.sigma_scale: 0.5\n");
+  EXPECT_NE(e.find(":5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs a base scenario with turbulence"), std::string::npos) << e;
 }
 
 TEST(Campaign, ControllerOptionsAreParametersCheckedBeforeAnyRun) {
