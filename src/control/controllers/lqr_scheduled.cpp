@@ -424,6 +424,9 @@ ControllerType LqrScheduledType() {
             // The min-power trims' stall margin (their α ≤ α₀ − margin where the wing matters): more than
             // the corridor's 3° leaves room for the pitch a deceleration adds.
             const double stall_margin = options.Number("stall_margin_deg", 3.0, 0.0, 30.0) * kDegToRad;
+            // ... and, for turbulence, by the angle a vertical gust of `gust_margin_m_s` adds at the
+            // trim's airspeed, atan(w/V) (0, the default: none): 6° at 4.7 m/s, 1.8° at 16 m/s for 0.5 m/s.
+            const double gust = options.Number("gust_margin_m_s", 0.0, 0.0, 10.0);
             // ... and keep the control surfaces this far inside their ranges: the least power would
             // otherwise put the elevons on a stop at low speed (where they buy a little lift for
             // nothing), leaving the feedback one side of them.
@@ -499,7 +502,7 @@ ControllerType LqrScheduledType() {
                   ForwardTrimSpec spec;
                   spec.mode = ForwardTrimMode::kMinPower;
                   spec.airspeed = V;
-                  spec.rules.stall_margin = stall_margin;
+                  spec.rules.stall_margin = stall_margin + std::atan(gust / V);
                   spec.rules.surface_margin = surface_margin;
                   ForwardTrim trim = corridor->Solve(spec, previous ? &*previous : nullptr);
                   if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)

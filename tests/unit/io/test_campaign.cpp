@@ -548,6 +548,22 @@ TEST(Campaign, ShippedTurbulenceSeedsCampaignReportsTheMissionMetrics) {
   EXPECT_TRUE(std::isnan(RunCampaignIndex(with_mission_column, 0).metrics.back()));
 }
 
+// docs/CONTROL.md ("What is not built yet"): in the turbulence of the scenario's own 6 m/s wind
+// (sigma x 0.3136, W20 = 4.83 m/s) the gust margin keeps the wing off the stall. Runs 0 and 1 are
+// that level without and with it (different seeds: a campaign's runs each have their own).
+TEST(Campaign, ShippedTurbulenceIntensityCampaignShowsWhatTheGustMarginDoes) {
+  const ShippedCampaign shipped("vtol-mission-turbulence-intensity.yaml");
+  EXPECT_EQ(shipped.c.runs, 60);
+  const RunRecord without = shipped.Run(0, {0.3136, 0});
+  const RunRecord with = shipped.Run(1, {0.3136, 0.5});
+  // Without: 1.15 deg from the stall (an updraft at the low-speed end of a transition); with: 7.55.
+  EXPECT_LT(shipped.Metric(without, "stall_margin_deg"), 3);
+  EXPECT_GT(shipped.Metric(with, "stall_margin_deg"), 5);
+  EXPECT_TRUE(with.pass) << "1.0 m per transition, 3 deg from the stall, 0.5 m and 0.5 m/s at the landing";
+  EXPECT_LT(shipped.Metric(with, "transition_loss_m"), 1.0);
+  EXPECT_LT(shipped.Metric(with, "back_transition_loss_m"), 1.0);
+}
+
 TEST(Campaign, ShippedPx4TransitionTuningShowsWhatTheParametersDo) {
   // docs/control-px4-style.md ("Tuning the transition before flying it"): four of its 27 runs.
   const ShippedCampaign shipped("px4-transition-tuning.yaml");
