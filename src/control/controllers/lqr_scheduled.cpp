@@ -409,6 +409,26 @@ class LqrScheduled final : public Controller {
 
 }  // namespace
 
+/// Where the min-power trims end (spec, infeasible) below the speed at which the wing could carry
+/// the weight, because of the options' margins (the corridor's own 3° finds a trim there): a
+/// ParameterError at the margin that does it, since the controller would never fly on the wing.
+void CheckMarginsLeaveTheWing(ForwardTrimSolver& corridor, ForwardTrimSpec spec, const ForwardTrim* previous,
+                              double gust) {
+  const double capacity = corridor.WingCapacity(spec.airspeed, spec.p_NB_N);
+  if (!(capacity > 0) || capacity >= 1) return;
+  const double margin = spec.rules.stall_margin;
+  spec.rules.stall_margin = TrimRules{}.stall_margin;
+  if (margin <= spec.rules.stall_margin || !corridor.Solve(spec, previous).feasible) return;
+  const double stall_speed = spec.airspeed / std::sqrt(capacity);
+  throw ParameterError(gust > 0 ? "gust_margin_m_s" : "stall_margin_deg",
+                       fmt::format("the trims' stall margin of {:.3g} deg at {:.3g} m/s (stall_margin_deg{}) leaves no "
+                                   "min-power trim there, below the {:.3g} m/s from which the wing carries the "
+                                   "weight (with the corridor's {:g} deg there is one): lower it",
+                                   margin * kRadToDeg, spec.airspeed,
+                                   gust > 0 ? fmt::format(" + atan({:g} m/s gust_margin_m_s / V)", gust) : "",
+                                   stall_speed, TrimRules{}.stall_margin * kRadToDeg));
+}
+
 ControllerType LqrScheduledType() {
   return {"lqr-scheduled", "LQR gains scheduled on airspeed over a grid of trims, hover to the fastest trim",
           [](const ControllerSetup& setup, const ControllerOptions& options) -> std::unique_ptr<Controller> {
@@ -505,7 +525,10 @@ ControllerType LqrScheduledType() {
                   spec.rules.stall_margin = stall_margin + std::atan(gust / V);
                   spec.rules.surface_margin = surface_margin;
                   ForwardTrim trim = corridor->Solve(spec, previous ? &*previous : nullptr);
-                  if (!trim.feasible) break;  // beyond the corridor's top speed (a rule or a limit)
+                  if (!trim.feasible) {  // beyond the corridor's top speed (a rule or a limit)
+                    CheckMarginsLeaveTheWing(*corridor, spec, previous ? &*previous : nullptr, gust);
+                    break;
+                  }
                   previous = std::move(trim);
                   p = LinearizedDesignPoint(setup, previous->x, previous->u);
                   const double f = spec.rules.wing_weight_fraction;

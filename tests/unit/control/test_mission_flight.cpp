@@ -259,6 +259,30 @@ TEST(MissionFlight, LqrCorridorCruisesAtTheTopOfItsScheduleWithTheServoLags) {
   EXPECT_EQ(f.result.simulation.status, SimStatus::kGroundImpact);  // measured: at t = 62.6 s
 }
 
+TEST(MissionFlight, LqrCorridorsGustMarginLowersTheTrimsAlphaAndIsAnErrorWhereItLeavesNoWing) {
+  // gust_margin_m_s w: where the wing matters the trims' α stays a further atan(w/V) below the stall.
+  // The calm mission's least stall margin, 7.0° without it, is 9.7° with 0.5 m/s (measured); at
+  // 1.5 m/s the trims at 4.72 m/s (the speed from which the wing matters) would need α ≤ α₀ − 25.6°
+  // and there is none, so the grid would end below the 10.5 m/s where the wing takes the weight: the
+  // mission then never reached its cruise (the governor held its clock), so that is an error.
+  Flown f = Fly("vtol-mission");
+  const double without = f.mission().MinForwardFlightStallMargin();
+  EXPECT_NEAR(without, 7.0, 0.1);
+  f.scenario.control->controller.options.Set("gust_margin_m_s", 0.5);
+  f.result = RunScenario(f.scenario);
+  ExpectMissionFlown(f, 1.0);
+  EXPECT_GT(f.mission().MinForwardFlightStallMargin(), without + 2.0);
+  f.scenario.control->controller.options.Set("gust_margin_m_s", 1.5);
+  try {
+    (void)RunScenario(f.scenario);
+    ADD_FAILURE() << "gust_margin_m_s 1.5 was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    for (const char* piece : {"gust_margin_m_s", "at 4.72 m/s", "leaves no min-power trim there", "below the 10.5 m/s"})
+      EXPECT_NE(what.find(piece), std::string::npos) << "no '" << piece << "' in: " << what;
+  }
+}
+
 TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
   // 8 m/s from the south on the still-air plan: the take-off and its hover, heading north for the
   // transition, are in a tailwind. The mission leaves the heading free only after its last transition
