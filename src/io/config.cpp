@@ -636,15 +636,15 @@ WindParams ReadWind(const YamlValue& value, double default_altitude, double dura
     // altitude model, with the altitude), or the RMS intensities (with the scale lengths).
     const std::optional<YamlValue> ways[] = {t.Find("intensity"), t.Find("w20_m_s"), t.Find("sigma_m_s")};
     const YamlValue* first = nullptr;
-    for (const auto& w : ways) {
-      if (!w) continue;
-      if (!first || w->node().Mark().pos < first->node().Mark().pos) first = &*w;
+    for (const auto& way : ways) {
+      if (!way) continue;
+      if (!first || way->node().Mark().pos < first->node().Mark().pos) first = &*way;
     }
-    for (const auto& w : ways)
-      if (w && &*w != first)
-        throw w->Error(fmt::format("value {} conflicts with '{}' (line {}): give one of 'intensity' or 'w20_m_s' "
-                                   "(with 'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
-                                   w->Text(), first->path(), first->node().Mark().line + 1));
+    for (const auto& way : ways)
+      if (way && &*way != first)
+        throw way->Error(fmt::format("value {} conflicts with '{}' (line {}): give one of 'intensity' or 'w20_m_s' "
+                                     "(with 'altitude_m') or 'sigma_m_s' (with 'scale_length_m')",
+                                     way->Text(), first->path(), first->node().Mark().line + 1));
     const auto& [intensity, w20_value, sigma] = ways;
     TurbulenceParams tp;
     if (intensity || w20_value) {

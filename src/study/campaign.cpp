@@ -90,7 +90,12 @@ const std::vector<ParameterPath>& Paths() {
           [a](Scenario& s, const Scenario&, double v) { s.wind.constant_N[a] = v; });
     add("wind.turbulence.sigma_scale",
         "the base's turbulence RMS intensities x value (its scale lengths kept; W20 scales alike)", true, false,
-        [](Scenario& s, const Scenario& b, double v) { s.wind.turbulence->sigma = b.wind.turbulence->sigma * v; });
+        [](Scenario& s, const Scenario& b, double v) {
+          // LoadCampaign rejects a base without turbulence at the parameter's line; a campaign built
+          // otherwise gets this run's error.
+          if (!b.wind.turbulence) throw ParameterError("wind.turbulence.sigma_scale", "the base scenario has no turbulence");
+          s.wind.turbulence->sigma = b.wind.turbulence->sigma * v;
+        });
     struct State {
       const char* path;
       int index;

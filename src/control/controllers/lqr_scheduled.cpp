@@ -4,8 +4,9 @@
 // (its ground speed less the measured wind) (K, u*, and the trim attitude of x*), optionally with
 // integral action, and optionally with the heading of the air velocity where the wing matters
 // (`heading: air`, a crab in a crosswind), a weathervane in the hover (`weathervane_gain_1_s`) and an
-// airspeed governor on the reference's clock (`governor_airspeed_fraction`). Precomputed in the
-// factory. docs/control-lqr.md.
+// airspeed governor on the reference's clock (`governor_airspeed_fraction`), a moment observer
+// where the rotors carry the weight (`moment_observer_s`) and a gust margin on the trims' stall
+// margin (`gust_margin_m_s`). Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -72,7 +73,7 @@ class MomentObserver {
         up_(layout.size()), down_(layout.size()) {
     // Each channel's first-order step over a period, 1 − exp(−T/τ), rising and falling (1: no lag).
     for (int i = 0; i < layout.size(); ++i) {
-      const auto step = [&](double tau) { return tau > 0 ? -std::expm1(-period / tau) : 1.0; };
+      const auto step = [&](double lag) { return lag > 0 ? -std::expm1(-period / lag) : 1.0; };
       up_[i] = step(layout[i].tau_up);
       down_[i] = step(layout[i].tau_down);
     }
@@ -407,8 +408,6 @@ class LqrScheduled final : public Controller {
   std::optional<MomentObserver> observer_;  ///< `moment_observer_s` > 0
 };
 
-}  // namespace
-
 /// Where the min-power trims end (spec, infeasible) below the speed at which the wing could carry
 /// the weight, because of the options' margins (the corridor's own 3° finds a trim there): a
 /// ParameterError at the margin that does it, since the controller would never fly on the wing.
@@ -428,6 +427,8 @@ void CheckMarginsLeaveTheWing(ForwardTrimSolver& corridor, ForwardTrimSpec spec,
                                    gust > 0 ? fmt::format(" + atan({:g} m/s gust_margin_m_s / V)", gust) : "",
                                    stall_speed, TrimRules{}.stall_margin * kRadToDeg));
 }
+
+}  // namespace
 
 ControllerType LqrScheduledType() {
   return {"lqr-scheduled", "LQR gains scheduled on airspeed over a grid of trims, hover to the fastest trim",

@@ -477,8 +477,9 @@ TEST(MissionFlight, Px4StyleWithPx4sP1LosesAltitudeInTheForwardTransitionAndFoll
   const std::vector<ReferenceSample>& ref = f.result.closed_loop->reference;
   ASSERT_EQ(ref.size(), S.size());
   for (std::size_t i = 0; i < S.size(); ++i)
-    if (S[i].t > modes[3].t + 3 && S[i].t < modes[4].t)
+    if (S[i].t > modes[3].t + 3 && S[i].t < modes[4].t) {
       EXPECT_LT((S[i].x.head<2>() - ref[i].p_N.head<2>()).norm(), 5.0) << S[i].t;
+    }
   EXPECT_LT(f.result.closed_loop->reference_delay, -5.0);
   EXPECT_LE(f.mission().landing_error_m, 0.5);
 }

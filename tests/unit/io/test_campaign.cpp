@@ -349,7 +349,9 @@ TEST(Campaign, MissionLegNumbersAreTheMissionFilesKeys) {
                               &MissionLeg::yaw_rate, &MissionLeg::yaw_accel, &MissionLeg::bank_max})
       EXPECT_DOUBLE_EQ(a.*member, b.*member) << leg;
     EXPECT_EQ(a.approach_heading.has_value(), b.approach_heading.has_value()) << leg;
-    if (a.approach_heading && b.approach_heading) EXPECT_DOUBLE_EQ(*a.approach_heading, *b.approach_heading) << leg;
+    if (a.approach_heading && b.approach_heading) {
+      EXPECT_DOUBLE_EQ(*a.approach_heading, *b.approach_heading) << leg;
+    }
   }
 }
 
@@ -643,9 +645,15 @@ TEST(Campaign, ShippedSteadyWindsCampaignMeetsTheAcceptanceInMostWinds) {
     const RunRecord r = RunCampaignIndex(c, i);
     ASSERT_EQ(r.parameters.size(), 2u);
     passed += r.pass;
-    if (r.parameters[0] == 0 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "calm";
-    if (r.parameters[0] == -8 && r.parameters[1] == 0) EXPECT_TRUE(r.pass) << "8 m/s from the north";
-    if (r.parameters[0] == 8 && r.parameters[1] == 8) EXPECT_EQ(r.status, "ground_impact");
+    if (r.parameters[0] == 0 && r.parameters[1] == 0) {
+      EXPECT_TRUE(r.pass) << "calm";
+    }
+    if (r.parameters[0] == -8 && r.parameters[1] == 0) {
+      EXPECT_TRUE(r.pass) << "8 m/s from the north";
+    }
+    if (r.parameters[0] == 8 && r.parameters[1] == 8) {
+      EXPECT_EQ(r.status, "ground_impact");
+    }
   }
   EXPECT_GE(passed, 20);
 }
