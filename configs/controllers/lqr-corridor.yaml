@@ -22,4 +22,5 @@ options:
   weathervane_gain_1_s: 0.2      # in the hover (the reference at rest, the wing carrying nothing) turn into the wind the rotors lean against, 0.2 rad/s per rad of heading
   governor_airspeed_fraction: 0.9  # where the reference asks for more than 90 % of the fastest trim's airspeed (a headwind on a ground-speed plan), its clock slows: the cruise flies an airspeed
   moment_observer_s: 1           # cancel the moments the design does not know (a weak rotor, a CoM off) where the rotors carry the weight, estimated over 1 s: slower than a gust's, faster than a transition (docs/control-lqr.md)
+  back_rotor_top_max_pitch_error_deg: 10  # while the back rotor is at its top speed and the front ones are not, the hover's pitch gives way (lqr's default 10-deg bound, not 2): the nose rises and the front rotors carry the weight a weak back rotor cannot balance (docs/control-lqr.md)
   min_lagged_damping: 0.2        # (the default) each design point damped at least 0.2 with the actuators' lags; below, its elevon weights double and it is designed again (unstable at 24 m/s without: docs/CONTROL.md)

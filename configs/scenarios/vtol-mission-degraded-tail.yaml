@@ -2,7 +2,8 @@
 # of the vehicle's (a damaged propeller; the controllers keep the model as built). It hovers and
 # climbs, but the forward transition's pitch demands on the tail are more than it can give:
 # px4-style's quad-chute aborts to hover and lands where it aborted (docs/CONTROL.md); lqr-corridor,
-# which tilts the rotors as the trims say, flies the mission.
+# which tilts the rotors as the trims say and, with the back rotor at its top, lets the hover's nose
+# rise (its pitch relief, docs/control-lqr.md), flies the mission.
 # `tiltrotor simulate configs/scenarios/vtol-mission-degraded-tail.yaml -o results/vtol-mission-degraded-tail`
 name: vtol-mission-degraded-tail
 description: "the VTOL mission with the back rotor at 60 % thrust: px4-style aborts to hover and lands"

@@ -5,8 +5,9 @@
 // integral action, and optionally with the heading of the air velocity where the wing matters
 // (`heading: air`, a crab in a crosswind), a weathervane in the hover (`weathervane_gain_1_s`) and an
 // airspeed governor on the reference's clock (`governor_airspeed_fraction`), a moment observer
-// where the rotors carry the weight (`moment_observer_s`) and a gust margin on the trims' stall
-// margin (`gust_margin_m_s`). Precomputed in the factory. docs/control-lqr.md.
+// where the rotors carry the weight (`moment_observer_s`), a gust margin on the trims' stall
+// margin (`gust_margin_m_s`) and a pitch relief while the back rotor is at its top speed
+// (`back_rotor_top_max_pitch_error_deg`). Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -38,6 +39,9 @@ using ObservedRowsB = Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::RowMajor, 
 struct GridPoint {
   double speed;  ///< [m/s]
   IntegralGain K;  ///< [K_x K_ξ]; K_ξ = 0 without integral action
+  /// The gains while the back rotor is at its top speed and the front ones are not
+  /// (`back_rotor_top_max_pitch_error_deg`: the pitch's bound relaxed where the wing carries little); K otherwise.
+  IntegralGain K_top;
   Vector12<double> x;  ///< the trim state (its attitude φ, θ; its velocity the air's, in B)
   InputVector<double> u;
   ReferenceFeedForward ff;
@@ -278,12 +282,12 @@ class LqrScheduled final : public Controller {
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
   LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, bool air_heading, double position_limit,
                double filter_gain, double period, const std::optional<Weathervane::Params>& vane,
-               const Governor& governor, std::optional<MomentObserver> observer)
+               const Governor& governor, std::optional<MomentObserver> observer, double top_filter_gain)
       : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
         air_heading_(air_heading && std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.wing > 0; })),
         position_limit_(position_limit), filter_gain_(filter_gain), period_(period),
         governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)),
-        observer_(std::move(observer)) {
+        observer_(std::move(observer)), top_gain_(top_filter_gain) {
     if (vane) vane_.emplace(setup, *vane, period);
   }
 
@@ -291,6 +295,7 @@ class LqrScheduled final : public Controller {
   void DoReset(double, const Vector12<double>&, const ReferenceSample&) override {
     wind_ = 0;
     wind_N_.setZero();
+    top_ = 0;
     xi_.Reset();
     if (vane_) vane_->Reset();
     if (observer_) observer_->Reset();
@@ -354,7 +359,10 @@ class LqrScheduled final : public Controller {
     const GridPoint& a = *at.lo;
     const GridPoint& b = *at.hi;
     const double s = at.s;
-    const IntegralGain K = (1 - s) * a.K + s * b.K;
+    IntegralGain K = (1 - s) * a.K + s * b.K;
+    // The back rotor at its top with the front ones to spare (the filtered indicator top_): the
+    // gains whose pitch gives way (back_rotor_top_max_pitch_error_deg).
+    if (top_ > 0) K += top_ * ((1 - s) * (a.K_top - a.K) + s * (b.K_top - b.K));
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
     const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
     ReferenceFeedForward::Offset ff;
@@ -377,6 +385,7 @@ class LqrScheduled final : public Controller {
       // the moments are the air's, faster than the estimate, and the elevons' to answer.
       if (wing < 1) u_raw += observer_->Cancel(B_obs, u_raw, 1 - wing);
     }
+    if (top_gain_ > 0) top_ += top_gain_ * (BackRotorAtTop(u_raw) - top_);
     const InputVector<double> u = Saturate(layout_, u_raw);
     if (observer_) {
       // The state's offset from the trim's, in the air (the trims' velocities are air velocities);
@@ -406,6 +415,19 @@ class LqrScheduled final : public Controller {
   double governor_speed_;  ///< the airspeed the governor holds the reference to [m/s] (0: none)
   double governor_gain_;   ///< its rate filter's gain per update
   std::optional<MomentObserver> observer_;  ///< `moment_observer_s` > 0
+  /// 1 when the back rotor's command u is at (or beyond) its top speed while each front rotor's is
+  /// more than kFrontSpare below its own, else 0: the nose-down moment is what the rotors lack, and
+  /// the front ones have the lift a pitched-up hover needs.
+  double BackRotorAtTop(const InputVector<double>& u) const {
+    const auto top = [&](int rotor) { return layout_[layout_.omega(rotor)].max; };
+    if (u[layout_.omega(kBack)] < top(kBack)) return 0.0;
+    for (int j = 0; j < 2; ++j)
+      if (u[layout_.omega(j)] >= (1 - kFrontSpare) * top(j)) return 0.0;
+    return 1.0;
+  }
+  static constexpr double kFrontSpare = 0.05;  ///< of the front rotors' top speed
+  double top_gain_;  ///< BackRotorAtTop's low-pass filter gain per update (0: the relief is off)
+  double top_ = 0;   ///< BackRotorAtTop, low-pass filtered, in [0, 1]
 };
 
 /// Where the min-power trims end (spec, infeasible) below the speed at which the wing could carry
@@ -469,9 +491,22 @@ ControllerType LqrScheduledType() {
             // 24; the cruise above 21.5 m/s diverged). Below it the surfaces' weights in R double, and
             // the point is designed again, while that helps (at most 10 times).
             const double min_damping = options.Number("min_lagged_damping", 0.2, 0.0, 0.99);
+            // The pitch relief (0, the default: none): while the back rotor's command is at its top
+            // speed and the front rotors have thrust to spare (BackRotorAtTop, low-pass filtered over
+            // back_rotor_top_filter_s), the gains are those designed with this Bryson bound on the
+            // pitch where the wing can carry none of the weight, blending to max_attitude_error_deg's
+            // as its capacity grows to TrimRules' 20 % (min-power trims; with level trims, at the
+            // hover point only). A tight pitch bound holds the wing's α in a transition; in the
+            // hover, with the back rotor too weak for its share, it makes the design hold the pitch
+            // with the front rotors' lift, and the vehicle sinks. Given way, the nose rises and the
+            // front rotors, tilted forward by the design, carry the weight (docs/control-lqr.md).
+            const double relief = options.Number("back_rotor_top_max_pitch_error_deg", 0.0, 0.0, 90.0) * kDegToRad;
+            const double relief_filter = options.Number("back_rotor_top_filter_s", 2.0, 0.0, 600.0);
             const ActuatorLayout layout(setup.vehicle);
             std::vector<GridPoint> grid;
-            const auto add = [&](double V, const DesignPoint& p, double wing) {
+            // A grid point: `wing` as GridPoint's; `matters_share` the wing's capacity at V as a share of
+            // the 20 % of the weight from which it matters (0 at rest, 1 from that speed up).
+            const auto add = [&](double V, const DesignPoint& p, double wing, double matters_share) {
               const auto design = [&](const LqrWeights& weights) {
                 IntegralGain K = IntegralGain::Zero(p.B.cols(), 16);
                 if (integral) K = IntegralDesign(p, weights, limits);
@@ -491,11 +526,18 @@ ControllerType LqrScheduledType() {
                 K = K_detuned;
                 damping = d;
               }
+              IntegralGain K_top = K;
+              if (relief > 0 && matters_share < 1) {
+                LqrWeights relieved = wp;
+                const double bound = relief + matters_share * (1 / std::sqrt(wp.Q(7, 7)) - relief);
+                relieved.Q(7, 7) = 1 / (bound * bound);
+                K_top = design(relieved);
+              }
               constexpr int kObserved[] = {5, 9, 10, 11};  // ẇ, ṗ, q̇, ṙ
-              grid.push_back({V, K, p.x, p.u, ReferenceFeedForward(p, wp.Q, wp.R), wing, p.A(kObserved, Eigen::all),
+              grid.push_back({V, K, K_top, p.x, p.u, ReferenceFeedForward(p, wp.Q, wp.R), wing, p.A(kObserved, Eigen::all),
                               p.B(kObserved, Eigen::all)});
             };
-            add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0);
+            add(0.0, HoverDesignPoint(setup, ControllerOptions{}), 0.0, 0.0);
             std::optional<Model<double>> model;  // the corridor's solver refers to it
             std::optional<ForwardTrimSolver> corridor;
             std::optional<ForwardTrim> previous;
@@ -517,7 +559,7 @@ ControllerType LqrScheduledType() {
             }
             for (const double V : speeds) {
               DesignPoint p;
-              double wing = 0;
+              double wing = 0, matters_share = 1;
               try {
                 if (corridor) {
                   ForwardTrimSpec spec;
@@ -533,14 +575,16 @@ ControllerType LqrScheduledType() {
                   previous = std::move(trim);
                   p = LinearizedDesignPoint(setup, previous->x, previous->u);
                   const double f = spec.rules.wing_weight_fraction;
-                  wing = std::clamp((corridor->WingCapacity(spec.airspeed, spec.p_NB_N) - f) / (1 - f), 0.0, 1.0);
+                  const double capacity = corridor->WingCapacity(spec.airspeed, spec.p_NB_N);
+                  wing = std::clamp((capacity - f) / (1 - f), 0.0, 1.0);
+                  matters_share = std::clamp(capacity / f, 0.0, 1.0);
                 } else {
                   p = ForwardFlightDesignPoint(setup, V);
                 }
               } catch (const TrimError&) {
                 break;  // beyond the fastest trimmable speed (a limit is hit)
               }
-              add(V, p, wing);
+              add(V, p, wing, matters_share);
             }
             const double dt = 1.0 / setup.rate;
             // The moment observer's time constant (MomentObserver; 0, the default: none): slower than
@@ -550,7 +594,8 @@ ControllerType LqrScheduledType() {
             if (observer_tau > 0) observer.emplace(layout, w.R, observer_tau, dt, setup.environment.gravity);
             return std::make_unique<LqrScheduled>(setup, std::move(grid), air_heading, w.position_error_limit,
                                                   dt / (tau + dt), dt,
-                                                  ReadWeathervane(options), ReadGovernor(options), std::move(observer));
+                                                  ReadWeathervane(options), ReadGovernor(options), std::move(observer),
+                                                  relief > 0 ? dt / (relief_filter + dt) : 0.0);
           }};
 }
 

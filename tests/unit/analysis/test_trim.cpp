@@ -234,6 +234,40 @@ TEST(Trim, FixingAVariableHoldsItExactly) {
   EXPECT_LE((both.u - level.u).lpNorm<Eigen::Infinity>(), 1e-9);
 }
 
+TEST(Trim, ANoseUpHoverSharesTheWeightAsItsThreeBalancesSay) {
+  // At rest with the nose θ up (docs/control-lqr.md "The pitch relief"): the front rotors' thrust T_f
+  // tilted δ forward, the back rotor's T_b along −z_B, the hubs at the CoM's height (x_f ahead, l_b
+  // behind). Horizontal T_f sin(δ − θ) = T_b sin θ, vertical T_f cos(δ − θ) + T_b cos θ = W, pitch
+  // T_f cos δ x_f = T_b l_b: the back rotor's share of the weight falls as the nose rises, which is
+  // what a back rotor too weak for a level hover needs. The rotors' torques and the differential
+  // tilt that balances them are left out: the pitch balance has no torque in it, and the mean tilt
+  // moves by 0.02° (measured).
+  const VehicleParams v = Tt1();
+  const double x_f = v.rotors[0].position_B.x(), l_b = -v.rotors[kBack].position_B.x(), W = v.mass * kG;
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(v.rotors[i].position_B.z(), 0.0);
+  ASSERT_EQ(v.rotors[0].position_B.x(), v.rotors[1].position_B.x());
+  const Model<double> m(v, {});
+  double previous = 1;
+  for (const double theta_deg : {0.0, 20.0, 35.0}) {
+    const double theta = theta_deg * kDeg;
+    // δ from the horizontal and pitch balances, (l_b/x_f) sin(δ − θ) = sin θ cos δ, by bisection on [θ, 90°).
+    const auto f = [&](double d) { return l_b / x_f * std::sin(d - theta) - std::sin(theta) * std::cos(d); };
+    double lo = theta, hi = 89.9 * kDeg;
+    for (int k = 0; k < 100; ++k) (f(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+    const double delta = 0.5 * (lo + hi);
+    const double share = 1 / (l_b / x_f * std::cos(delta - theta) / std::cos(delta) + std::cos(theta));
+    TrimSpec s;
+    s.fixed["theta"] = theta;
+    const TrimResult t = SolveTrim(m, s);
+    ASSERT_LE(t.residual, 1e-10) << theta_deg;
+    const double T_b = v.rotors[kBack].k_T * t.u[2] * t.u[2];
+    EXPECT_NEAR(T_b / W, share, 1e-4 * share) << theta_deg;  // 0.333, 0.313, 0.273
+    EXPECT_NEAR(0.5 * (t.u[3] + t.u[4]), delta, 0.05 * kDeg) << theta_deg;  // 0, 28.6°, 46.4°
+    EXPECT_LT(share, previous);
+    previous = share;
+  }
+}
+
 TEST(Trim, FixesThatLeaveAFreeDirectionOrOverDetermineFail) {
   const Model<double> m(Tt1(), {});
   TrimSpec s = Flight(5);

@@ -45,6 +45,25 @@ Flown Fly(const std::string& name) {
   return f;
 }
 
+/// The shipped scenario `name` with one of its controller's options set to `value`.
+Flown FlyWith(const std::string& name, const std::string& option, double value) {
+  Flown f{LoadScenario(test::SourcePath("configs/scenarios/" + name + ".yaml")), {}};
+  f.scenario.control->controller.options.Set(option, value);
+  f.result = RunScenario(f.scenario);
+  return f;
+}
+
+/// The largest difference of any state component between two flights, sample for sample.
+double LargestStateDifference(const Flown& a, const Flown& b) {
+  const auto& x = a.result.simulation.samples;
+  const auto& y = b.result.simulation.samples;
+  EXPECT_EQ(x.size(), y.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i)
+    largest = std::max(largest, (x[i].x - y[i].x).cwiseAbs().maxCoeff());
+  return largest;
+}
+
 /// A mission nobody ships: tt1-vtol from its gear at the origin, flown for `duration_s` by
 /// configs/controllers/`controller`.yaml (with `options` set), its legs the YAML lines `legs`
 /// ("      - {type: ...}\n" each).
@@ -300,16 +319,7 @@ TEST(MissionFlight, BeforeTheTransitionTheWeathervaneTurnsAtMostNinetyDegrees) {
 TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
   // In calm air the rotors lean against nothing: below 3 % of the weight (`weathervane_min_force`) the
   // heading stays the reference's, and the flight is the one without the weathervane, sample for sample.
-  Flown with = Fly("vtol-mission");
-  Flown without{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
-  without.scenario.control->controller.options.Set("weathervane_gain_1_s", 0.0);
-  without.result = RunScenario(without.scenario);
-  const auto& a = with.result.simulation.samples;
-  const auto& b = without.result.simulation.samples;
-  ASSERT_EQ(a.size(), b.size());
-  double largest = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, (a[i].x - b[i].x).cwiseAbs().maxCoeff());
-  EXPECT_EQ(largest, 0.0);
+  EXPECT_EQ(LargestStateDifference(Fly("vtol-mission"), FlyWith("vtol-mission", "weathervane_gain_1_s", 0.0)), 0.0);
 }
 
 TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
@@ -329,16 +339,31 @@ TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) 
   EXPECT_GT(r.closed_loop->reference_delay, 1.0);                // measured: 3.05 s
 }
 
-TEST(MissionFlight, LqrCorridorWithADegradedTailLandsButLosesMoreThanAMetre) {
+TEST(MissionFlight, LqrCorridorWithADegradedTailMeetsTheAcceptanceWithThePitchRelief) {
   // The back rotor at 60 % (the controller does not know), below the 65.9 % a level hover needs of
-  // it: it flies the whole mission, lands on the point and keeps 3° from the stall in every forward
-  // flight leg (measured 6.3°; 1.9° before the moment observer and the grid point where the wing
-  // comes to matter), but as the back-transition comes to the hover,
-  // which needs 24° of pitch with the back rotor at its top speed, it loses 1.9 m (docs/CONTROL.md).
+  // it: the hover then needs the nose up (24.4° with the back rotor at its top speed, more with any
+  // margin). With the pitch relief (back_rotor_top_max_pitch_error_deg 10: while the back rotor is at
+  // its top and the front ones are not, the hover's pitch bound is 10°, not 2°) the nose rises and
+  // the front rotors carry the weight: every transition within 1.0 m (measured 0.03 and 0.78 m), 3°
+  // from the stall (3.6°, in the forward transition, which starts from the nose-up hover), landed
+  // 0.13 m from the point at 0.17 m/s. Without it the design holds the pitch with the front rotors'
+  // lift: the take-off's hover sags 6 m below the reference and the back-transition loses 1.90 m
+  // (docs/control-lqr.md "The pitch relief").
   const Flown f = Fly("vtol-mission-degraded-tail");
-  ExpectMissionFlown(f, 2.5);
+  ExpectMissionFlown(f, 1.0);
   EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);  // measured 6.3°
-  EXPECT_GT(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);   // measured 1.90 m: not met
+  EXPECT_GT(f.Leg(Type::kHover).entry_altitude_m, 19.0);           // measured 19.5 m (the leg's 20 m)
+  const Flown without = FlyWith("vtol-mission-degraded-tail", "back_rotor_top_max_pitch_error_deg", 0.0);
+  ExpectMissionFlown(without, 2.5);
+  EXPECT_GT(without.Leg(Type::kBackTransition).altitude_loss_m, 1.5);  // measured 1.90 m
+  EXPECT_LT(without.Leg(Type::kHover).entry_altitude_m, 16.0);        // measured 14.1 m
+}
+
+TEST(MissionFlight, ThePitchReliefLeavesTheCalmMissionAlone) {
+  // With every rotor as built the back rotor never reaches its top speed with the front ones to
+  // spare: the flight is the one without the relief, sample for sample.
+  EXPECT_EQ(LargestStateDifference(Fly("vtol-mission"), FlyWith("vtol-mission", "back_rotor_top_max_pitch_error_deg", 0.0)),
+            0.0);
 }
 
 TEST(MissionFlight, LqrCorridorKeepsItsStallMarginWithALargerWing) {

@@ -611,25 +611,30 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
   EXPECT_LT(shipped.Metric(hard_stop, "stall_margin_deg"), 6.0);
 }
 
-TEST(Campaign, ShippedTailFaultsCampaignShowsWhatTheMomentObserverDoes) {
-  // docs/CONTROL.md ("A weaker back rotor"): four of its 14 runs, lqr-corridor on the calm mission.
+TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
+  // docs/CONTROL.md ("A weaker back rotor"): seven of its 14 runs, lqr-corridor on the calm mission.
   const ShippedCampaign shipped("vtol-mission-tail-faults.yaml");
   EXPECT_EQ(shipped.c.runs, 14);
-  // Run index = 7 observer + fault over [0, 1] x [0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0].
-  // From 65 % both meet the acceptance (the 65 % back-transition losing 0.82 and 0.79 m) ...
-  for (const long index : {1L, 8L}) {
-    const RunRecord r = shipped.Run(index, {index < 7 ? 0.0 : 1.0, 0.65});
-    EXPECT_TRUE(r.pass) << index;
-    EXPECT_GT(shipped.Metric(r, "back_transition_loss_m"), 0.5) << index;
-  }
-  // ... and at 60 %, below the level hover's 65.9 %, neither: the back-transition loses 1.9 m. The
-  // observer keeps more from the stall there (6.32° against 5.27°).
-  const RunRecord without = shipped.Run(0, {0, 0.6}), with = shipped.Run(7, {1, 0.6});
-  for (const RunRecord* r : {&without, &with}) {
-    EXPECT_GT(shipped.Metric(*r, "back_transition_loss_m"), 1.0);
-    EXPECT_LE(shipped.Metric(*r, "landing_error_m"), 0.5);
-  }
-  EXPECT_GT(shipped.Metric(with, "stall_margin_deg"), shipped.Metric(without, "stall_margin_deg") + 0.5);
+  // Run index = 7 relief + fault over [0, 10] x [0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 1.0].
+  // As built the relief never acts: the two flights are the same.
+  const RunRecord built = shipped.Run(6, {0, 1.0}), built_relief = shipped.Run(13, {10, 1.0});
+  EXPECT_TRUE(built.pass);
+  EXPECT_EQ(shipped.Metric(built, "back_transition_loss_m"), shipped.Metric(built_relief, "back_transition_loss_m"));
+  // At 65 % both meet the acceptance, the relief's back-transition losing less (0.29 against 0.79 m).
+  const RunRecord at65 = shipped.Run(3, {0, 0.65}), at65_relief = shipped.Run(10, {10, 0.65});
+  EXPECT_TRUE(at65.pass);
+  EXPECT_TRUE(at65_relief.pass);
+  EXPECT_LT(shipped.Metric(at65_relief, "back_transition_loss_m"), shipped.Metric(at65, "back_transition_loss_m") - 0.2);
+  // At 60 %, below the level hover's 65.9 %, only the relief meets it (0.78 m against 1.90 m) ...
+  const RunRecord at60 = shipped.Run(2, {0, 0.6}), at60_relief = shipped.Run(9, {10, 0.6});
+  EXPECT_FALSE(at60.pass);
+  EXPECT_GT(shipped.Metric(at60, "back_transition_loss_m"), 1.5);
+  EXPECT_TRUE(at60_relief.pass);
+  // ... and at 55 % neither, the relief's back-transition losing a fifth as much (1.16 against 5.74 m).
+  const RunRecord at55 = shipped.Run(1, {0, 0.55}), at55_relief = shipped.Run(8, {10, 0.55});
+  EXPECT_GT(shipped.Metric(at55, "back_transition_loss_m"), 3.0);
+  EXPECT_LT(shipped.Metric(at55_relief, "back_transition_loss_m"), 1.5);
+  for (const RunRecord* r : {&at60, &at60_relief, &at55, &at55_relief}) EXPECT_LE(shipped.Metric(*r, "landing_error_m"), 0.5);
 }
 
 // The still-air mission in the 25 steady winds of vtol-mission-steady-winds.yaml (docs/CONTROL.md): a
