@@ -612,7 +612,7 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
-  // docs/CONTROL.md ("A weaker back rotor"): seven of its 14 runs, lqr-corridor on the calm mission.
+  // docs/CONTROL.md ("A weaker back rotor"): eight of its 14 runs, lqr-corridor on the calm mission.
   const ShippedCampaign shipped("vtol-mission-tail-faults.yaml");
   EXPECT_EQ(shipped.c.runs, 14);
   // Run index = 7 relief + fault over [0, 10] x [0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 1.0].
