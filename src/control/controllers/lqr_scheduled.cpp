@@ -282,12 +282,13 @@ class LqrScheduled final : public Controller {
   /// `filter_gain`: the low-pass filter's gain per update, dt / (τ + dt); `period`: the control period [s].
   LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, bool air_heading, double position_limit,
                double filter_gain, double period, const std::optional<Weathervane::Params>& vane,
-               const Governor& governor, std::optional<MomentObserver> observer, double top_filter_gain)
+               const Governor& governor, std::optional<MomentObserver> observer, double top_filter_gain,
+               double top_pitch)
       : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
         air_heading_(air_heading && std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.wing > 0; })),
         position_limit_(position_limit), filter_gain_(filter_gain), period_(period),
         governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)),
-        observer_(std::move(observer)), top_gain_(top_filter_gain) {
+        observer_(std::move(observer)), top_gain_(top_filter_gain), top_pitch_(top_pitch) {
     if (vane) vane_.emplace(setup, *vane, period);
   }
 
@@ -361,8 +362,12 @@ class LqrScheduled final : public Controller {
     const double s = at.s;
     IntegralGain K = (1 - s) * a.K + s * b.K;
     // The back rotor at its top with the front ones to spare (the filtered indicator top_): the
-    // gains whose pitch gives way (back_rotor_top_max_pitch_error_deg).
-    if (top_ > 0) K += top_ * ((1 - s) * (a.K_top - a.K) + s * (b.K_top - b.K));
+    // gains whose pitch gives way (back_rotor_top_max_pitch_error_deg), by less from kReliefFade
+    // below top_pitch_ and not at all beyond it.
+    if (top_ > 0) {
+      const double share = top_ * std::clamp((top_pitch_ - std::abs(x[7])) / kReliefFade, 0.0, 1.0);
+      K += share * ((1 - s) * (a.K_top - a.K) + s * (b.K_top - b.K));
+    }
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
     const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
     ReferenceFeedForward::Offset ff;
@@ -426,7 +431,9 @@ class LqrScheduled final : public Controller {
     return 1.0;
   }
   static constexpr double kFrontSpare = 0.05;  ///< of the front rotors' top speed
+  static constexpr double kReliefFade = 10 * kDegToRad;  ///< the pitch over which the relief fades out [rad]
   double top_gain_;  ///< BackRotorAtTop's low-pass filter gain per update (0: the relief is off)
+  double top_pitch_;  ///< |θ| from which the relief is gone (back_rotor_top_max_pitch_deg) [rad]
   double top_ = 0;   ///< BackRotorAtTop, low-pass filtered, in [0, 1]
 };
 
@@ -502,6 +509,10 @@ ControllerType LqrScheduledType() {
             // front rotors, tilted forward by the design, carry the weight (docs/control-lqr.md).
             const double relief = options.Number("back_rotor_top_max_pitch_error_deg", 0.0, 0.0, 90.0) * kDegToRad;
             const double relief_filter = options.Number("back_rotor_top_filter_s", 2.0, 0.0, 600.0);
+            // ... fading out over the 10° of pitch below `back_rotor_top_max_pitch_deg` (50°): the nose
+            // rises as far as a nose-up hover needs (on tt1-vtol 40° for a back rotor at half its
+            // thrust) and no further (its CoM passes over the back gear at 67°).
+            const double relief_pitch = options.Number("back_rotor_top_max_pitch_deg", 50.0, 10.0, 90.0) * kDegToRad;
             const ActuatorLayout layout(setup.vehicle);
             std::vector<GridPoint> grid;
             // A grid point: `wing` as GridPoint's; `matters_share` the wing's capacity at V as a share of
@@ -595,7 +606,7 @@ ControllerType LqrScheduledType() {
             return std::make_unique<LqrScheduled>(setup, std::move(grid), air_heading, w.position_error_limit,
                                                   dt / (tau + dt), dt,
                                                   ReadWeathervane(options), ReadGovernor(options), std::move(observer),
-                                                  relief > 0 ? dt / (relief_filter + dt) : 0.0);
+                                                  relief > 0 ? dt / (relief_filter + dt) : 0.0, relief_pitch);
           }};
 }
 

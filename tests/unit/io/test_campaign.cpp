@@ -612,7 +612,7 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
-  // docs/CONTROL.md ("A weaker back rotor"): eight of its 14 runs, lqr-corridor on the calm mission.
+  // docs/CONTROL.md ("A weaker back rotor"): nine of its 14 runs, lqr-corridor on the calm mission.
   const ShippedCampaign shipped("vtol-mission-tail-faults.yaml");
   EXPECT_EQ(shipped.c.runs, 14);
   // Run index = 7 relief + fault over [0, 10] x [0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 1.0].
@@ -635,6 +635,11 @@ TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
   EXPECT_GT(shipped.Metric(at55, "back_transition_loss_m"), 3.0);
   EXPECT_LT(shipped.Metric(at55_relief, "back_transition_loss_m"), 1.5);
   for (const RunRecord* r : {&at60, &at60_relief, &at55, &at55_relief}) EXPECT_LE(shipped.Metric(*r, "landing_error_m"), 0.5);
+  // At 50 % the relief's pitch bound (back_rotor_top_max_pitch_deg 50, fading out from 40°) holds the
+  // attitude below 45° (measured 43.9°; 49.2° without the bound).
+  const RunRecord at50_relief = shipped.Run(7, {10, 0.5});
+  EXPECT_LT(shipped.Metric(at50_relief, "max_attitude_deg"), 45.0);
+  EXPECT_LE(shipped.Metric(at50_relief, "landing_error_m"), 0.5);
 }
 
 // The still-air mission in the 25 steady winds of vtol-mission-steady-winds.yaml (docs/CONTROL.md): a
