@@ -138,15 +138,20 @@ struct EqualSteps {
   double h;     ///< step length [s]
 };
 
+/// A vehicle on landing gear (`v.landing_gear` set), and the farthest of its rotor hubs and gear
+/// points from the CoM [m].
+struct OnGear {
+  explicit OnGear(const VehicleParams& v) : vehicle(&v) {
+    for (const RotorParams& r : v.rotors) reach = std::max(reach, r.position_B.norm());
+    for (const Eigen::Vector3d& r : v.landing_gear->points_B) reach = std::max(reach, r.norm());
+  }
+  const VehicleParams* vehicle;
+  double reach = 0;
+};
+
 /// A touchdown that is a crash, for a vehicle with landing gear on the ground plane z_N = −ground:
 /// a point that is not gear (the CoM, a rotor hub) at or below the ground, or a gear point that
 /// meets the ground descending faster than touchdown_speed_max.
-/// A vehicle on landing gear, and the farthest of its rotor hubs and gear points from the CoM [m].
-struct OnGear {
-  const VehicleParams* vehicle;
-  double reach;
-};
-
 std::optional<std::string> CrashOnGear(const SimState& s, double t, const OnGear& gear, double ground,
                                        double touchdown_speed_max) {
   // Every point checked lies within reach of the CoM: higher than that above the ground, none touches.
@@ -218,12 +223,7 @@ class Simulation::Impl {
         wall0_(std::chrono::steady_clock::now()) {
     if (opt.integrator.type == IntegratorType::kSuccessiveLinearization) sl_.emplace(model);
     const VehicleParams& v = model.vehicle();
-    if (v.landing_gear && v.components.On("ground_contact")) {  // once, not per step
-      double reach = 0;
-      for (const RotorParams& r : v.rotors) reach = std::max(reach, r.position_B.norm());
-      for (const Eigen::Vector3d& r : v.landing_gear->points_B) reach = std::max(reach, r.norm());
-      on_gear_ = OnGear{&v, reach};
-    }
+    if (v.landing_gear && v.components.On("ground_contact")) on_gear_.emplace(v);  // once, not per step
     for (const auto& c : model.components()) result_.component_names.push_back(c->name());
     result_.input_names = model.layout().names();
     if (opt.keep_samples) result_.samples.reserve(out_times_.size() + 1);  // + a terminal sample between output times
