@@ -7,7 +7,8 @@
 // airspeed governor on the reference's clock (`governor_airspeed_fraction`), a moment observer
 // where the rotors carry the weight (`moment_observer_s`), a gust margin on the trims' stall
 // margin (`gust_margin_m_s`) and a pitch relief while the back rotor is at its top speed
-// (`back_rotor_top_max_pitch_error_deg`). Precomputed in the factory. docs/control-lqr.md.
+// (`back_rotor_top_max_pitch_error_deg`) and a gust pitch where the wing matters (`gust_pitch_max_deg`).
+// Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,6 +28,7 @@
 
 #include "controllers.hpp"
 #include "linear_feedback.hpp"
+#include "observers.hpp"
 
 namespace tiltrotor::controllers {
 namespace {
@@ -73,20 +75,11 @@ class MomentObserver {
   static constexpr double kGroundShare = 0.2;   ///< of g
   MomentObserver(const ActuatorLayout& layout, const Eigen::MatrixXd& R, double tau, double period, double gravity)
       : layout_(layout), r_inv_(R.diagonal().cwiseInverse()), gain_(period / (tau + period)),
-        ground_gain_(period / (kGroundFilter + period)), period_(period), ground_accel_(kGroundShare * gravity),
-        up_(layout.size()), down_(layout.size()) {
-    // Each channel's first-order step over a period, 1 − exp(−T/τ), rising and falling (1: no lag).
-    for (int i = 0; i < layout.size(); ++i) {
-      const auto step = [&](double lag) { return lag > 0 ? -std::expm1(-period / lag) : 1.0; };
-      up_[i] = step(layout[i].tau_up);
-      down_[i] = step(layout[i].tau_down);
-    }
-  }
+        ground_gain_(period / (kGroundFilter + period)), period_(period), ground_accel_(kGroundShare * gravity) {}
   void Reset() {
     d_.setZero();
     vertical_ = 0;
     measured_.reset();
-    applied_.resize(0);
   }
   /// The estimate [rad/s²] after the measured state x: the change of its (w, p, q, r) since the last
   /// update less what the model predicted for it.
@@ -114,21 +107,12 @@ class MomentObserver {
       }
     return saturated ? InputVector<double>(share * Solve(B, w)) : du;
   }
-  /// The command u sent: the actuators' estimate (their lags and rate limits, from the command
-  /// itself the first time) advances over the period, and the model's rows A, B at the trim (u_trim;
-  /// dx the state's offset from the trim's) predict the change of (w, p, q, r) over it.
-  void Commanded(const InputVector<double>& u, const ObservedRowsA& A, const ObservedRowsB& B,
+  /// After the command: the model's rows A, B at the trim (u_trim; dx the state's offset from the
+  /// trim's) predict the change of (w, p, q, r) over the period from the actuators' mean position
+  /// over it (ActuatorEstimate, their lags and rate limits).
+  void Commanded(const InputVector<double>& u_mean, const ObservedRowsA& A, const ObservedRowsB& B,
                  const Vector12<double>& dx, const InputVector<double>& u_trim) {
-    if (applied_.size() != u.size()) applied_ = u;
-    InputVector<double> next = applied_;
-    for (int i = 0; i < u.size(); ++i) {
-      const ActuatorChannel& c = layout_[i];
-      double step = (u[i] - applied_[i]) * (u[i] > applied_[i] ? up_[i] : down_[i]);
-      if (std::isfinite(c.rate_max)) step = std::clamp(step, -c.rate_max * period_, c.rate_max * period_);
-      next[i] += step;
-    }
-    predicted_ = A * dx + B * ((applied_ + next) / 2 - u_trim);
-    applied_ = std::move(next);
+    predicted_ = A * dx + B * (u_mean - u_trim);
   }
 
  private:
@@ -160,8 +144,6 @@ class MomentObserver {
   double vertical_ = 0;                                  ///< the filtered ẇ residual [m/s²]
   Eigen::Vector4d predicted_ = Eigen::Vector4d::Zero();  ///< the model's (ẇ, ṗ, q̇, ṙ) over the period
   std::optional<Eigen::Vector4d> measured_;              ///< the last measured (w, p, q, r)
-  InputVector<double> applied_;                          ///< the actuators' estimate
-  InputVector<double> up_, down_;                        ///< each channel's lag step per period
 };
 
 /// Weathervaning in the hover (after PX4's and ArduPilot's weathervane for VTOL hover): the heading
@@ -248,6 +230,12 @@ class Weathervane {
   double offset_ = 0;
 };
 
+/// The gust pitch (`gust_pitch_max_deg` > 0): the gust observer and the largest pitch offset [rad].
+struct GustPitch {
+  std::optional<GustObserver> observer;
+  double max = 0;
+};
+
 /// The airspeed governor's options: `governor_airspeed_fraction` of the grid's fastest trim (0, the
 /// default: none) and its rate filter's time constant.
 struct Governor {
@@ -283,13 +271,15 @@ class LqrScheduled final : public Controller {
   LqrScheduled(const ControllerSetup& setup, std::vector<GridPoint> grid, bool air_heading, double position_limit,
                double filter_gain, double period, const std::optional<Weathervane::Params>& vane,
                const Governor& governor, std::optional<MomentObserver> observer, double top_filter_gain,
-               double top_pitch)
+               double top_pitch, GustPitch gust)
       : Controller("lqr-scheduled"), layout_(setup.vehicle), grid_(std::move(grid)),
         air_heading_(air_heading && std::any_of(grid_.begin(), grid_.end(), [](const GridPoint& p) { return p.wing > 0; })),
         position_limit_(position_limit), filter_gain_(filter_gain), period_(period),
         governor_speed_(governor.fraction * grid_.back().speed), governor_gain_(period / (governor.filter_s + period)),
-        observer_(std::move(observer)), top_gain_(top_filter_gain), top_pitch_(top_pitch) {
+        observer_(std::move(observer)), top_gain_(top_filter_gain), top_pitch_(top_pitch),
+        gust_(std::move(gust.observer)), gust_max_(gust.max) {
     if (vane) vane_.emplace(setup, *vane, period);
+    if (observer_ || gust_) actuators_.emplace(layout_, period);
   }
 
  private:
@@ -300,6 +290,8 @@ class LqrScheduled final : public Controller {
     xi_.Reset();
     if (vane_) vane_->Reset();
     if (observer_) observer_->Reset();
+    if (gust_) gust_->Reset();
+    if (actuators_) actuators_->Reset();
   }
   InputVector<double> DoUpdate(double, const Vector12<double>& x, const ReferenceSample& r_ref) override {
     ReferenceSample r = r_ref;
@@ -310,7 +302,7 @@ class LqrScheduled final : public Controller {
     // velocity lies along the nose, and the heading it asks for is the present one, so that the
     // wing's weathervane stability (C_nβ) turns the nose into the air without the feedback resisting.
     wind_ += filter_gain_ * (x[3] - airspeed() - wind_);
-    const bool horizontal_wind = air_heading_ || observer_;
+    const bool horizontal_wind = air_heading_ || observer_ || gust_;
     const Eigen::Matrix3d R_NB = horizontal_wind || vane_ ? RotationFromEuler(x[6], x[7], x[8]) : Eigen::Matrix3d();
     if (horizontal_wind) {
       const Eigen::Vector2d v_N = (R_NB * x.segment<3>(3)).head<2>();
@@ -369,11 +361,22 @@ class LqrScheduled final : public Controller {
       K += share * ((1 - s) * (a.K_top - a.K) + s * (b.K_top - b.K));
     }
     const InputVector<double> u_trim = (1 - s) * a.u + s * b.u;
+    // The gust pitch: where the wing matters and the reference moves over the ground, the trim's
+    // pitch less the angle of attack the estimated vertical gust adds, atan(w_g,B / V), bounded: α
+    // (and the lift) stay the trim's, as the nose follows the air. At rest (the hover, the landing)
+    // none: there the height over the ground matters, and the vehicle would ride the air's motion.
+    double gust_pitch = 0;
+    if (gust_) {
+      const double g = gust_->Measure(x);
+      const double moving = std::clamp(r.v_N.head<2>().norm() / kGustMovingSpeed, 0.0, 1.0);
+      const double w_air = -R_NB(2, 2) * g;  // the gust's air velocity along z_B
+      gust_pitch = -wing * moving * std::clamp(std::atan2(w_air, std::max(airspeed(), 1.0)), -gust_max_, gust_max_);
+    }
     const ReferenceFeedForward::Offset fa = a.ff.At(r), fb = b.ff.At(r);
     ReferenceFeedForward::Offset ff;
     ff.dx = (1 - s) * fa.dx + s * fb.dx;
     ff.du = (1 - s) * fa.du + s * fb.du;
-    const Vector12<double> e = ff.Error(x, r, (1 - s) * a.x[6] + s * b.x[6], (1 - s) * a.x[7] + s * b.x[7],
+    const Vector12<double> e = ff.Error(x, r, (1 - s) * a.x[6] + s * b.x[6], (1 - s) * a.x[7] + s * b.x[7] + gust_pitch,
                                         position_limit_);
     // The heading's integral acts where the heading is the reference's (weight 1 − k): it holds the
     // yaw moment a hover needs (a crosswind on the wing, the rotors' torques), which on the wing the
@@ -392,6 +395,8 @@ class LqrScheduled final : public Controller {
     }
     if (top_gain_ > 0) top_ += top_gain_ * (BackRotorAtTop(u_raw) - top_);
     const InputVector<double> u = Saturate(layout_, u_raw);
+    const InputVector<double> u_mean = actuators_ ? actuators_->Advance(u) : InputVector<double>();
+    if (gust_) gust_->Predict(x, u_mean, wind_N_, airspeed(), (1 - s) * a.A_obs(0, 5) + s * b.A_obs(0, 5));
     if (observer_) {
       // The state's offset from the trim's, in the air (the trims' velocities are air velocities);
       // position and heading move no rate.
@@ -400,7 +405,7 @@ class LqrScheduled final : public Controller {
       dx.segment<3>(3) -= R_NB.transpose() * Eigen::Vector3d(wind_N_.x(), wind_N_.y(), 0);
       dx.head<3>().setZero();
       dx[8] = 0;
-      observer_->Commanded(u, (1 - s) * a.A_obs + s * b.A_obs, B_obs, dx, u_trim);
+      observer_->Commanded(u_mean, (1 - s) * a.A_obs + s * b.A_obs, B_obs, dx, u_trim);
     }
     Vector12<double> e_integrated = e;
     e_integrated[8] *= 1 - k;
@@ -435,6 +440,11 @@ class LqrScheduled final : public Controller {
   double top_gain_;  ///< BackRotorAtTop's low-pass filter gain per update (0: the relief is off)
   double top_pitch_;  ///< |θ| from which the relief is gone (back_rotor_top_max_pitch_deg) [rad]
   double top_ = 0;   ///< BackRotorAtTop, low-pass filtered, in [0, 1]
+  std::optional<GustObserver> gust_;  ///< `gust_pitch_max_deg` > 0 and a wing
+  double gust_max_;                   ///< the gust pitch's bound [rad]
+  /// The reference's horizontal speed from which the gust pitch acts fully (none at rest) [m/s].
+  static constexpr double kGustMovingSpeed = 2;
+  std::optional<ActuatorEstimate> actuators_;  ///< for the moment and the gust observers
 };
 
 /// Where the min-power trims end (spec, infeasible) below the speed at which the wing could carry
@@ -603,10 +613,18 @@ ControllerType LqrScheduledType() {
             const double observer_tau = options.Number("moment_observer_s", 0.0, 0.0, 60.0);
             std::optional<MomentObserver> observer;
             if (observer_tau > 0) observer.emplace(layout, w.R, observer_tau, dt, setup.environment.gravity);
+            // The gust pitch (0, the default: none; min-power trims only, where the wing matters): the
+            // trim's pitch less the α a vertical gust adds, estimated by the gust observer over
+            // gust_observer_s and high-passed over gust_highpass_s, bounded by gust_pitch_max_deg.
+            GustPitch gust_pitch{std::nullopt, options.Number("gust_pitch_max_deg", 0.0, 0.0, 30.0) * kDegToRad};
+            const double gust_tau = options.Number("gust_observer_s", 0.05, 0.01, 10.0);
+            const double gust_highpass = options.Number("gust_highpass_s", 20.0, 0.1, 1000.0);
+            if (gust_pitch.max > 0 && corridor) gust_pitch.observer.emplace(setup, gust_tau, gust_highpass, dt);
             return std::make_unique<LqrScheduled>(setup, std::move(grid), air_heading, w.position_error_limit,
                                                   dt / (tau + dt), dt,
                                                   ReadWeathervane(options), ReadGovernor(options), std::move(observer),
-                                                  relief > 0 ? dt / (relief_filter + dt) : 0.0, relief_pitch);
+                                                  relief > 0 ? dt / (relief_filter + dt) : 0.0, relief_pitch,
+                                                  std::move(gust_pitch));
           }};
 }
 

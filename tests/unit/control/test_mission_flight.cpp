@@ -322,21 +322,42 @@ TEST(MissionFlight, TheWeathervaneLeavesTheCalmMissionAlone) {
   EXPECT_EQ(LargestStateDifference(Fly("vtol-mission"), FlyWith("vtol-mission", "weathervane_gain_1_s", 0.0)), 0.0);
 }
 
-TEST(MissionFlight, LqrCorridorInModerateTurbulenceLandsButLosesMoreThanAMetre) {
+TEST(MissionFlight, LqrCorridorInModerateTurbulenceMeetsTheAltitudeAcceptanceWithTheGustPitch) {
   // A 6 m/s headwind with moderate Dryden turbulence (σ_w 1.5 m/s, slow at this mean wind; this seed):
   // it completes and lands on the point, softly, with the airspeed governor holding the reference back
-  // in the headwind's gusts, but the back-transition loses more than the acceptance's 1.0 m, and gusts
-  // at low airspeed take α past the stall in both transitions (margins −2.4° and −8.4°; docs/CONTROL.md).
+  // in the headwind's gusts. With the gust pitch (gust_pitch_max_deg 10: the nose follows the air,
+  // the vertical gust estimated from the vertical acceleration the model does not predict) both
+  // transitions lose less than the acceptance's 1.0 m; without it the back-transition loses 1.98 m.
+  // Gusts faster than the observer and the pitch loop still take α within 3° of the stall
+  // (docs/CONTROL.md): the acceptance's stall margin is not met.
   const Flown f = Fly("vtol-mission-headwind6-turbulence");
   const ScenarioResult& r = f.result;
   ASSERT_EQ(r.simulation.status, SimStatus::kCompleted) << r.simulation.reason;
   ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
   EXPECT_TRUE(r.closed_loop->metrics.stable) << r.closed_loop->metrics.unstable_reason;
-  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.5);      // measured: 0.88 m
-  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 2.5);  // measured: 1.98 m
-  EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.15 m
-  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.08 m/s
+  EXPECT_LE(f.Leg(Type::kTransition).altitude_loss_m, 1.0);      // measured: 0.87 m
+  EXPECT_LE(f.Leg(Type::kBackTransition).altitude_loss_m, 1.0);  // measured: 0.45 m
+  EXPECT_LE(f.mission().landing_error_m, 0.5);                   // measured: 0.16 m
+  EXPECT_LE(std::abs(f.mission().touchdown_speed_m_s), 0.5);     // measured: 0.31 m/s
   EXPECT_GT(r.closed_loop->reference_delay, 1.0);                // measured: 3.05 s
+  double margin = 1e9;
+  for (const Type t : {Type::kTransition, Type::kCruise, Type::kBackTransition})
+    margin = std::min(margin, f.Leg(t).stall_margin_deg);
+  EXPECT_LT(margin, 3.0);   // measured: 1.1°
+  EXPECT_GT(margin, -3.0);  // −8.4° without the gust pitch
+  const Flown without = FlyWith("vtol-mission-headwind6-turbulence", "gust_pitch_max_deg", 0.0);
+  ASSERT_EQ(without.result.simulation.status, SimStatus::kCompleted) << without.result.simulation.reason;
+  EXPECT_GT(without.Leg(Type::kBackTransition).altitude_loss_m, 1.5);  // measured: 1.98 m
+  EXPECT_LT(without.Leg(Type::kBackTransition).stall_margin_deg, -5.0);  // measured: −8.4°
+}
+
+TEST(MissionFlight, TheGustPitchBarelyMovesTheCalmMission) {
+  // In calm air the model is the plant's and explains every acceleration: the gust estimate stays
+  // within millimetres per second of zero (the horizontal wind estimate's errors in the turns), and
+  // the flight is the one without the gust pitch to within a few centimetres in any state (SI).
+  const Flown with = Fly("vtol-mission"), without = FlyWith("vtol-mission", "gust_pitch_max_deg", 0.0);
+  EXPECT_LT(LargestStateDifference(with, without), 0.05);  // measured: 0.027
+  EXPECT_NEAR(with.Leg(Type::kBackTransition).altitude_loss_m, without.Leg(Type::kBackTransition).altitude_loss_m, 0.01);
 }
 
 TEST(MissionFlight, LqrCorridorWithADegradedTailMeetsTheAcceptanceWithThePitchRelief) {
