@@ -6,7 +6,7 @@
 // (`heading: air`, a crab in a crosswind), a weathervane in the hover (`weathervane_gain_1_s`) and an
 // airspeed governor on the reference's clock (`governor_airspeed_fraction`), a moment observer
 // where the rotors carry the weight (`moment_observer_s`), a gust margin on the trims' stall
-// margin (`gust_margin_m_s`) and a pitch relief while the back rotor is at its top speed
+// margin (`gust_margin_m_s`), a pitch relief while the back rotor is at its top speed
 // (`back_rotor_top_max_pitch_error_deg`) and a gust pitch where the wing matters (`gust_pitch_max_deg`).
 // Precomputed in the factory. docs/control-lqr.md.
 #include <fmt/format.h>
