@@ -619,6 +619,13 @@ ControllerType LqrScheduledType() {
             GustPitch gust_pitch{std::nullopt, options.Number("gust_pitch_max_deg", 0.0, 0.0, 30.0) * kDegToRad};
             const double gust_tau = options.Number("gust_observer_s", 0.05, 0.01, 10.0);
             const double gust_highpass = options.Number("gust_highpass_s", 20.0, 0.1, 1000.0);
+            // The observer's discrete error dynamics, λ² − (2 − 2h − h²) λ + 1 − 2h with h = T/τ, are
+            // stable for h < 0.83 and free of ringing well below: τ at least 4 control periods.
+            if (gust_pitch.max > 0 && gust_tau < 4 * dt)
+              throw ParameterError("gust_observer_s",
+                                   fmt::format("{:g} s is less than 4 control periods ({:g} s at rate_hz {:g}): the gust "
+                                               "observer's update would ring or diverge; raise it or the rate",
+                                               gust_tau, 4 * dt, setup.rate));
             if (gust_pitch.max > 0 && corridor) gust_pitch.observer.emplace(setup, gust_tau, gust_highpass, dt);
             return std::make_unique<LqrScheduled>(setup, std::move(grid), air_heading, w.position_error_limit,
                                                   dt / (tau + dt), dt,

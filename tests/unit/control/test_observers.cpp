@@ -10,6 +10,7 @@
 #include "../../../src/control/controllers/observers.hpp"
 #include "../test_support.hpp"
 #include "tiltrotor/analysis/forward_trim.hpp"
+#include "tiltrotor/control/controller.hpp"
 #include "tiltrotor/io/config.hpp"
 #include "tiltrotor/math/rotation.hpp"
 
@@ -170,6 +171,29 @@ TEST(GustObserver, InTheHoverTheGustIsNotObserved) {
   FlyThrough(model, observer, hover.x, hover.u, s, 1.0, [](double) { return Eigen::Vector3d(0, 0, -1); },
              [&](double, double, double estimate) { largest = std::max(largest, std::abs(estimate)); });
   EXPECT_EQ(largest, 0.0);
+}
+
+TEST(GustObserver, ItsTimeConstantSpansFourControlPeriods) {
+  // Its discrete error dynamics, λ² − (2 − 2h − h²) λ + 1 − 2h with h = T/τ, ring from h = 0.5 and
+  // diverge from h = 0.83: lqr-scheduled refuses a τ under 4 control periods where the gust pitch is
+  // on, naming the option, and says nothing of it where the gust pitch is off.
+  const ControllerSetup setup{Vtol(), EnvironmentParams{}, 100};  // T = 10 ms
+  ControllerOptions on;
+  on.Set("gust_pitch_max_deg", 10.0);
+  on.Set("gust_observer_s", 0.03);
+  try {
+    (void)MakeController("lqr-scheduled", setup, on);
+    ADD_FAILURE() << "gust_observer_s 0.03 at 100 Hz was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), "gust_observer_s");
+    EXPECT_NE(std::string(e.what()).find("less than 4 control periods (0.04 s at rate_hz 100)"), std::string::npos)
+        << e.what();
+  }
+  on.Set("gust_observer_s", 0.04);
+  EXPECT_NO_THROW((void)MakeController("lqr-scheduled", setup, on));
+  ControllerOptions off;
+  off.Set("gust_observer_s", 0.03);
+  EXPECT_NO_THROW((void)MakeController("lqr-scheduled", setup, off));
 }
 
 }  // namespace
