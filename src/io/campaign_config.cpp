@@ -132,6 +132,16 @@ void CheckDuration(const Scenario& base, const Distribution& d, const YamlValue&
   }
 }
 
+/// A seed parameter (wind.turbulence.seed) lists its seeds: a grid or a choice of integers in
+/// [0, 2^53] (a double holds them exactly).
+void CheckSeeds(const Distribution& d, const YamlValue& at) {
+  if (d.kind != Distribution::Kind::kGrid && d.kind != Distribution::Kind::kChoice)
+    throw at.Error("a seed is not sampled from a range: give its values, {dist: grid, values: [...]} or dist: choice");
+  for (const double value : d.values)
+    if (!(value >= 0 && value <= 9007199254740992.0 && value == std::floor(value)))
+      throw at.Error(fmt::format("seed {:g} is not an integer in [0, 2^53]", value));
+}
+
 /// A mission-leg parameter must not push the mission's end past the run's end where the base's
 /// mission ends within it: its landing would silently not be flown (NaN landing metrics). Checked at
 /// each leg parameter's Probes, the others at the base's values, against the shortest duration.
@@ -305,7 +315,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
       }
       if (p->closed_loop && !closed)
         throw v.Error(fmt::format("'{}' needs a closed-loop base scenario (a control: section)", key));
-      if (key == "wind.turbulence.sigma_scale" && !c.base.wind.turbulence)
+      if ((key == "wind.turbulence.sigma_scale" || key == "wind.turbulence.seed") && !c.base.wind.turbulence)
         throw v.Error(fmt::format("'{}' needs a base scenario with turbulence (wind.turbulence)", key));
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
@@ -315,6 +325,7 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
         CheckControllerOption(c.base, std::string(option), c.parameters.back().distribution, v);
       if (const auto leg = ParseMissionLegPath(key)) CheckMissionLeg(c.base, *leg, c.parameters.back().distribution, v);
       if (key == "duration_s") CheckDuration(c.base, c.parameters.back().distribution, v);
+      if (key == "wind.turbulence.seed") CheckSeeds(c.parameters.back().distribution, v);
     }
     CheckMissionFits(c, at);
   }

@@ -96,6 +96,13 @@ const std::vector<ParameterPath>& Paths() {
           if (!b.wind.turbulence) throw ParameterError("wind.turbulence.sigma_scale", "the base scenario has no turbulence");
           s.wind.turbulence->sigma = b.wind.turbulence->sigma * v;
         });
+    add("wind.turbulence.seed",
+        "the turbulence's seed, an integer >= 0 (replaces the run's own, SubSeed(run seed, path)): a grid of "
+        "seeds flies the same turbulences at each value of the other parameters",
+        false, false, [](Scenario& s, const Scenario&, double v) {
+          if (!s.wind.turbulence) throw ParameterError("wind.turbulence.seed", "the base scenario has no turbulence");
+          s.wind.turbulence->seed = static_cast<std::uint64_t>(v);
+        });
     struct State {
       const char* path;
       int index;
@@ -342,6 +349,9 @@ std::vector<double> SampleParameters(const Campaign& c, long index) {
 
 Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, std::uint64_t run_seed) {
   Scenario s = c.base;
+  // The run's own seeds first, so that a `wind.turbulence.seed` parameter replaces them.
+  if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
+  if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
   // The perturbations change the plant, not what was designed for it: the controller's model and
   // the open-loop trims stay those of the base scenario.
   if (!s.nominal_vehicle) s.nominal_vehicle = c.base.vehicle;
@@ -361,8 +371,6 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
     if (!mission) throw std::invalid_argument("control.reference.legs[N].KEY needs a base scenario with a mission reference");
     s.control->reference = MissionWithLegValues(*mission, legs);
   }
-  if (s.wind.turbulence) s.wind.turbulence->seed = SubSeed(run_seed, "wind.turbulence.seed");
-  if (s.control) s.control->sensor.seed = SubSeed(run_seed, "control.sensor.seed");
   return s;
 }
 

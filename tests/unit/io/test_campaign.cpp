@@ -181,6 +181,37 @@ TEST(Campaign, TurbulenceSigmaScaleScalesTheBasesIntensities) {
   EXPECT_NE(e.find("needs a base scenario with turbulence"), std::string::npos) << e;
 }
 
+TEST(Campaign, ATurbulenceSeedParameterGivesEverySettingTheSameTurbulences) {
+  // wind.turbulence.seed replaces the run's own seed (SubSeed of the run seed), so that a grid of
+  // seeds crossed with another grid flies the same turbulences at each of its values; the sensor
+  // noise keeps the run's own. Only listed integers in [0, 2^53], at the parameter's line (5).
+  const std::string base = "configs/scenarios/wind-5ms-turbulence.yaml";
+  const Campaign c = LoadCampaign(WriteCampaign(
+      Dir(),
+      "parameters:\n  vehicle.mass_scale: {dist: grid, values: [1, 1.1]}\n"
+      "  wind.turbulence.seed: {dist: grid, values: [7, 8]}\n",
+      4, base));
+  std::vector<std::uint64_t> seeds;
+  for (long i = 0; i < 4; ++i) seeds.push_back(MakeRunScenario(c, SampleParameters(c, i), RunSeed(c.seed, i)).wind.turbulence->seed);
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{7, 8, 7, 8}));
+  const Campaign plain = LoadCampaign(WriteCampaign(Dir(), "parameters:\n  vehicle.mass_scale: 1.1\n", 2, base));
+  EXPECT_EQ(MakeRunScenario(plain, SampleParameters(plain, 0), 99).wind.turbulence->seed,
+            SubSeed(99, "wind.turbulence.seed"));
+  const auto error = [&](const std::string& distribution) {
+    return LoadError("parameters:\n  wind.turbulence.seed: " + distribution + "\n", base);
+  };
+  std::string e = error("{dist: uniform, low: 1, high: 5}");
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("a seed is not sampled from a range"), std::string::npos) << e;
+  e = error("{dist: grid, values: [3, 4.5]}");
+  EXPECT_NE(e.find("seed 4.5 is not an integer in [0, 2^53]"), std::string::npos) << e;
+  e = error("{dist: choice, values: [-1]}");
+  EXPECT_NE(e.find("seed -1 is not an integer"), std::string::npos) << e;
+  EXPECT_NE(LoadError("parameters:\n  wind.turbulence.seed: {dist: grid, values: [1]}\n").find(
+                "needs a base scenario with turbulence"),
+            std::string::npos);
+}
+
 TEST(Campaign, ControllerOptionsAreParametersCheckedBeforeAnyRun) {
   // control.controller.options.KEY sets that numeric option of the base scenario's controller (lqr
   // here): a PX4 user sweeps vt_arsp_trans_m_s the same way.
@@ -609,6 +640,27 @@ TEST(Campaign, ShippedVtolMissionPlanShowsWhatThePlanDoes) {
   EXPECT_GT(shipped.Metric(hard_stop, "back_transition_loss_m"), shipped.Metric(gentle, "back_transition_loss_m") + 0.05);
   EXPECT_LT(shipped.Metric(hard_stop, "stall_margin_deg"), shipped.Metric(gentle, "stall_margin_deg") - 0.5);
   EXPECT_LT(shipped.Metric(hard_stop, "stall_margin_deg"), 6.0);
+}
+
+TEST(Campaign, ShippedGustPitchCampaignFliesTheSameTurbulencesWithAndWithout) {
+  // docs/CONTROL.md ("A gust pitch"): the turbulent mission over seeds 1-20 without and with the gust
+  // pitch; run index = 20 option + seed. Seed 11 is the shipped scenario's: run 10 is that scenario
+  // with the gust pitch off, flown alone, to the bit; run 30 has it on: the back-transition loses
+  // 0.45 m instead of 1.98 m.
+  const ShippedCampaign shipped("vtol-mission-gust-pitch.yaml");
+  EXPECT_EQ(shipped.c.runs, 40);
+  const RunRecord without = shipped.Run(10, {0, 11}), with = shipped.Run(30, {10, 11});
+  Scenario alone = LoadScenario(fs::path(TILTROTOR_SOURCE_DIR) / "configs/scenarios/vtol-mission-headwind6-turbulence.yaml");
+  alone.control->controller.options.Set("gust_pitch_max_deg", 0.0);
+  const ScenarioResult r = RunScenario(alone);
+  ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
+  for (const MissionSummaryField& f : MissionSummaryFields())
+    if (f.name == std::string_view("back_transition_loss_m"))
+      EXPECT_EQ(shipped.Metric(without, f.name), f.value(*r.closed_loop->mission));
+  EXPECT_GT(shipped.Metric(without, "back_transition_loss_m"), 1.5);  // measured 1.98 m
+  EXPECT_LE(shipped.Metric(with, "back_transition_loss_m"), 1.0);     // measured 0.45 m
+  EXPECT_LE(shipped.Metric(with, "transition_loss_m"), 1.0);          // measured 0.87 m
+  EXPECT_LT(shipped.Metric(with, "stall_margin_deg"), 3.0);           // measured 1.1°: not the acceptance
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
