@@ -17,10 +17,18 @@ VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& m
   check("mass_scale", mismatch.mass_scale);
   check("inertia_scale", mismatch.inertia_scale);
   check("thrust_coefficient_scale", mismatch.thrust_coefficient_scale);
+  check("lift_coefficient_scale", mismatch.lift_coefficient_scale);
   VehicleParams v = plant;
   v.mass *= mismatch.mass_scale;
   v.inertia *= mismatch.inertia_scale;
   for (RotorParams& r : v.rotors) r.ScaleThrust(mismatch.thrust_coefficient_scale);
+  if (mismatch.lift_coefficient_scale != 1) {
+    if (!v.wing)
+      throw ParameterError("lift_coefficient_scale", fmt::format("value {} needs a vehicle with a wing (this one has none)",
+                                                                 mismatch.lift_coefficient_scale));
+    for (double* c : {&v.wing->C_L_0, &v.wing->C_L_alpha, &v.wing->C_L_q, &v.wing->C_L_eta})
+      *c *= mismatch.lift_coefficient_scale;
+  }
   v.Validate();
   return v;
 }

@@ -317,6 +317,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
         throw v.Error(fmt::format("'{}' needs a closed-loop base scenario (a control: section)", key));
       if ((key == "wind.turbulence.sigma_scale" || key == "wind.turbulence.seed") && !c.base.wind.turbulence)
         throw v.Error(fmt::format("'{}' needs a base scenario with turbulence (wind.turbulence)", key));
+      if (key == "control.model_mismatch.lift_coefficient_scale" && !c.base.vehicle.wing)
+        throw v.Error(fmt::format("'{}' needs a base vehicle with a wing ('{}' has none)", key, c.base.vehicle.name));
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
       c.parameters.push_back({key, ReadDistribution(v, *p)});

@@ -16,7 +16,8 @@ constexpr std::string_view kControllerKeys[] = {"name", "type", "description", "
 constexpr std::string_view kControlKeys[] = {"controller", "reference", "sensor", "model_mismatch", "metrics",
                                              "evaluate_with"};
 constexpr std::string_view kSensorKeys[] = {"noise_std", "airspeed_noise_m_s", "delay_steps", "seed"};
-constexpr std::string_view kMismatchKeys[] = {"mass_scale", "inertia_scale", "thrust_coefficient_scale"};
+constexpr std::string_view kMismatchKeys[] = {"mass_scale", "inertia_scale", "thrust_coefficient_scale",
+                                              "lift_coefficient_scale"};
 constexpr std::string_view kMetricKeys[] = {"settle_position_m", "settle_yaw_deg",    "stable_position_m",
                                             "stable_rate_rad_s", "stable_attitude_deg", "final_window_s"};
 
@@ -117,6 +118,8 @@ ClosedLoopSpec ReadControl(const YamlValue& value, const std::filesystem::path& 
     ReadNumber(mmap, "inertia_scale", factor, &spec.mismatch.inertia_scale, &mismatch_locations, "inertia_scale");
     ReadNumber(mmap, "thrust_coefficient_scale", factor, &spec.mismatch.thrust_coefficient_scale,
                &mismatch_locations, "thrust_coefficient_scale");
+    ReadNumber(mmap, "lift_coefficient_scale", factor, &spec.mismatch.lift_coefficient_scale, &mismatch_locations,
+               "lift_coefficient_scale");
   }
   if (const auto mt = m.Find("metrics")) {
     const YamlMap mm = mt->Map(kMetricKeys);

@@ -89,7 +89,7 @@ template <typename V> void Fields(SensorParams& p, V&& f) {
 }
 template <typename V> void Fields(ModelMismatch& m, V&& f) {
   f("mass_scale", m.mass_scale), f("inertia_scale", m.inertia_scale);
-  f("thrust_coefficient_scale", m.thrust_coefficient_scale);
+  f("thrust_coefficient_scale", m.thrust_coefficient_scale), f("lift_coefficient_scale", m.lift_coefficient_scale);
 }
 template <typename V> void Fields(MetricOptions& m, V&& f) {
   f("settle_position", m.settle_position), f("settle_yaw", m.settle_yaw), f("stable_position", m.stable_position);

@@ -132,6 +132,9 @@ const std::vector<ParameterPath>& Paths() {
         [](Scenario& s, const Scenario&, double v) { s.control->mismatch.inertia_scale = v; });
     add("control.model_mismatch.thrust_coefficient_scale", "controller's model thrust law (k_T or C_T(J)) = nominal x value", true, true,
         [](Scenario& s, const Scenario&, double v) { s.control->mismatch.thrust_coefficient_scale = v; });
+    add("control.model_mismatch.lift_coefficient_scale",
+        "controller's model wing lift law (C_L0, C_Lalpha, C_Lq, C_Leta) = nominal x value (a winged vehicle)", true, true,
+        [](Scenario& s, const Scenario&, double v) { s.control->mismatch.lift_coefficient_scale = v; });
     return p;
   }();
   return paths;

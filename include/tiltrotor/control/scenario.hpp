@@ -58,11 +58,14 @@ struct ControllerTypeOptions {
 std::vector<ControllerTypeOptions> ControllerOptionDefaults(std::span<const VehicleParams> vehicles);
 
 /// How the controller's model of the vehicle differs from the plant: the controller is designed
-/// for mass × mass_scale, inertia × inertia_scale and every rotor's k_T × thrust_coefficient_scale.
+/// for mass × mass_scale, inertia × inertia_scale, every rotor's k_T × thrust_coefficient_scale and
+/// the wing's attached-flow lift law (C_L0, C_Lα, C_Lq, C_Lη) × lift_coefficient_scale (its stall
+/// blend and flat plate kept; a factor other than 1 needs a wing).
 struct ModelMismatch {
   double mass_scale = 1;
   double inertia_scale = 1;
   double thrust_coefficient_scale = 1;
+  double lift_coefficient_scale = 1;
 };
 /// The controller's vehicle model: `plant` scaled by `mismatch` (validated; ParameterError).
 VehicleParams ControllerModel(const VehicleParams& plant, const ModelMismatch& mismatch);

@@ -7,6 +7,7 @@
 #include "../test_support.hpp"
 #include "tiltrotor/control/metrics.hpp"
 #include "tiltrotor/control/scenario.hpp"
+#include "tiltrotor/model/wing.hpp"
 
 namespace tiltrotor {
 namespace {
@@ -131,6 +132,32 @@ TEST(ControllerModel, ScalesMassInertiaAndThrustCoefficient) {
     FAIL();
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.field(), "inertia_scale");
+  }
+}
+
+TEST(ControllerModel, ScalesTheWingsAttachedFlowLiftOnly) {
+  const VehicleParams plant = LoadVehicle(test::SourcePath("configs/vehicles/tt1-vtol.yaml"));
+  ModelMismatch mismatch;
+  mismatch.lift_coefficient_scale = 0.8;
+  const VehicleParams m = ControllerModel(plant, mismatch);
+  const WingParams &w = *m.wing, &p = *plant.wing;
+  EXPECT_DOUBLE_EQ(w.C_L_0, 0.8 * p.C_L_0);
+  EXPECT_DOUBLE_EQ(w.C_L_alpha, 0.8 * p.C_L_alpha);
+  EXPECT_DOUBLE_EQ(w.C_L_q, 0.8 * p.C_L_q);
+  EXPECT_DOUBLE_EQ(w.C_L_eta, 0.8 * p.C_L_eta);
+  EXPECT_DOUBLE_EQ(w.C_N_90, p.C_N_90);  // the flat plate, the stall, drag and moments are kept
+  EXPECT_DOUBLE_EQ(w.stall_angle, p.stall_angle);
+  EXPECT_DOUBLE_EQ(w.C_D_p, p.C_D_p);
+  EXPECT_DOUBLE_EQ(w.C_m_alpha, p.C_m_alpha);
+  EXPECT_DOUBLE_EQ(m.mass, plant.mass);
+  // Below the stall the blend is ~0, so the model's C_L(alpha) is 0.8 x the plant's.
+  EXPECT_NEAR(CalcWingCoefficients<double>(w, 0.05).C_L, 0.8 * CalcWingCoefficients<double>(p, 0.05).C_L, 1e-6);
+  try {
+    ControllerModel(test::SpecVehicle(), mismatch);  // no wing
+    FAIL();
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), "lift_coefficient_scale");
+    EXPECT_NE(std::string(e.what()).find("needs a vehicle with a wing"), std::string::npos) << e.what();
   }
 }
 

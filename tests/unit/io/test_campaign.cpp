@@ -78,6 +78,9 @@ TEST(Campaign, BadDistributionsAreConfigErrorsAtTheirKey) {
   // Closed-loop-only things on an open-loop base.
   e = LoadError("parameters:\n  control.model_mismatch.mass_scale: 1.1\n");
   EXPECT_NE(e.find("needs a closed-loop base scenario"), std::string::npos) << e;
+  e = LoadError("parameters:\n  control.model_mismatch.lift_coefficient_scale: 0.9\n", "configs/scenarios/mismatch-plus20.yaml");
+  EXPECT_NE(e.find("needs a base vehicle with a wing"), std::string::npos) << e;
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
   e = LoadError("metrics: [stable]\n");
   EXPECT_NE(e.find("metric 'stable' needs a closed-loop"), std::string::npos) << e;
   // A key that does not belong to the distribution.
@@ -661,6 +664,26 @@ TEST(Campaign, ShippedGustPitchCampaignFliesTheSameTurbulencesWithAndWithout) {
   EXPECT_LE(shipped.Metric(with, "back_transition_loss_m"), 1.0);     // measured 0.45 m
   EXPECT_LE(shipped.Metric(with, "transition_loss_m"), 1.0);          // measured 0.87 m
   EXPECT_LT(shipped.Metric(with, "stall_margin_deg"), 3.0);           // measured 1.1°: not the acceptance
+}
+
+TEST(Campaign, ShippedLiftMismatchCampaignMeetsTheAcceptanceOnAWrongWing) {
+  // docs/CONTROL.md ("A wrong wing"): four of its 14 runs, lqr-corridor on the calm mission designed
+  // on a wing whose lift law is the plant's x 0.7 ... 1.3; run index = 7 gust pitch + lift over
+  // [0, 10] x [0.7, 0.8, ..., 1.3].
+  const ShippedCampaign shipped("vtol-mission-lift-mismatch.yaml");
+  EXPECT_EQ(shipped.c.runs, 14);
+  const RunRecord low = shipped.Run(0, {0, 0.7}), high = shipped.Run(6, {0, 1.3}), low_gust = shipped.Run(7, {10, 0.7}),
+                  high_gust = shipped.Run(13, {10, 1.3});
+  for (const RunRecord* r : {&low, &high, &low_gust, &high_gust}) {
+    EXPECT_TRUE(r->pass) << r->run;  // the acceptance, 30 % off the wing's lift either way
+    EXPECT_GT(shipped.Metric(*r, "stall_margin_deg"), 4.0) << r->run;  // measured 4.5-5.3 deg
+  }
+  // A model that expects more lift schedules less rotor thrust for the same airspeed, so the
+  // forward transition sags more (measured 0.36 m at x 1.3, 0.02 m at x 0.7; 0.20 m matched) ...
+  EXPECT_GT(shipped.Metric(high, "transition_loss_m"), shipped.Metric(low, "transition_loss_m") + 0.25);
+  // ... and the gust pitch's observer reads the lift that is missing as a downdraft and raises the
+  // nose: it gives back a third of that sag (measured 0.24 m).
+  EXPECT_LT(shipped.Metric(high_gust, "transition_loss_m"), shipped.Metric(high, "transition_loss_m") - 0.08);
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {

@@ -1101,6 +1101,9 @@ TEST_F(ConfigTest, ControlSectionErrorsPointAtTheirKeys) {
   ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.evaluate_with", {"a list of controller names"});
   f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  model_mismatch: {mass_scale: -1}\n");
   ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.model_mismatch.mass_scale", {"a scale factor > 0"});
+  f = WriteScenario("control:\n  controller: lqr.yaml\n" + ref + "  model_mismatch: {lift_coefficient_scale: 0.9}\n");
+  ExpectConfigError([&] { LoadScenario(f); }, f, 6, "control.model_mismatch.lift_coefficient_scale",
+                    {"0.9", "needs a vehicle with a wing"});
   f = WriteScenario("control:\n  controller: {type: lqx}\n" + ref);
   ExpectConfigError([&] { LoadScenario(f); }, f, 4, "control.controller.type", {"did you mean 'lqr'?"});
   f = WriteScenario("control:\n  controller: {type: lqr, rate_hz: 0}\n" + ref);
