@@ -686,6 +686,24 @@ TEST(Campaign, ShippedLiftMismatchCampaignMeetsTheAcceptanceOnAWrongWing) {
   EXPECT_LT(shipped.Metric(high_gust, "transition_loss_m"), shipped.Metric(high, "transition_loss_m") - 0.08);
 }
 
+TEST(Campaign, ShippedComOffsetsCampaignFliesTheMissionWithTheCoMOffTheDesigns) {
+  // docs/CONTROL.md ("The centre of mass off the design's"): four of its 22 runs, lqr-corridor on the
+  // calm mission and in a 6 m/s headwind with the plant's CoM moved along x_B; run index = 2 offset
+  // + wind over [-0.05, -0.04, ..., 0.05] x [0, -6].
+  const ShippedCampaign shipped("vtol-mission-com-offsets.yaml");
+  EXPECT_EQ(shipped.c.runs, 22);
+  // 3 cm aft the airframe is statically unstable on the wing (the neutral point is 1.6 cm behind the
+  // design's CoM), which the design does not know; 5 cm ahead it is over-stable. Both fly the
+  // mission to the acceptance in either wind (measured: forward transitions 0.11-0.83 m, least
+  // stall margins 6.3-8.5 deg).
+  for (const auto& [index, want] : std::vector<std::pair<long, std::vector<double>>>{
+           {4, {-0.03, 0}}, {5, {-0.03, -6}}, {20, {0.05, 0}}, {21, {0.05, -6}}}) {
+    const RunRecord r = shipped.Run(index, want);
+    EXPECT_TRUE(r.pass) << index;
+    EXPECT_GT(shipped.Metric(r, "stall_margin_deg"), 5.0) << index;
+  }
+}
+
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
   // docs/CONTROL.md ("A weaker back rotor"): nine of its 14 runs, lqr-corridor on the calm mission.
   const ShippedCampaign shipped("vtol-mission-tail-faults.yaml");
