@@ -82,6 +82,36 @@ void CheckControllerOption(const Scenario& base, const std::string& option, cons
 /// A mission-leg parameter: the base scenario's reference is a mission with that leg, the key is a
 /// number of that leg's type (a did-you-mean), and the mission can be built with the value at the
 /// Probes (a deceleration too short for its stop point, a take-off below the vehicle, ...).
+/// A wing-number parameter (vehicle.wing.KEY): the base vehicle has a wing and the wing the number;
+/// returns whether the number must be > 0 (the distribution's support is checked as a scale's).
+bool CheckWingNumberKey(const Scenario& base, std::string_view key, const YamlValue& at) {
+  if (!base.vehicle.wing)
+    throw at.Error(fmt::format("'{}{}' needs a base vehicle with a wing ('{}' has none)", kWingNumberPath, key,
+                               base.vehicle.name));
+  const WingNumber* n = FindWingNumber(key);
+  if (!n) {
+    std::vector<std::string_view> keys;
+    for (const WingNumber& w : WingNumbers()) keys.push_back(w.key);
+    const auto hint = Suggest(key, keys);
+    throw at.Error(fmt::format("the wing has no number '{}'{}; its numbers (as in vehicle files): {}", key,
+                               hint ? fmt::format(" (did you mean '{}'?)", *hint) : "", fmt::join(keys, ", ")));
+  }
+  return n->sign == WingNumber::Sign::kPositive;
+}
+
+/// A wing-number parameter's values at the Probes: each gives a valid wing (its sign, and
+/// WingParams' constraints with the base's other numbers), or an error at the parameter.
+void CheckWingNumber(const Scenario& base, std::string_view key, const Distribution& d, const YamlValue& at) {
+  for (const double value : Probes(d)) {
+    VehicleParams v = base.vehicle;
+    try {
+      SetWingNumber(v, key, value);
+    } catch (const ParameterError& e) {
+      throw at.Error(fmt::format("{}{} at {:g}: {}", kWingNumberPath, key, value, e.what()));
+    }
+  }
+}
+
 void CheckMissionLeg(const Scenario& base, const MissionLegPath& path, const Distribution& d, const YamlValue& at) {
   const auto* mission = dynamic_cast<const MissionReference*>(base.control->reference.get());
   if (!mission)
@@ -321,13 +351,20 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
         throw v.Error(fmt::format("'{}' needs a base vehicle with a wing ('{}' has none)", key, c.base.vehicle.name));
       if (std::any_of(c.parameters.begin(), c.parameters.end(), [&](const CampaignParameter& q) { return q.path == key; }))
         throw v.Error("parameter given twice");
-      c.parameters.push_back({key, ReadDistribution(v, *p)});
+      ParameterPathInfo info = *p;
+      const std::string_view wing_key = WingNumberKey(key);
+      if (!wing_key.empty()) {
+        info.positive = CheckWingNumberKey(c.base, wing_key, v);
+        info.path = key;  // errors name the number, not the family
+      }
+      c.parameters.push_back({key, ReadDistribution(v, info)});
       at.push_back(v);
       if (const std::string_view option = ControllerOptionKey(key); !option.empty())
         CheckControllerOption(c.base, std::string(option), c.parameters.back().distribution, v);
       if (const auto leg = ParseMissionLegPath(key)) CheckMissionLeg(c.base, *leg, c.parameters.back().distribution, v);
       if (key == "duration_s") CheckDuration(c.base, c.parameters.back().distribution, v);
       if (key == "wind.turbulence.seed") CheckSeeds(c.parameters.back().distribution, v);
+      if (!wing_key.empty()) CheckWingNumber(c.base, wing_key, c.parameters.back().distribution, v);
     }
     CheckMissionFits(c, at);
   }
@@ -401,7 +438,12 @@ schema::Json schema::CampaignSchema(std::span<const ControllerTypeOptions> contr
   constexpr std::string_view kRequired[] = {"base", "runs"}, kDistRequired[] = {"dist"};
   std::vector<std::string_view> paths;
   for (const ParameterPathInfo& p : CampaignParameterPaths())
-    if (ControllerOptionKey(p.path).empty() && !p.path.starts_with(kMissionLegPath)) paths.push_back(p.path);
+    if (ControllerOptionKey(p.path).empty() && WingNumberKey(p.path).empty() && !p.path.starts_with(kMissionLegPath))
+      paths.push_back(p.path);
+  // The wing-number family: every number of the wing block.
+  std::vector<std::string> wing_paths;
+  for (const WingNumber& w : WingNumbers()) wing_paths.push_back(std::string(kWingNumberPath) + std::string(w.key));
+  paths.insert(paths.end(), wing_paths.begin(), wing_paths.end());
   // The controller-option family: every numeric option some controller type reads.
   std::set<std::string> options;
   for (const ControllerTypeOptions& t : controllers)

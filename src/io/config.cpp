@@ -144,73 +144,31 @@ TiltServoParams ReadTilt(const YamlValue& value, FieldLocations* locations) {
   return t;
 }
 
-/// One key of the wing block: its spelling, the WingParams field, whether it is required, its sign and
-/// the phrase of the error message (VTOL_SPEC §3 symbols).
-struct WingKey {
-  std::string_view key;
-  double WingParams::*field;
-  bool required;
-  Sign sign;
-  std::string_view expected;
-  double to_si = 1.0;
-};
-constexpr WingKey kWingNumbers[] = {
-    {"area_m2", &WingParams::area, true, Sign::kPositive, "the reference (planform) area S > 0 m^2"},
-    {"span_m", &WingParams::span, true, Sign::kPositive, "the span b > 0 m"},
-    {"efficiency", &WingParams::efficiency, true, Sign::kPositive, "the span efficiency e, 0 < e <= 1"},
-    {"C_L_0", &WingParams::C_L_0, false, Sign::kAny, "the lift coefficient at alpha = 0"},
-    {"C_L_alpha_per_rad", &WingParams::C_L_alpha, true, Sign::kAny, "the lift-curve slope C_L_alpha in 1/rad"},
-    {"C_L_q", &WingParams::C_L_q, false, Sign::kAny, "the pitch-rate derivative C_L_q (of c q/(2V))"},
-    {"C_L_eta_per_rad", &WingParams::C_L_eta, false, Sign::kAny, "the elevator lift derivative in 1/rad"},
-    {"C_D_p", &WingParams::C_D_p, true, Sign::kNonNegative, "the parasitic drag coefficient C_D_p >= 0"},
-    {"C_D_eta_per_rad", &WingParams::C_D_eta, false, Sign::kNonNegative, "the elevon drag derivative >= 0 in 1/rad"},
-    {"stall_rate_per_rad", &WingParams::stall_rate, true, Sign::kPositive, "the stall-blend rate M > 0 in 1/rad"},
-    {"stall_angle_deg", &WingParams::stall_angle, true, Sign::kPositive, "the stall angle alpha_0 in (0, 45) deg",
-     kDegToRad},
-    {"C_N_90", &WingParams::C_N_90, true, Sign::kNonNegative, "the flat-plate normal-force coefficient >= 0"},
-    {"C_m_0", &WingParams::C_m_0, false, Sign::kAny, "the pitching-moment coefficient at alpha = 0"},
-    {"C_m_alpha_per_rad", &WingParams::C_m_alpha, false, Sign::kAny, "C_m_alpha in 1/rad"},
-    {"C_m_q", &WingParams::C_m_q, false, Sign::kAny, "the pitch damping C_m_q (of c q/(2V))"},
-    {"C_m_eta_per_rad", &WingParams::C_m_eta, false, Sign::kAny, "the elevator moment derivative in 1/rad"},
-    {"C_Y_beta_per_rad", &WingParams::C_Y_beta, false, Sign::kAny, "C_Y_beta in 1/rad"},
-    {"C_Y_p", &WingParams::C_Y_p, false, Sign::kAny, "C_Y_p (of b p/(2V))"},
-    {"C_Y_r", &WingParams::C_Y_r, false, Sign::kAny, "C_Y_r (of b r/(2V))"},
-    {"C_l_beta_per_rad", &WingParams::C_l_beta, false, Sign::kAny, "the dihedral effect C_l_beta in 1/rad"},
-    {"C_l_p", &WingParams::C_l_p, false, Sign::kAny, "the roll damping C_l_p (of b p/(2V))"},
-    {"C_l_r", &WingParams::C_l_r, false, Sign::kAny, "C_l_r (of b r/(2V))"},
-    {"C_l_eta_per_rad", &WingParams::C_l_eta, false, Sign::kAny, "the aileron roll derivative in 1/rad"},
-    {"C_n_beta_per_rad", &WingParams::C_n_beta, false, Sign::kAny, "the weathercock stability C_n_beta in 1/rad"},
-    {"C_n_p", &WingParams::C_n_p, false, Sign::kAny, "C_n_p (of b p/(2V))"},
-    {"C_n_r", &WingParams::C_n_r, false, Sign::kAny, "the yaw damping C_n_r (of b r/(2V))"},
-    {"C_n_eta_per_rad", &WingParams::C_n_eta, false, Sign::kAny, "the aileron yaw derivative in 1/rad"},
-};
-/// The wing block's keys: the numbers above and the aerodynamic reference point.
+/// The reader's sign constraint of a wing number's.
+Sign ReaderSign(WingNumber::Sign s) {
+  switch (s) {
+    case WingNumber::Sign::kPositive: return Sign::kPositive;
+    case WingNumber::Sign::kNonNegative: return Sign::kNonNegative;
+    case WingNumber::Sign::kAny: break;
+  }
+  return Sign::kAny;
+}
+/// The wing block's keys: the numbers of WingNumbers() and the aerodynamic reference point.
 const std::vector<std::string_view>& WingKeys() {
   static const std::vector<std::string_view> keys = [] {
     std::vector<std::string_view> k;
-    for (const WingKey& w : kWingNumbers) k.push_back(w.key);
+    for (const WingNumber& w : WingNumbers()) k.push_back(w.key);
     k.push_back("aerodynamic_center_m");
     return k;
   }();
   return keys;
 }
-/// The ParameterError field of a wing key ("wing.area" for area_m2): WingParams' member name.
-std::string WingField(std::string_view key) {
-  constexpr std::pair<std::string_view, std::string_view> kFields[] = {
-      {"area_m2", "area"}, {"span_m", "span"}, {"stall_rate_per_rad", "stall_rate"}, {"stall_angle_deg", "stall_angle"}};
-  for (const auto& [k, f] : kFields)
-    if (k == key) return "wing." + std::string(f);
-  std::string f(key);
-  if (f.ends_with("_per_rad")) f.resize(f.size() - 8);
-  return "wing." + f;
-}
-
 WingParams ReadWing(const YamlValue& value, FieldLocations* locations) {
   const YamlMap m = value.Map(WingKeys());
   locations->Add("wing", value);
   WingParams w;
-  for (const WingKey& k : kWingNumbers) {
-    const NumberSpec spec{k.sign, std::string(k.expected)};
+  for (const WingNumber& k : WingNumbers()) {
+    const NumberSpec spec{ReaderSign(k.sign), std::string(k.expected)};
     const std::string field = WingField(k.key);
     if (k.required)
       w.*k.field = RequireNumber(m, k.key, spec, locations, field) * k.to_si;
@@ -854,7 +812,7 @@ Json VehicleSchema() {
   constexpr std::string_view kGearRequired[] = {"points_m", "stiffness_N_m"};
   constexpr std::string_view kVehicleRequired[] = {"mass_kg", "inertia_kg_m2", "rotors"};
   std::vector<std::string_view> wing_required;
-  for (const WingKey& w : kWingNumbers)
+  for (const WingNumber& w : WingNumbers())
     if (w.required) wing_required.push_back(w.key);
   const Json rotor = Mapping(
       kRotorKeys,
@@ -866,7 +824,7 @@ Json VehicleSchema() {
   std::vector<Child> components;
   for (std::string_view name : ComponentNames()) components.emplace_back(name, Bool());
   std::vector<Child> wing;
-  for (const WingKey& w : kWingNumbers) wing.emplace_back(w.key, Number());
+  for (const WingNumber& w : WingNumbers()) wing.emplace_back(w.key, Number());
   wing.emplace_back("aerodynamic_center_m", Numbers(3));
   return Mapping(kVehicleKeys,
                  {{"name", String()},

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <utility>
 
+#include "tiltrotor/math/units.hpp"
 #include "tiltrotor/model/params.hpp"
 
 namespace tiltrotor {
@@ -42,6 +43,58 @@ void WingParams::Validate(const std::string& prefix) const {
                          fmt::format("value {} rad ({} deg) must be in (0, 45 deg)", stall_angle,
                                      stall_angle * 180 / std::numbers::pi));
   if (!(C_N_90 >= 0)) throw ParameterError(prefix + "C_N_90", fmt::format("value {} must be >= 0", C_N_90));
+}
+
+namespace {
+using S = WingNumber::Sign;
+constexpr WingNumber kWingNumbers[] = {
+    {"area_m2", &WingParams::area, true, S::kPositive, "the reference (planform) area S > 0 m^2"},
+    {"span_m", &WingParams::span, true, S::kPositive, "the span b > 0 m"},
+    {"efficiency", &WingParams::efficiency, true, S::kPositive, "the span efficiency e, 0 < e <= 1"},
+    {"C_L_0", &WingParams::C_L_0, false, S::kAny, "the lift coefficient at alpha = 0"},
+    {"C_L_alpha_per_rad", &WingParams::C_L_alpha, true, S::kAny, "the lift-curve slope C_L_alpha in 1/rad"},
+    {"C_L_q", &WingParams::C_L_q, false, S::kAny, "the pitch-rate derivative C_L_q (of c q/(2V))"},
+    {"C_L_eta_per_rad", &WingParams::C_L_eta, false, S::kAny, "the elevator lift derivative in 1/rad"},
+    {"C_D_p", &WingParams::C_D_p, true, S::kNonNegative, "the parasitic drag coefficient C_D_p >= 0"},
+    {"C_D_eta_per_rad", &WingParams::C_D_eta, false, S::kNonNegative, "the elevon drag derivative >= 0 in 1/rad"},
+    {"stall_rate_per_rad", &WingParams::stall_rate, true, S::kPositive, "the stall-blend rate M > 0 in 1/rad"},
+    {"stall_angle_deg", &WingParams::stall_angle, true, S::kPositive, "the stall angle alpha_0 in (0, 45) deg",
+     kDegToRad},
+    {"C_N_90", &WingParams::C_N_90, true, S::kNonNegative, "the flat-plate normal-force coefficient >= 0"},
+    {"C_m_0", &WingParams::C_m_0, false, S::kAny, "the pitching-moment coefficient at alpha = 0"},
+    {"C_m_alpha_per_rad", &WingParams::C_m_alpha, false, S::kAny, "C_m_alpha in 1/rad"},
+    {"C_m_q", &WingParams::C_m_q, false, S::kAny, "the pitch damping C_m_q (of c q/(2V))"},
+    {"C_m_eta_per_rad", &WingParams::C_m_eta, false, S::kAny, "the elevator moment derivative in 1/rad"},
+    {"C_Y_beta_per_rad", &WingParams::C_Y_beta, false, S::kAny, "C_Y_beta in 1/rad"},
+    {"C_Y_p", &WingParams::C_Y_p, false, S::kAny, "C_Y_p (of b p/(2V))"},
+    {"C_Y_r", &WingParams::C_Y_r, false, S::kAny, "C_Y_r (of b r/(2V))"},
+    {"C_l_beta_per_rad", &WingParams::C_l_beta, false, S::kAny, "the dihedral effect C_l_beta in 1/rad"},
+    {"C_l_p", &WingParams::C_l_p, false, S::kAny, "the roll damping C_l_p (of b p/(2V))"},
+    {"C_l_r", &WingParams::C_l_r, false, S::kAny, "C_l_r (of b r/(2V))"},
+    {"C_l_eta_per_rad", &WingParams::C_l_eta, false, S::kAny, "the aileron roll derivative in 1/rad"},
+    {"C_n_beta_per_rad", &WingParams::C_n_beta, false, S::kAny, "the weathercock stability C_n_beta in 1/rad"},
+    {"C_n_p", &WingParams::C_n_p, false, S::kAny, "C_n_p (of b p/(2V))"},
+    {"C_n_r", &WingParams::C_n_r, false, S::kAny, "the yaw damping C_n_r (of b r/(2V))"},
+    {"C_n_eta_per_rad", &WingParams::C_n_eta, false, S::kAny, "the aileron yaw derivative in 1/rad"},
+};
+}  // namespace
+
+std::span<const WingNumber> WingNumbers() { return kWingNumbers; }
+
+const WingNumber* FindWingNumber(std::string_view key) {
+  for (const WingNumber& n : kWingNumbers)
+    if (n.key == key) return &n;
+  return nullptr;
+}
+
+std::string WingField(std::string_view key) {
+  constexpr std::pair<std::string_view, std::string_view> kFields[] = {
+      {"area_m2", "area"}, {"span_m", "span"}, {"stall_rate_per_rad", "stall_rate"}, {"stall_angle_deg", "stall_angle"}};
+  for (const auto& [k, f] : kFields)
+    if (k == key) return "wing." + std::string(f);
+  std::string f(key);
+  if (f.ends_with("_per_rad")) f.resize(f.size() - 8);
+  return "wing." + f;
 }
 
 MaxLiftCoefficient CalcMaxLiftCoefficient(const WingParams& p) {

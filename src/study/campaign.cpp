@@ -244,12 +244,20 @@ constexpr ParameterPathInfo kControllerOptionInfo{
 constexpr ParameterPathInfo kMissionLegInfo{
     "control.reference.legs[N].KEY", "the numeric key KEY of leg N (from 0) of the base scenario's mission", false, true};
 
+/// The wing-number family's row.
+constexpr ParameterPathInfo kWingNumberInfo{
+    "vehicle.wing.KEY",
+    "the plant's wing number KEY in its unit, as in vehicle files (C_m_alpha_per_rad, stall_angle_deg, ...; "
+    "replaces the base value; the controller keeps the base wing)",
+    false, false};
+
 std::span<const ParameterPathInfo> CampaignParameterPaths() {
   static const std::vector<ParameterPathInfo> infos = [] {
     std::vector<ParameterPathInfo> v;
     for (const ParameterPath& p : Paths()) v.push_back(p.info);
     v.push_back(kControllerOptionInfo);
     v.push_back(kMissionLegInfo);
+    v.push_back(kWingNumberInfo);
     return v;
   }();
   return infos;
@@ -257,6 +265,22 @@ std::span<const ParameterPathInfo> CampaignParameterPaths() {
 
 std::string_view ControllerOptionKey(std::string_view path) {
   return path.starts_with(kControllerOptionPath) ? path.substr(kControllerOptionPath.size()) : std::string_view{};
+}
+
+std::string_view WingNumberKey(std::string_view path) {
+  return path.starts_with(kWingNumberPath) ? path.substr(kWingNumberPath.size()) : std::string_view{};
+}
+
+void SetWingNumber(VehicleParams& vehicle, std::string_view key, double value) {
+  if (!vehicle.wing)
+    throw std::invalid_argument(fmt::format("vehicle.wing.{} needs a vehicle with a wing ('{}' has none)", key, vehicle.name));
+  const WingNumber* n = FindWingNumber(key);
+  if (!n) throw std::invalid_argument(fmt::format("the wing has no number '{}'", key));
+  if ((n->sign == WingNumber::Sign::kPositive && !(value > 0)) ||
+      (n->sign == WingNumber::Sign::kNonNegative && !(value >= 0)))
+    throw ParameterError(WingField(key), fmt::format("value {} is out of range: expected {}", value, n->expected));
+  (*vehicle.wing).*(n->field) = value * n->to_si;
+  vehicle.wing->Validate("wing.");
 }
 
 std::optional<MissionLegPath> ParseMissionLegPath(std::string_view path) {
@@ -319,6 +343,7 @@ const ParameterPathInfo* FindCampaignParameterPath(std::string_view path) {
   for (const ParameterPath& p : Paths())
     if (p.info.path == path) return &p.info;
   if (!ControllerOptionKey(path).empty()) return &kControllerOptionInfo;
+  if (!WingNumberKey(path).empty()) return &kWingNumberInfo;
   return ParseMissionLegPath(path) ? &kMissionLegInfo : nullptr;
 }
 
@@ -363,6 +388,9 @@ Scenario MakeRunScenario(const Campaign& c, const std::vector<double>& values, s
   for (const ParameterPath& p : Paths())
     for (std::size_t k = 0; k < c.parameters.size(); ++k)
       if (c.parameters[k].path == p.info.path) p.apply(s, c.base, values[k]);
+  for (std::size_t k = 0; k < c.parameters.size(); ++k)
+    if (const std::string_view key = WingNumberKey(c.parameters[k].path); !key.empty())
+      SetWingNumber(s.vehicle, key, values[k]);
   for (std::size_t k = 0; k < c.parameters.size(); ++k)
     if (const std::string_view key = ControllerOptionKey(c.parameters[k].path); !key.empty())
       s.control->controller.options.Set(std::string(key), values[k]);

@@ -6,6 +6,7 @@
 #include <array>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -155,6 +156,26 @@ struct WingParams {
   /// violated constraint: every number finite; S, b > 0; 0 < e ≤ 1; M > 0; 0 < α₀ < 45°; C_N90 ≥ 0.
   void Validate(const std::string& prefix = "") const;
 };
+
+/// A number of a vehicle file's wing block: its key as the file spells it (the unit in the name,
+/// VTOL_SPEC §3 symbols), the WingParams field, the factor from the key's unit to SI, whether the
+/// file must give it, its sign and what an error says is expected. The vehicle loader reads these;
+/// a campaign's `vehicle.wing.KEY` sets one on the plant.
+struct WingNumber {
+  enum class Sign { kAny, kPositive, kNonNegative };
+  std::string_view key;
+  double WingParams::*field;
+  bool required;
+  Sign sign;
+  std::string_view expected;
+  double to_si = 1.0;
+};
+/// Every number of the wing block, in the file's documented order.
+std::span<const WingNumber> WingNumbers();
+/// The entry of `key` (e.g. "C_m_alpha_per_rad"), or null.
+const WingNumber* FindWingNumber(std::string_view key);
+/// The ParameterError field of a wing key, "wing." + WingParams' member name ("wing.area" for area_m2).
+std::string WingField(std::string_view key);
 
 /// Landing gear (the ground_contact component): contact points, each a spring–damper that only
 /// pushes, along the ground normal, with regularised Coulomb friction in the ground plane.

@@ -86,6 +86,16 @@ struct MissionLegPath {
 };
 /// The leg and key of a mission-leg path, or none (not of the family's form).
 std::optional<MissionLegPath> ParseMissionLegPath(std::string_view path);
+/// The third family: `vehicle.wing.KEY` sets the plant's wing number KEY (WingNumbers(), in the
+/// key's unit as in vehicle files: `C_m_alpha_per_rad`, `stall_angle_deg`); the controller keeps the
+/// base scenario's wing as its model.
+inline constexpr std::string_view kWingNumberPath = "vehicle.wing.";
+/// The key of a wing-number path (kWingNumberPath + key), or empty.
+std::string_view WingNumberKey(std::string_view path);
+/// Sets wing number `key` of `vehicle` to `value` (in the key's unit): std::invalid_argument where
+/// the vehicle has no wing or the wing no such number, ParameterError (WingField(key), or the field
+/// WingParams::Validate names) where the value breaks the number's sign or the wing's constraints.
+void SetWingNumber(VehicleParams& vehicle, std::string_view key, double value);
 /// `mission` with each (path, value) set on its leg: std::invalid_argument naming the path where the
 /// mission has no such leg or that leg's type no such key, ParameterError (legs[N].FIELD) where the
 /// changed mission cannot be flown as planned (MissionReference's checks).

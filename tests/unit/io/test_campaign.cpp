@@ -166,6 +166,51 @@ TEST(Campaign, ParametersChangeTheRunScenario) {
   EXPECT_DOUBLE_EQ(s.initial.x0[7], 10 * M_PI / 180);
 }
 
+TEST(Campaign, WingNumbersChangeThePlantsWingOnly) {
+  // vehicle.wing.KEY in the key's unit as in vehicle files (deg here), on the plant; the
+  // controller's model is the base's vehicle (the run's nominal_vehicle).
+  const std::string base = "configs/scenarios/vtol-mission.yaml";
+  const Campaign c = LoadCampaign(WriteCampaign(Dir(),
+                                                "parameters:\n"
+                                                "  vehicle.wing.stall_angle_deg: 12\n"
+                                                "  vehicle.wing.C_m_alpha_per_rad: {dist: grid, values: [-0.4, 0.1]}\n"
+                                                "  vehicle.com_offset_m.x: 0.01\n",
+                                                2, base));
+  ASSERT_TRUE(c.base.vehicle.wing);
+  for (long i = 0; i < 2; ++i) {
+    const Scenario s = MakeRunScenario(c, SampleParameters(c, i), 99);
+    ASSERT_TRUE(s.vehicle.wing && s.nominal_vehicle && s.nominal_vehicle->wing);
+    EXPECT_DOUBLE_EQ(s.vehicle.wing->stall_angle, 12 * M_PI / 180);
+    EXPECT_DOUBLE_EQ(s.vehicle.wing->C_m_alpha, i == 0 ? -0.4 : 0.1);
+    EXPECT_DOUBLE_EQ(s.vehicle.wing->r_ac_B.x(), c.base.vehicle.wing->r_ac_B.x() - 0.01);  // the fixed paths too
+    EXPECT_DOUBLE_EQ(s.vehicle.wing->C_L_alpha, c.base.vehicle.wing->C_L_alpha);          // the others kept
+    EXPECT_DOUBLE_EQ(s.nominal_vehicle->wing->C_m_alpha, c.base.vehicle.wing->C_m_alpha);
+    EXPECT_DOUBLE_EQ(s.nominal_vehicle->wing->stall_angle, c.base.vehicle.wing->stall_angle);
+  }
+  // Errors at the parameter's line (5): an unknown number (with a did-you-mean), a value that breaks
+  // the wing's constraints at an end of its distribution, a normal that could draw a non-positive
+  // area, a negative drag, a base without a wing.
+  std::string e = LoadError("parameters:\n  vehicle.wing.C_m_alpha: -0.3\n", base);
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("the wing has no number 'C_m_alpha' (did you mean 'C_m_alpha_per_rad'?)"), std::string::npos) << e;
+  e = LoadError("parameters:\n  vehicle.wing.stall_angle_deg: {dist: uniform, low: 10, high: 50}\n", base);
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("vehicle.wing.stall_angle_deg at 50: wing.stall_angle:"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be in (0, 45 deg)"), std::string::npos) << e;
+  e = LoadError("parameters:\n  vehicle.wing.area_m2: {dist: normal, mean: 0.2, sigma: 0.01}\n", base);
+  EXPECT_NE(e.find("vehicle.wing.area_m2 must be > 0: give low:"), std::string::npos) << e;
+  e = LoadError("parameters:\n  vehicle.wing.C_D_p: {dist: grid, values: [0, -0.01]}\n", base);
+  EXPECT_NE(e.find("vehicle.wing.C_D_p at -0.01: wing.C_D_p: value -0.01 is out of range"), std::string::npos) << e;
+  EXPECT_EQ(LoadError("parameters:\n  vehicle.wing.C_D_p: {dist: grid, values: [0, 0.05]}\n", base), "");
+  e = LoadError("parameters:\n  vehicle.wing.C_m_0: 0.01\n");
+  EXPECT_NE(e.find("c.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'vehicle.wing.C_m_0' needs a base vehicle with a wing"), std::string::npos) << e;
+  // Every number of the wing block is a path of the campaign schema.
+  const std::string json = ConfigSchema(ConfigKind::kCampaign, {}).dump();
+  for (const WingNumber& n : WingNumbers())
+    EXPECT_NE(json.find(fmt::format("\"vehicle.wing.{}\"", n.key)), std::string::npos) << n.key;
+}
+
 TEST(Campaign, TurbulenceSigmaScaleScalesTheBasesIntensities) {
   // σ ∝ W20 in the low-altitude model (its scale lengths depend on the altitude only): moderate's
   // intensities (W20 = 15.4 m/s) at half are light's (7.7 m/s) at the same altitude.
@@ -702,6 +747,22 @@ TEST(Campaign, ShippedComOffsetsCampaignFliesTheMissionWithTheCoMOffTheDesigns) 
     EXPECT_TRUE(r.pass) << index;
     EXPECT_GT(shipped.Metric(r, "stall_margin_deg"), 5.0) << index;
   }
+}
+
+TEST(Campaign, ShippedWingMomentsCampaignMeetsTheAcceptanceOffTheDesignsWing) {
+  // docs/CONTROL.md ("The centre of mass off the design's"): two corners of its 3 x 5 grid, the
+  // plant's wing C_m0 x C_malpha over [-0.02, 0.02, 0.06] x [-0.5, -0.3, -0.2, -0.1, 0.1];
+  // run index = 5 C_m0 + C_malpha.
+  const ShippedCampaign shipped("vtol-mission-wing-moments.yaml");
+  EXPECT_EQ(shipped.c.runs, 15);
+  // The most nose-down, most stable wing, and the most nose-up, statically unstable one (+0.1/rad:
+  // the neutral point 0.8 cm ahead of the CoM): both meet the acceptance (measured forward
+  // transitions 0.37 and 0.11 m, back-transitions 0.09 and 0.48 m).
+  const RunRecord down = shipped.Run(0, {-0.02, -0.5}), up = shipped.Run(14, {0.06, 0.1});
+  for (const RunRecord* r : {&down, &up}) EXPECT_TRUE(r->pass) << r->run;
+  // With the more nose-up wing the forward transition loses less and the back-transition more.
+  EXPECT_GT(shipped.Metric(down, "transition_loss_m"), shipped.Metric(up, "transition_loss_m") + 0.15);
+  EXPECT_GT(shipped.Metric(up, "back_transition_loss_m"), shipped.Metric(down, "back_transition_loss_m") + 0.2);
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
