@@ -79,9 +79,6 @@ void CheckControllerOption(const Scenario& base, const std::string& option, cons
   }
 }
 
-/// A mission-leg parameter: the base scenario's reference is a mission with that leg, the key is a
-/// number of that leg's type (a did-you-mean), and the mission can be built with the value at the
-/// Probes (a deceleration too short for its stop point, a take-off below the vehicle, ...).
 /// A wing-number parameter (vehicle.wing.KEY): the base vehicle has a wing and the wing the number;
 /// returns whether the number must be > 0 (the distribution's support is checked as a scale's).
 bool CheckWingNumberKey(const Scenario& base, std::string_view key, const YamlValue& at) {
@@ -112,6 +109,9 @@ void CheckWingNumber(const Scenario& base, std::string_view key, const Distribut
   }
 }
 
+/// A mission-leg parameter: the base scenario's reference is a mission with that leg, the key is a
+/// number of that leg's type (a did-you-mean), and the mission can be built with the value at the
+/// Probes (a deceleration too short for its stop point, a take-off below the vehicle, ...).
 void CheckMissionLeg(const Scenario& base, const MissionLegPath& path, const Distribution& d, const YamlValue& at) {
   const auto* mission = dynamic_cast<const MissionReference*>(base.control->reference.get());
   if (!mission)
