@@ -702,9 +702,11 @@ TEST(Campaign, ShippedGustPitchCampaignFliesTheSameTurbulencesWithAndWithout) {
   alone.control->controller.options.Set("gust_pitch_max_deg", 0.0);
   const ScenarioResult r = RunScenario(alone);
   ASSERT_TRUE(r.closed_loop && r.closed_loop->mission);
-  for (const MissionSummaryField& f : MissionSummaryFields())
-    if (f.name == std::string_view("back_transition_loss_m"))
+  for (const MissionSummaryField& f : MissionSummaryFields()) {
+    if (f.name == std::string_view("back_transition_loss_m")) {
       EXPECT_EQ(shipped.Metric(without, f.name), f.value(*r.closed_loop->mission));
+    }
+  }
   EXPECT_GT(shipped.Metric(without, "back_transition_loss_m"), 1.5);  // measured 1.98 m
   EXPECT_LE(shipped.Metric(with, "back_transition_loss_m"), 1.0);     // measured 0.45 m
   EXPECT_LE(shipped.Metric(with, "transition_loss_m"), 1.0);          // measured 0.87 m
@@ -763,6 +765,32 @@ TEST(Campaign, ShippedWingMomentsCampaignMeetsTheAcceptanceOffTheDesignsWing) {
   // With the more nose-up wing the forward transition loses less and the back-transition more.
   EXPECT_GT(shipped.Metric(down, "transition_loss_m"), shipped.Metric(up, "transition_loss_m") + 0.15);
   EXPECT_GT(shipped.Metric(up, "back_transition_loss_m"), shipped.Metric(down, "back_transition_loss_m") + 0.2);
+}
+
+TEST(Campaign, ShippedWingControlsCampaignMeetsTheAcceptanceWithTheElevonsAndDragOffTheDesigns) {
+  // docs/CONTROL.md ("Elevons and drag off the design's"): the corners of its 4 x 4 grid and the two
+  // drags between them as built, the plant's C_m_eta x C_D_p over [-0.075, -0.15, -0.3, -0.6] x
+  // [0.02, 0.03, 0.06, 0.1]; run index = 4 C_m_eta + C_D_p.
+  const ShippedCampaign shipped("vtol-mission-wing-controls.yaml");
+  EXPECT_EQ(shipped.c.runs, 16);
+  // A quarter to twice the elevons' pitch authority, two thirds to three times the drag, unknown to
+  // the design: each meets the acceptance (measured least stall margins 6.5-7.5 deg, the built
+  // vehicle's 7.0).
+  for (const auto& [index, want] : std::vector<std::pair<long, std::vector<double>>>{
+           {0, {-0.075, 0.02}}, {3, {-0.075, 0.1}}, {12, {-0.6, 0.02}}, {15, {-0.6, 0.1}}}) {
+    const RunRecord r = shipped.Run(index, want);
+    EXPECT_TRUE(r.pass) << index;
+    EXPECT_GT(shipped.Metric(r, "stall_margin_deg"), 5.5) << index;
+  }
+  // The cruise pays for the drag: per metre of the 16 m/s calm cruise the air takes ½ρV²S ΔC_D more
+  // work, and the shaft delivers it through propellers of efficiency η ≤ 1 (and above 0.5 for these;
+  // measured 0.72): the energy per km rises by at least that work and by less than twice it.
+  const RunRecord low = shipped.Run(8, {-0.3, 0.02}), high = shipped.Run(11, {-0.3, 0.1});
+  const PlantScenario& base = shipped.c.base;
+  const double drag_work_J_km = 0.5 * base.environment.AirDensity(-20) * 16 * 16 * base.vehicle.wing->area * (0.1 - 0.02) * 1000;
+  const double extra = shipped.Metric(high, "cruise_energy_per_km_J") - shipped.Metric(low, "cruise_energy_per_km_J");
+  EXPECT_GT(extra, drag_work_J_km);      // 3502 J/km against 2508
+  EXPECT_LT(extra, 2 * drag_work_J_km);
 }
 
 TEST(Campaign, ShippedTailFaultsCampaignShowsWhatThePitchReliefDoes) {
