@@ -433,8 +433,17 @@ ForwardTrim ForwardTrimSolver::Solve(const ForwardTrimSpec& spec, const ForwardT
     t.broken_rules.insert(t.broken_rules.begin(), "solver");
     return t;
   }
-  // min-power and corridor: Ipopt. A cold corridor trim that the direct start misses is continued
-  // in the collective tilt from this speed's min-power trim.
+  // min-power and corridor: Ipopt. A min-power trim whose start from the neighbour does not converge
+  // (its optimum too far for a warm start's iterations) is solved again from no neighbour, as the
+  // airplane trim is: the failure says nothing of this speed. A cold corridor trim that the direct
+  // start misses is continued in the collective tilt from this speed's min-power trim.
+  if (spec.mode == ForwardTrimMode::kMinPower && warm) {
+    ForwardTrim t = SolveByIpopt(spec, warm);
+    if (!SolverFailed(t)) return t;
+    ForwardTrim cold = SolveByIpopt(spec, nullptr);
+    cold.iterations += t.iterations;
+    return SolverFailed(cold) ? t : cold;
+  }
   if (spec.mode != ForwardTrimMode::kCorridor || warm) return SolveByIpopt(spec, warm);
   ForwardTrim direct = SolveByIpopt(spec, nullptr);
   return SolverFailed(direct) ? CorridorByContinuation(spec, std::move(direct)) : direct;

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -359,6 +360,39 @@ TEST_F(VtolTrims, Section4WeakHeaveTermAtHover) {
   }
   EXPECT_NEAR(lin.A(5, 5), 0.045, 0.0005);
   ExpectRel(lin.A(5, 5), expected, 1e-9, "A(w, w) against the closed form");
+}
+
+TEST_F(VtolTrims, MinPowerTrimWhoseWarmStartFailsIsSolvedCold) {
+  // Robustness, as for the airplane trim below: a start from the neighbour that does not converge
+  // must not read as an infeasible speed. On tt1-vtol with a 0.30-m² wing of 0.95 m span (the same
+  // mass, 10 % more inertia) and lqr-corridor's rules (8° from the stall, the elevons 15° inside their stops), the
+  // 10 m/s trim started from the 8 m/s one hit the warm start's 40 Ipopt iterations; lqr-scheduled's
+  // grid ended there, and its governor held the mission's 16 m/s cruise to 7.2 m/s. From the
+  // neighbour the trim is now the cold one: the same least power.
+  VehicleParams big = *file_;
+  big.wing->area = 0.30;
+  big.wing->span = 0.95;
+  for (int i = 0; i < 3; ++i) big.inertia(i, i) *= 1.1;  // (J scales the residual's Ω̇ rows: Ipopt's path)
+  const Model<double> model(big, EnvironmentParams{});
+  ForwardTrimSolver solver(model);
+  ForwardTrimSpec s;
+  s.mode = ForwardTrimMode::kMinPower;
+  s.rules.stall_margin = 8 * kDeg;
+  s.rules.surface_margin = 15 * kDeg;
+  // lqr-scheduled's chain of neighbours: 2 m/s, just above where the wing comes to matter, 4, 6, 8.
+  const double matters = std::sqrt(TrimRules{}.wing_weight_fraction / solver.WingCapacity(1.0, Eigen::Vector3d::Zero())) * (1 + 1e-3);
+  std::optional<ForwardTrim> neighbour;
+  for (const double V : {2.0, matters, 4.0, 6.0, 8.0}) {
+    s.airspeed = V;
+    neighbour = solver.Solve(s, neighbour ? &*neighbour : nullptr);
+    ASSERT_TRUE(neighbour->feasible) << V << ": " << (neighbour->violations.empty() ? "" : neighbour->violations.front());
+  }
+  s.airspeed = 10;
+  const ForwardTrim warm = solver.Solve(s, &*neighbour);
+  const ForwardTrim cold = ForwardTrimSolver(model).Solve(s);
+  ASSERT_TRUE(cold.feasible) << (cold.violations.empty() ? "" : cold.violations.front());
+  ASSERT_TRUE(warm.feasible) << (warm.violations.empty() ? "" : warm.violations.front());
+  EXPECT_NEAR(warm.shaft_power, cold.shaft_power, 1e-6 * cold.shaft_power) << cold.shaft_power;  // both solved cold
 }
 
 TEST_F(VtolTrims, AirplaneTrimWarmStartedFromAFarNeighbourConverges) {

@@ -147,6 +147,43 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, MissionInWind,
                          ::testing::Values("vtol-mission-tailwind5", "vtol-mission-crosswind5", "vtol-mission-gust",
                                            "vtol-mission-headwind12"));
 
+// Airframes lqr-corridor was not tuned on (the general case): tt1-vtol 40 % heavier on 8-inch
+// propellers, its arms 15 % longer and its wing of the same loading; 20 % lighter; with a 50 % larger
+// and a 25 % smaller wing. Each flies the calm mission with the controller designed on it (its
+// trims, schedule and gains from that vehicle's numbers): the whole acceptance, and the cruise at the
+// mission's 16 m/s, its governor holding nothing back. The larger wing's grid once ended at 8 m/s
+// (a min-power trim whose warm start failed read as the top speed): the governor held the cruise
+// to 7.2 m/s, the mission 72 s behind, and it never landed.
+struct Airframe {
+  const char* name;
+  double mass_kg, inertia_scale, wing_area_m2, span_m, propeller_m, arm_scale;
+};
+void PrintTo(const Airframe& a, std::ostream* os) { *os << a.name; }
+class MissionOnOtherAirframes : public ::testing::TestWithParam<Airframe> {};
+TEST_P(MissionOnOtherAirframes, LqrCorridorFliesTheCalmMission) {
+  const Airframe& a = GetParam();
+  Flown f{LoadScenario(test::SourcePath("configs/scenarios/vtol-mission.yaml")), {}};
+  VehicleParams& v = f.scenario.vehicle;
+  v.mass = a.mass_kg;
+  for (int i = 0; i < 3; ++i) v.inertia(i, i) *= a.inertia_scale;
+  v.wing->area = a.wing_area_m2;
+  v.wing->span = a.span_m;
+  for (RotorParams& r : v.rotors) {
+    r.propeller->diameter = a.propeller_m;
+    r.position_B *= a.arm_scale;
+  }
+  f.result = RunScenario(f.scenario);
+  ExpectMissionFlown(f, 1.0);  // measured: losses 0.11-0.25 m, margins 6.7-7.7 deg, landed within 0.0005 m
+  EXPECT_GE(f.Leg(Type::kBackTransition).stall_margin_deg, 3.0);
+  EXPECT_LT(f.result.closed_loop->reference_delay, 1.0);  // measured: 0 s
+}
+INSTANTIATE_TEST_SUITE_P(Vehicles, MissionOnOtherAirframes,
+                         ::testing::Values(Airframe{"heavy", 1.4, 1.6, 0.28, 0.9, 0.2032, 1.15},
+                                           Airframe{"light", 0.8, 0.8, 0.20, 0.76, 0.1778, 1.0},
+                                           Airframe{"large_wing", 1.0, 1.1, 0.30, 0.95, 0.1778, 1.0},
+                                           Airframe{"small_wing", 1.0, 1.0, 0.15, 0.66, 0.1778, 1.0}),
+                         [](const ::testing::TestParamInfo<Airframe>& i) { return std::string(i.param.name); });
+
 TEST(MissionFlight, LqrCorridorCrabsIntoTheCrosswindWithoutSideslip) {
   // 5 m/s from the west across the cruise's first leg (north at 16 m/s over the ground): on the wing
   // the heading is the air velocity's, atan2(−5, 16) = −17.35° (a crab), so the wing flies without
