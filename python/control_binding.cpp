@@ -43,7 +43,8 @@ ReferenceSample ReferenceFrom(const py::handle& r) {
   }
   const py::dict d = py::reinterpret_borrow<py::dict>(r);
   static const std::vector<std::string> keys{"position", "velocity", "acceleration", "jerk",
-                                             "yaw",      "yaw_rate", "phase",        "heading_free"};
+                                             "yaw",      "yaw_rate", "phase",        "heading_free",
+                                             "wait_within"};
   for (const auto& [k, v] : d) {
     const std::string key = py::str(k);
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -55,6 +56,7 @@ ReferenceSample ReferenceFrom(const py::handle& r) {
     else if (key == "yaw") s.psi = v.cast<double>();
     else if (key == "yaw_rate") s.psi_rate = v.cast<double>();
     else if (key == "heading_free") s.heading_free = v.cast<bool>();
+    else if (key == "wait_within") s.wait_within = v.cast<double>();
     else {
       const std::string phase = py::str(v);
       const auto it = std::find(kPhaseNames.begin(), kPhaseNames.end(), phase);
@@ -152,6 +154,7 @@ py::dict ReferenceDict(const ReferenceSample& r) {
   d["yaw_rate"] = r.psi_rate;
   d["phase"] = kPhaseNames[static_cast<std::size_t>(r.phase)];
   d["heading_free"] = r.heading_free;
+  d["wait_within"] = r.wait_within;
   return d;
 }
 

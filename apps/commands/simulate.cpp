@@ -112,7 +112,8 @@ int RunSimulate(const SimulateArgs& a) {
                                m.rms_position_error_m, m.max_position_error_m,
                                std::isfinite(m.settle_time_s) ? fmt::format("{:.3g} s", m.settle_time_s) : "never");
       if (c->reference_delay > 0)
-        std::cout << fmt::format("the controller held the reference back by {:.3g} s (its reference governor)\n",
+        std::cout << fmt::format("the reference was held back by {:.3g} s (the controller's reference governor, a "
+                                 "land leg's wait over the point)\n",
                                  c->reference_delay);
       else if (c->reference_delay < 0)
         std::cout << fmt::format("the controller ran the reference ahead by {:.3g} s (its path follower)\n",

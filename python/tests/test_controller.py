@@ -158,3 +158,25 @@ def test_ctrl_c_stops_a_running_simulate():
     assert p.returncode == 3, out
     word, at = out.split()
     assert word == "interrupted" and float(at) - sent < 2.0
+
+
+def test_a_land_legs_descent_gate_is_in_its_reference_samples(tmp_path):
+    # docs/references.md: a land leg's descend_within_m is the closed loop's wait over the point;
+    # the reference dict carries it (wait_within, m) in that leg only, and a controller ignores it.
+    text = (SCENARIOS / "vtol-mission.yaml").read_text()
+    assert tiltrotor.load_scenario(SCENARIOS / "vtol-mission.yaml").reference(1e6)["wait_within"] == 0.0
+    land = "{type: land, altitude_m: 0.08}"
+    assert land in text
+    text = text.replace(land, "{type: land, altitude_m: 0.08, descend_within_m: 1.5}")
+    text = text.replace("../vehicles/", f"{SOURCE_DIR}/configs/vehicles/").replace(
+        "../controllers/", f"{SOURCE_DIR}/configs/controllers/")
+    (tmp_path / "gated.yaml").write_text(text)
+    sc = tiltrotor.load_scenario(tmp_path / "gated.yaml")
+    assert sc.reference(1e6)["wait_within"] == 1.5  # after the end: the land leg's
+    assert sc.reference(30.0)["wait_within"] == 0.0  # the transition
+    ctrl = tiltrotor.Controller.for_scenario(sc)
+    x = np.zeros(12)
+    x[2] = -20.0
+    r = sc.reference(1e6)
+    assert np.array_equal(ctrl.update(0.0, x, r, 0.0), tiltrotor.Controller.for_scenario(sc).update(
+        0.0, x, dict(r, wait_within=0.0), 0.0))

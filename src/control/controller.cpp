@@ -148,7 +148,9 @@ ClosedLoop::Measurement ClosedLoop::Measure(double t, const Vector12<double>& x)
 bool ClosedLoop::Landed(double t, const Vector12<double>& x, const ReferenceSample& r) {
   // The climb rate (a rotation) only where it can matter: at rest in a land leg, near the ground.
   // At rest: a plan's end can evaluate to a rounding residue (2e-16 m/s), not exactly 0.
-  const bool now = r.phase == FlightPhase::kLand && r.v_N.norm() <= kRestSpeed && r.p_N.z() - x[2] <= kLandedHeight &&
+  // (A land leg waiting over its start for the vehicle to come over the point is at rest too, in the air.)
+  const bool now = r.phase == FlightPhase::kLand && !waiting_ && r.v_N.norm() <= kRestSpeed &&
+                   r.p_N.z() - x[2] <= kLandedHeight &&
                    std::abs((RotationFromEuler(x[6], x[7], x[8]) * x.segment<3>(3)).z()) <= kLandedSpeed;
   if (now && !landed_) landed_since_ = t;
   landed_ = now;
@@ -170,8 +172,14 @@ InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
     started_ = true;
   }
   last_ = controller_.Update(t, y.x, r, y.airspeed);
-  clock_.SetRate(t, controller_.reference_rate());
+  clock_.SetRate(t, Waiting(y.x, r) ? 0.0 : controller_.reference_rate());
   return last_;
+}
+
+bool ClosedLoop::Waiting(const Vector12<double>& x, const ReferenceSample& r) {
+  const double off = (x.head<2>() - r.p_N.head<2>()).norm();
+  waiting_ = r.wait_within > 0 && off > (waiting_ ? 0.5 : 1.0) * r.wait_within;
+  return waiting_;
 }
 
 }  // namespace tiltrotor

@@ -25,7 +25,8 @@ constexpr std::string_view kCruiseKeys[] = {"type",       "airspeed_m_s", "waypo
                                             "vertical_accel_m_s2"};
 constexpr std::string_view kBackTransitionKeys[] = {"type",         "to_m",    "heading", "heading_deg",
                                                     "decel_m_s2", "bank_max_deg"};
-constexpr std::string_view kLandKeys[] = {"type", "altitude_m", "descent_rate_m_s", "vertical_accel_m_s2"};
+constexpr std::string_view kLandKeys[] = {"type", "altitude_m", "descent_rate_m_s", "vertical_accel_m_s2",
+                                          "descend_within_m"};
 constexpr std::span<const std::string_view> kLegKeys[] = {kTakeoffKeys, kHoverKeys, kTransitionKeys,
                                                           kCruiseKeys, kBackTransitionKeys, kLandKeys};
 constexpr std::string_view kLoiterKeys[] = {"radius_m", "turns", "direction"};
@@ -79,6 +80,10 @@ MissionLeg ReadLeg(const YamlValue& value, const std::string& field, FieldLocati
   leg.vertical_speed = number("climb_rate_m_s", positive_speed, "vertical_speed").value_or(leg.vertical_speed);
   leg.descent_speed = number("descent_rate_m_s", positive_speed, "descent_speed").value_or(leg.descent_speed);
   leg.vertical_accel = number("vertical_accel_m_s2", positive_accel, "vertical_accel").value_or(leg.vertical_accel);
+  leg.descend_within =
+      number("descend_within_m", {Sign::kNonNegative, "a distance >= 0 m from the point (0: the descent never waits)"},
+             "descend_within")
+          .value_or(leg.descend_within);
   leg.duration = number("duration_s", {Sign::kNonNegative, "a hover time >= 0 s"}, "duration").value_or(0.0);
   if (leg.type == MissionLeg::Type::kTransition) {
     leg.airspeed = RequireNumber(m, "airspeed_m_s", positive_speed, locations, at("airspeed"));

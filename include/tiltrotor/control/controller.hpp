@@ -208,6 +208,10 @@ class ClosedLoop final : public CommandSource {
   /// The land detector: true once the measurement x has said landed (in r's land leg at rest) for
   /// kLandedTime without a break.
   bool Landed(double t, const Vector12<double>& x, const ReferenceSample& r);
+  /// r.wait_within's gate: true while the reference's clock waits for the measurement x to come
+  /// within it horizontally (from farther than r.wait_within until within half of it).
+  bool Waiting(const Vector12<double>& x, const ReferenceSample& r);
+  bool waiting_ = false;
   const ActuatorLayout* layout_;
   bool landed_ = false;      ///< the last measurement said landed ...
   double landed_since_ = 0;  ///< ... without a break since this time [s]

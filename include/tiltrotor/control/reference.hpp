@@ -40,6 +40,10 @@ struct ReferenceSample {
   /// wind, as PX4's and ArduPilot's VTOL hover do): a mission's take-off, hover, back-transition and
   /// land legs after its last transition (docs/references.md). False elsewhere: psi is to be flown.
   bool heading_free = false;
+  /// The reference's clock waits (rate 0) while the vehicle is farther than this from p_N
+  /// horizontally, and goes on once it is within half of it (ClosedLoop): a mission's land leg
+  /// descends over the point, as ArduPilot's VTOL landing does [m] (0: it never waits).
+  double wait_within = 0;
 };
 
 /// A reference trajectory r(t).

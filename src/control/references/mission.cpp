@@ -390,6 +390,7 @@ struct LegMotion {
   SpeedPlan yaw;
   bool track_heading = false;  ///< ψ follows the path's track (forward flight); else ψ0 + yaw
   bool heading_free = false;   ///< ReferenceSample::heading_free (set once every leg is known)
+  double wait_within = 0;      ///< ReferenceSample::wait_within (a land leg's descend_within)
 };
 
 }  // namespace
@@ -431,7 +432,10 @@ constexpr MissionLegNumber kBackTransitionNumbers[] = {
     {"decel_m_s2", 1, [](MissionLeg& l, double v) { l.accel = v; }},
     kBankMax};
 constexpr MissionLegNumber kLandNumbers[] = {
-    kAltitude, {"descent_rate_m_s", 1, [](MissionLeg& l, double v) { l.descent_speed = v; }}, kVerticalAccel};
+    kAltitude,
+    {"descent_rate_m_s", 1, [](MissionLeg& l, double v) { l.descent_speed = v; }},
+    kVerticalAccel,
+    {"descend_within_m", 1, [](MissionLeg& l, double v) { l.descend_within = v; }}};
 }  // namespace
 
 std::span<const MissionLegNumber> MissionLegNumbers(MissionLeg::Type type) {
@@ -544,6 +548,11 @@ class Builder {
         L.speed = SpeedPlan::RestToRest(std::abs(target - h), rate, leg.vertical_accel);
         duration = L.speed.Duration();
         p_ = p1;
+        if (!up) {
+          if (!(std::isfinite(leg.descend_within) && leg.descend_within >= 0))
+            throw fail("descend_within", "must be >= 0 m (0: the descent never waits)");
+          L.wait_within = leg.descend_within;
+        }
         break;
       }
       case MissionLeg::Type::kHover:
@@ -788,6 +797,7 @@ ReferenceSample MissionReference::At(double t) const {
     ReferenceSample r = impl_->Evaluate(L, time);
     r.phase = PhaseOf(L.type);
     r.heading_free = L.heading_free;
+    r.wait_within = L.wait_within;
     return r;
   };
   if (t <= legs.front().t0) return at(legs.front(), legs.front().t0);

@@ -249,6 +249,31 @@ TEST(Mission, AnApproachHeadingEndsTheBackTransitionOnThatTrack) {
   }
 }
 
+// A land leg's descend_within is the gate its samples carry (ReferenceSample::wait_within: the loop's
+// clock waits for the vehicle there), in that leg only and held after the end; 0 by default.
+TEST(Mission, ALandLegCarriesItsDescentGate) {
+  std::vector<MissionLeg> legs = FullMission();
+  EXPECT_EQ(legs.back().descend_within, 0.0);
+  legs.back().descend_within = 2.5;
+  const MissionReference m(Start(), legs);
+  for (const MissionReference::Span& span : m.spans())
+    for (double f : {0.0, 0.5, 0.999})
+      EXPECT_EQ(m.At(span.t_start + f * (span.t_end - span.t_start)).wait_within, span.type == Type::kLand ? 2.5 : 0.0)
+          << ToString(span.type) << " at " << f;
+  EXPECT_EQ(m.At(m.EndTime() + 10).wait_within, 2.5);
+  EXPECT_EQ(MissionReference(Start(), FullMission()).At(m.EndTime()).wait_within, 0.0);
+  for (const double bad : {-1.0, std::nan("")}) {
+    legs.back().descend_within = bad;
+    try {
+      const MissionReference refused(Start(), legs);
+      ADD_FAILURE() << bad << ": accepted";
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.field(), "legs[6].descend_within") << e.what();
+      EXPECT_NE(std::string(e.what()).find("must be >= 0 m"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Mission, MistakesAreRefusedNamingTheLegAndField) {
   struct Case {
     std::vector<MissionLeg> legs;
@@ -374,6 +399,14 @@ TEST(Mission, FromAScenarioFileWithFileLineErrors) {
           "control.reference.legs[3].heading_deg", "needs the point to stop over");
   refused("    planned_wind_m_s: [-6, 0, 0]\n    legs:\n" + legs, 9, "control.reference.planned_wind_m_s",
           "two numbers");
+  // The land leg's gate from the file, in m; a negative one at its key.
+  const std::string gated = std::string(legs).replace(legs.find("{type: land}"), 12, "{type: land, descend_within_m: 1.5}");
+  const Scenario g = LoadScenarioFromText(head + gated, "mission.yaml", test::SourcePath("configs/scenarios"));
+  const auto* gate = dynamic_cast<const MissionReference*>(g.control->reference.get());
+  ASSERT_NE(gate, nullptr);
+  EXPECT_EQ(gate->At(gate->EndTime()).wait_within, 1.5);
+  refused("    legs:\n" + std::string(legs).replace(legs.find("{type: land}"), 12, "{type: land, descend_within_m: -1}"), 14,
+          "control.reference.legs[4].descend_within_m", ">= 0 m");
   // An unknown leg type: the valid ones are listed.
   try {
     LoadScenarioFromText(head + "      - {type: hover-ish}\n", "mission.yaml", test::SourcePath("configs/scenarios"));

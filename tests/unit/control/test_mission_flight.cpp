@@ -266,6 +266,37 @@ TEST(MissionFlight, TheSameWindUnplannedTurnsIntoItInTheHoverAndLandsOnThePoint)
   EXPECT_LT(end[2], -0.2);                                   // in the air (it rests at z = −0.1 m)
 }
 
+TEST(MissionFlight, ALandLegWithADescentGateLandsOverThePoint) {
+  // vtol-mission-wind8-unplanned's back-transition ends downwind of the point, in the tailwind, and
+  // the land leg descends while the vehicle flies back (landed 0.19 m off, the test above). With
+  // `descend_within_m: 2` the descent waits in the air while it is more than 2 m off, until within
+  // 1 m, and the land detector does not disarm there: it lands closer, later.
+  const std::string file = test::SourcePath("configs/scenarios/vtol-mission-wind8-unplanned.yaml");
+  std::ifstream in(file);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string land = "{type: land, altitude_m: 0.08}";
+  ASSERT_NE(text.find(land), std::string::npos);
+  text.replace(text.find(land), land.size(), "{type: land, altitude_m: 0.08, descend_within_m: 2}");
+  text.replace(text.find("duration_s: 190"), 15, "duration_s: 230");
+  Flown gated{LoadScenarioFromText(text, "gated.yaml", test::SourcePath("configs/scenarios")), {}};
+  gated.result = RunScenario(gated.scenario);
+  ExpectMissionFlown(gated, 1.0);
+  const Flown plain = Fly("vtol-mission-wind8-unplanned");
+  EXPECT_LT(gated.mission().landing_error_m, 0.05);  // measured 0.014 m (0.19 m without the gate)
+  EXPECT_LT(gated.mission().landing_error_m, 0.5 * plain.mission().landing_error_m);
+  // The wait: the reference held back longer (measured 21.6 s more than the governor's 3.2 s) ...
+  EXPECT_GT(gated.result.closed_loop->reference_delay, plain.result.closed_loop->reference_delay + 10);
+  // ... while the vehicle was more than 1 m off the point: when the descent went on below 15 m (5 m
+  // into the 20-m descent), it was within 1 m.
+  const Eigen::Vector2d point(0, 300);
+  for (const Sample& s : gated.result.simulation.samples)
+    if (s.t >= gated.Leg(Type::kLand).t_start && s.t <= gated.Leg(Type::kLand).t_end && -s.x[2] < 15 && -s.x[2] > 1)
+      EXPECT_LT((s.x.head<2>() - point).norm(), 1.0) << s.t;
+  // Disarmed on the gear, not in the air while waiting.
+  ASSERT_TRUE(gated.result.closed_loop->disarm_time.has_value());
+  EXPECT_NEAR(gated.result.simulation.final_state[2], -0.1, 0.01);
+}
+
 TEST(MissionFlight, TheLandDetectorDisarmsWhereverTheLandLegEnds) {
   // The calm mission with the back-transition stopping where its deceleration takes it (no to_m):
   // the land leg then ends at 148.5 s with the reference's vertical speed at a rounding residue

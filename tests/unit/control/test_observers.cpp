@@ -40,8 +40,11 @@ TEST(ActuatorEstimate, AdvancesEachChannelByItsLagAndRateLimit) {
   EXPECT_NEAR(mean[omega] - u0[omega], 0.5 * 10 * -std::expm1(-kPeriod / layout[omega].tau_up), 1e-12);
   ASSERT_TRUE(std::isfinite(layout[tilt].rate_max));
   EXPECT_NEAR(mean[tilt] - u0[tilt], 0.5 * layout[tilt].rate_max * kPeriod, 1e-12);
-  for (int i = 0; i < layout.size(); ++i)
-    if (i != omega && i != tilt) EXPECT_EQ(mean[i], u0[i]) << i;
+  for (int i = 0; i < layout.size(); ++i) {
+    if (i != omega && i != tilt) {
+      EXPECT_EQ(mean[i], u0[i]) << i;
+    }
+  }
   // Reset forgets the positions: the next command is taken as reached.
   estimate.Reset();
   EXPECT_EQ(estimate.Advance(u1), u1);

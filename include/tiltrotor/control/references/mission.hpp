@@ -26,6 +26,9 @@ struct MissionLeg {
   double vertical_speed = 1.5;  ///< kTakeoff, kCruise: the climb (or descent) rate limit [m/s] (> 0)
   double descent_speed = 0.5;   ///< kLand: the descent rate limit [m/s] (> 0)
   double vertical_accel = 1.0;  ///< kTakeoff, kLand, kCruise: the vertical acceleration limit [m/s²] (> 0)
+  /// kLand: the descent waits while the vehicle is farther than this from the point horizontally,
+  /// until it is within half of it (ReferenceSample::wait_within) [m] (≥ 0; 0: it never waits).
+  double descend_within = 0.0;
   double duration = 0;          ///< kHover: how long [s] (≥ 0)
   double airspeed = 0;          ///< kTransition: the speed to reach; kCruise: the cruise speed (0: keep) [m/s]
   double heading = 0;           ///< kTransition: the direction of flight from north [rad]
