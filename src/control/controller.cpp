@@ -177,8 +177,7 @@ InputVector<double> ClosedLoop::Command(double t, const Vector12<double>& x) {
 }
 
 bool ClosedLoop::Waiting(const Vector12<double>& x, const ReferenceSample& r) {
-  const double off = (x.head<2>() - r.p_N.head<2>()).norm();
-  waiting_ = r.wait_within > 0 && off > (waiting_ ? 0.5 : 1.0) * r.wait_within;
+  waiting_ = r.wait_within > 0 && (x.head<2>() - r.p_N.head<2>()).norm() > (waiting_ ? 0.5 : 1.0) * r.wait_within;
   return waiting_;
 }
 
